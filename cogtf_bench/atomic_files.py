@@ -1,0 +1,31 @@
+"""Writing files so that a reader never sees a half-written one: write a temporary name, rename."""
+
+from __future__ import annotations
+
+import json
+import os
+from pathlib import Path
+from typing import Any
+
+
+def write_bytes_atomic(path: str | os.PathLike, data: bytes) -> Path:
+    """Write ``data`` to ``path`` via ``<path>.tmp-<pid>`` and an atomic rename."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f"{path.name}.tmp-{os.getpid()}")
+    with open(tmp, "wb") as handle:
+        handle.write(data)
+        handle.flush()
+        os.fsync(handle.fileno())
+    os.replace(tmp, path)
+    return path
+
+
+def write_text_atomic(path: str | os.PathLike, text: str) -> Path:
+    """Write UTF-8 ``text`` atomically (LF line endings, as given)."""
+    return write_bytes_atomic(path, text.encode("utf-8"))
+
+
+def write_json_atomic(path: str | os.PathLike, payload: Any, indent: int | None = 2) -> Path:
+    """Write ``payload`` as JSON atomically, keys in insertion order, trailing newline."""
+    return write_text_atomic(path, json.dumps(payload, indent=indent) + "\n")

@@ -1,0 +1,1 @@
+"""The simulated world: towns, SUMO co-simulation, traffic, ego dynamics, scenarios."""
