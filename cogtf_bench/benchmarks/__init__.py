@@ -1,0 +1,1 @@
+"""Speed benchmarks (`cogtf-bench bench ...`): the figures in docs/benchmarks.md come from here."""

@@ -1,0 +1,80 @@
+"""`cogtf-bench bench env`: bare SUMO steps/s against environment steps/s, same routes and traffic.
+
+For each route: reset the environment with a seed and time ``steps`` bare ``simulationStep()``
+calls on its simulation (the same towns, traffic and ego, nothing read); reset again with the same
+seed and time ``steps`` environment steps driven by the pure-pursuit follower (ego dynamics,
+mirroring, actor reads, every leaderboard criterion, observation and info). The ratio is
+environment step time over bare SUMO step time (target: at most 2).
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+from cogtf_bench.control.pure_pursuit import PurePursuitFollower
+from cogtf_bench.env import CogTFEnv
+
+
+@dataclass
+class EnvBenchResult:
+    """Mean step rates over the benchmarked routes, steps per second of wall time."""
+
+    preset: str
+    routes: int
+    steps_per_route: int
+    sumo_steps_per_s: float
+    env_steps_per_s: float
+    vehicles: float
+    pedestrians: float
+
+    @property
+    def ratio(self) -> float:
+        """Environment step cost / bare SUMO step cost."""
+        return self.sumo_steps_per_s / self.env_steps_per_s
+
+    def lines(self) -> list[str]:
+        return [
+            f"preset {self.preset}: {self.routes} routes x {self.steps_per_route} steps, "
+            f"{self.vehicles:.0f} vehicles and {self.pedestrians:.0f} pedestrians on average",
+            f"bare SUMO steps/s:   {self.sumo_steps_per_s:10.1f}",
+            f"environment steps/s: {self.env_steps_per_s:10.1f}  (no sensors)",
+            f"ratio env/SUMO step time: {self.ratio:.2f}  (target <= 2.00)",
+        ]
+
+
+def run_env_bench(preset: str = "Town05Short", routes: int = 4, steps: int = 600, seed: int = 0) -> EnvBenchResult:
+    """Measure; libsumo allows one simulation per process, so both phases share one env."""
+    env = CogTFEnv(preset)
+    sumo_time = env_time = 0.0
+    vehicles = pedestrians = 0.0
+    try:
+        for route in env.route_ids[:routes]:
+            env.reset(seed=seed, options={"route": route})
+            sim = env.sim
+            start = time.perf_counter()
+            for _ in range(steps):
+                sim.step()
+            sumo_time += time.perf_counter() - start
+            vehicles += sim.vehicle_count()
+            pedestrians += sim.person_count()
+
+            _, info = env.reset(seed=seed, options={"route": route})
+            follower = PurePursuitFollower(env.route, env.config.ego)
+            done_steps = 0
+            start = time.perf_counter()
+            while done_steps < steps:
+                ego = info["privileged"]["ego"]
+                _, _, terminated, truncated, info = env.step(follower.act(ego["x"], ego["y"], ego["yaw"], ego["speed"]))
+                done_steps += 1
+                if terminated or truncated:
+                    env_time += time.perf_counter() - start
+                    _, info = env.reset(seed=seed + done_steps, options={"route": route})
+                    follower = PurePursuitFollower(env.route, env.config.ego)
+                    start = time.perf_counter()
+            env_time += time.perf_counter() - start
+    finally:
+        env.close()
+    count = min(routes, len(env.route_ids))
+    total = count * steps
+    return EnvBenchResult(preset, count, steps, total / sumo_time, total / env_time, vehicles / count, pedestrians / count)

@@ -1,0 +1,151 @@
+"""The `cogtf-bench` command line.
+
+  cogtf-bench build-towns [TOWN ...]    regenerate envs/<Town>/ from the town specs
+  cogtf-bench build-routes              regenerate routes/ from the towns
+  cogtf-bench envs                      list the registered environments
+  cogtf-bench drive ENV_ID [--route R]  drive a route with the pure-pursuit follower, print its record
+  cogtf-bench bench env                 bare SUMO vs environment steps/s
+  cogtf-bench benchmark --profile P     the study end to end (what exists of it so far)
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from pathlib import Path
+
+
+def _cmd_build_towns(args: argparse.Namespace) -> int:
+    from cogtf_bench.world.network_builder import build_towns_command
+
+    return build_towns_command(args.towns or None, Path(args.out) if args.out else None)
+
+
+def _cmd_build_routes(args: argparse.Namespace) -> int:
+    from cogtf_bench.planning.route_generation import build_routes
+    from cogtf_bench.resources import envs_dir, routes_dir
+
+    out = Path(args.out) if args.out else routes_dir()
+    start = time.perf_counter()
+    paths = build_routes(envs_dir(), out)
+    for path in paths:
+        print(f"wrote {path}")
+    print(f"{len(paths)} files in {time.perf_counter() - start:.1f} s")
+    return 0
+
+
+def _cmd_envs(args: argparse.Namespace) -> int:
+    import cogtf_bench
+    from cogtf_bench.env_config import make_env_config
+
+    for env_id in cogtf_bench.ENV_IDS:
+        preset = env_id.removeprefix("CogTF-").removesuffix("-v0")
+        config = make_env_config(preset)
+        print(f"{env_id:28s} town={config.town:7s} route_set={config.route_set}")
+    return 0
+
+
+def _make_env(env_id: str, overrides: dict):
+    import cogtf_bench  # noqa: F401  (registers the ids)
+    import gymnasium
+
+    return gymnasium.make(env_id, config=overrides).unwrapped
+
+
+def _cmd_drive(args: argparse.Namespace) -> int:
+    from cogtf_bench.episode import drive_route
+
+    overrides = json.loads(args.config) if args.config else {}
+    env = _make_env(args.env_id, overrides)
+    routes = [args.route] if args.route is not None else env.route_ids[: args.count]
+    try:
+        for route in routes:
+            route = int(route) if isinstance(route, str) and route.isdigit() and route not in env.route_ids else route
+            result = drive_route(env, route, seed=args.seed)
+            record = result.record
+            scores = record["scores"]
+            print(
+                f"route {record['route_id']}: {record['status']}, DS {scores['score_composed']:.2f} "
+                f"RC {scores['score_route']:.2f} IP {scores['score_penalty']:.3f}, "
+                f"{result.steps} steps, {record['meta']['duration_system']:.1f} s wall"
+            )
+            for key, messages in record["infractions"].items():
+                for message in messages:
+                    print(f"  {key}: {message}")
+    finally:
+        env.close()
+    return 0
+
+
+def _cmd_bench(args: argparse.Namespace) -> int:
+    if args.what == "env":
+        from cogtf_bench.benchmarks.env_bench import run_env_bench
+
+        result = run_env_bench(args.preset, args.routes, args.steps, args.seed)
+        print(f"cogtf-bench bench env --preset {args.preset} --routes {args.routes} --steps {args.steps}")
+        for line in result.lines():
+            print(line)
+        return 0
+    raise SystemExit(f"unknown benchmark {args.what!r}")
+
+
+def _cmd_benchmark(args: argparse.Namespace) -> int:
+    from cogtf_bench.benchmarks.study import run_study
+
+    return run_study(args.profile)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The argument parser of `cogtf-bench` (one sub-command per task)."""
+    parser = argparse.ArgumentParser(prog="cogtf-bench", description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)  # fmt: skip
+    sub = parser.add_subparsers(dest="command", required=True)
+
+    p = sub.add_parser("build-towns", help="regenerate envs/<Town>/ from the town specs")
+    p.add_argument("towns", nargs="*", help="town names (default: all)")
+    p.add_argument("--out", help="output root (default: the envs/ folder)")
+    p.set_defaults(func=_cmd_build_towns)
+
+    p = sub.add_parser("build-routes", help="regenerate routes/ from the towns")
+    p.add_argument("--out", help="output folder (default: the routes/ folder)")
+    p.set_defaults(func=_cmd_build_routes)
+
+    p = sub.add_parser("envs", help="list the registered environments")
+    p.set_defaults(func=_cmd_envs)
+
+    p = sub.add_parser("drive", help="drive routes with the pure-pursuit follower and print records")
+    p.add_argument("env_id", help="e.g. CogTF-Town05Short-v0")
+    p.add_argument("--route", help="route id (default: the first --count routes)")
+    p.add_argument("--count", type=int, default=1)
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--config", help='EnvConfig overrides as JSON, e.g. \'{"traffic": {"vehicles": 0}}\'')
+    p.set_defaults(func=_cmd_drive)
+
+    p = sub.add_parser("bench", help="speed benchmarks")
+    p.add_argument("what", choices=["env"])
+    p.add_argument("--preset", default="Town05Short")
+    p.add_argument("--routes", type=int, default=4)
+    p.add_argument("--steps", type=int, default=600)
+    p.add_argument("--seed", type=int, default=0)
+    p.set_defaults(func=_cmd_bench)
+
+    p = sub.add_parser("benchmark", help="run the study end to end")
+    p.add_argument("--profile", choices=["quick", "paper"], default="quick")
+    p.set_defaults(func=_cmd_benchmark)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Entry point of the `cogtf-bench` console script."""
+    args = build_parser().parse_args(argv)
+    try:
+        return int(args.func(args) or 0)
+    except KeyboardInterrupt:
+        print("interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,1 @@
+"""Controllers that turn a path into steer/throttle/brake."""

@@ -1,0 +1,125 @@
+"""Environment configuration: one typed dataclass, presets in envs/presets.yaml.
+
+``gymnasium.make("CogTF-Town05Short-v0", config={...})`` starts from the preset and overrides the
+given keys; unknown keys raise :class:`~cogtf_bench.configuration.ConfigError` naming them.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Literal
+
+from cogtf_bench.configuration import ConfigError, from_mapping, load_yaml, to_mapping
+from cogtf_bench.criteria import CriteriaConfig
+from cogtf_bench.resources import envs_dir, routes_dir
+from cogtf_bench.world.ego import EgoVehicleConfig
+from cogtf_bench.world.traffic import TrafficConfig
+
+PRESETS_FILE = "presets.yaml"
+
+
+@dataclass(frozen=True)
+class EnvConfig:
+    """Everything an episode depends on besides the seed and the route.
+
+    town: folder in envs/ (``Town05`` for evaluation, ``Town01``... for training).
+    route_set: name of a route file in routes/ (``town05_short``, ``Town01_tiny``, ...).
+    scenarios: play the route set's scenarios (routes/<route_set>_scenarios.json).
+    traffic: background vehicles and pedestrians (counts default to the town spec's).
+    ego: the ego's physical parameters.
+    criteria: leaderboard criteria thresholds (defaults: leaderboard 1.0 / TransFuser values).
+    backend: ``libsumo`` (fast, one simulation per process) or ``traci`` (several per process).
+    step_length: simulation step, s; the leaderboard's 0.05 s (20 Hz). Changing it is unsupported
+        for benchmark numbers.
+    warmup: seconds of background traffic simulated before the ego starts.
+    context_radius: actors within this many metres of the ego are read each step.
+    route_order: which route ``reset()`` picks without ``options["route"]``: ``sequential``
+        cycles through the route set in file order, ``random`` draws one with the env's seed.
+    sumo_args: extra SUMO command-line arguments.
+    """
+
+    town: str = "Town05"
+    route_set: str = "town05_short"
+    scenarios: bool = True
+    traffic: TrafficConfig = field(default_factory=TrafficConfig)
+    ego: EgoVehicleConfig = field(default_factory=EgoVehicleConfig)
+    criteria: CriteriaConfig = field(default_factory=CriteriaConfig)
+    backend: Literal["libsumo", "traci"] = "libsumo"
+    step_length: float = 0.05
+    warmup: float = 2.0
+    context_radius: float = 60.0
+    route_order: Literal["sequential", "random"] = "sequential"
+    sumo_args: list[str] = field(default_factory=list)
+
+    def validate(self) -> None:
+        if self.step_length <= 0 or self.step_length > 0.5:
+            raise ConfigError(f"step_length must be in (0, 0.5] s, got {self.step_length}")
+        if self.warmup < 0:
+            raise ConfigError(f"warmup must be >= 0 s, got {self.warmup}")
+        if self.context_radius < 10:
+            raise ConfigError(f"context_radius must be >= 10 m, got {self.context_radius}")
+        towns = available_towns()
+        if self.town not in towns:
+            raise ConfigError(f"town {self.town!r} is unknown; available towns: {', '.join(towns)}")
+
+    # Paths of the town's generated files.
+    @property
+    def town_dir(self) -> Path:
+        return envs_dir() / self.town
+
+    @property
+    def net_path(self) -> Path:
+        return self.town_dir / f"{self.town}.net.xml"
+
+    @property
+    def layout_path(self) -> Path:
+        return self.town_dir / "layout.json"
+
+    @property
+    def scenario_path(self) -> Path:
+        return routes_dir() / f"{self.route_set}_scenarios.json"
+
+
+def available_towns() -> list[str]:
+    """Town folders in envs/ that have a spec."""
+    return sorted(p.name for p in envs_dir().iterdir() if (p / "town.yaml").is_file())
+
+
+def load_presets() -> dict[str, dict[str, Any]]:
+    """Preset name -> EnvConfig overrides, from envs/presets.yaml."""
+    data = load_yaml(envs_dir() / PRESETS_FILE) or {}
+    if not isinstance(data, dict):
+        raise ConfigError(f"{envs_dir() / PRESETS_FILE}: expected a mapping of preset names")
+    return data
+
+
+def make_env_config(preset: str | None = None, overrides: dict[str, Any] | EnvConfig | None = None) -> EnvConfig:
+    """An EnvConfig from a preset name (see envs/presets.yaml) with ``overrides`` applied on top.
+
+    Nested sections (``traffic``, ``ego``, ``criteria``) merge key by key.
+    """
+    if isinstance(overrides, EnvConfig):
+        return overrides
+    base: dict[str, Any] = {}
+    if preset is not None:
+        presets = load_presets()
+        if preset not in presets:
+            raise ConfigError(f"unknown environment preset {preset!r}; available: {', '.join(sorted(presets))}")
+        base = dict(presets[preset])
+    merged = _merge(base, dict(overrides or {}))
+    where = f"env preset {preset}" if preset else "env config"
+    return from_mapping(EnvConfig, merged, where=where)
+
+
+def _merge(base: dict[str, Any], overrides: dict[str, Any]) -> dict[str, Any]:
+    merged = dict(base)
+    for key, value in overrides.items():
+        if isinstance(value, dict) and isinstance(merged.get(key), dict):
+            merged[key] = _merge(merged[key], value)
+        elif dataclasses.is_dataclass(value) and not isinstance(value, type):
+            merged[key] = to_mapping(value)
+        else:
+            merged[key] = value
+    return merged

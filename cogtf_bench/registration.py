@@ -1,0 +1,35 @@
+"""Gymnasium registration of the environments listed in envs/presets.yaml.
+
+Gymnasium 1.x no longer loads entry points, so ``import cogtf_bench`` registers them; that also
+makes ``gymnasium.make("cogtf_bench:CogTF-Town05Short-v0")`` work (Gymnasium imports the module
+named before the colon).
+"""
+
+from __future__ import annotations
+
+import gymnasium
+
+ENV_ENTRY_POINT = "cogtf_bench.env:CogTFEnv"
+
+
+def env_id(preset: str) -> str:
+    """The Gymnasium id of a preset: ``Town05Short`` -> ``CogTF-Town05Short-v0``."""
+    return f"CogTF-{preset}-v0"
+
+
+def register_environments() -> list[str]:
+    """Register every preset (idempotent); returns the ids."""
+    from cogtf_bench.env_config import load_presets
+
+    ids = []
+    for preset in load_presets():
+        name = env_id(preset)
+        if name not in gymnasium.registry:
+            gymnasium.register(
+                id=name,
+                entry_point=ENV_ENTRY_POINT,
+                kwargs={"preset": preset},
+                disable_env_checker=False,
+            )
+        ids.append(name)
+    return ids

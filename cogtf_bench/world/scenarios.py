@@ -1,0 +1,241 @@
+"""Leaderboard 1.0 scenarios played out in SUMO when the ego reaches their trigger.
+
+Definitions come from ``routes/<route_set>_scenarios.json`` (schema: docs/routes_format.md). A
+scenario starts when the ego's route progress passes its ``trigger_index`` on the dense route:
+
+- S1 control loss: Gaussian noise on the ego's steering for ``duration_s``.
+- S3 a pedestrian crossing from behind a parked vehicle, S4 a pedestrian or cyclist crossing after
+  a turn: scripted actors, moved along their path every step with ``moveToXY`` so that SUMO
+  traffic and the sensors see them like any other actor.
+- S7 a vehicle running its red light, S8 oncoming traffic at an unprotected left turn, S9 crossing
+  traffic at a right turn, S10 crossing traffic at an unsignalised junction: SUMO vehicles inserted
+  on the given edges (S7's ignoring its signal).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from cogtf_bench.world.simulation import SumoSimulation
+
+SCENARIO_TYPES = ("S1", "S3", "S4", "S7", "S8", "S9", "S10")
+SCENARIO_FORMAT = "cogtf-scenarios/1"
+# SUMO speed mode 7: keep safe gaps and physical limits but ignore right of way and red lights.
+SPEED_MODE_IGNORE_SIGNALS = 7
+
+
+class ScenarioFileError(ValueError):
+    """A scenario file is malformed; the message names the file and the entry."""
+
+
+@dataclass(frozen=True)
+class ScenarioDefinition:
+    """One scenario on one route: type, the dense-route index that triggers it, its parameters."""
+
+    type: str
+    trigger_index: int
+    trigger: tuple[float, float]
+    params: dict[str, Any] = field(default_factory=dict)
+
+
+def load_scenarios(path: str | Path) -> dict[str, list[ScenarioDefinition]]:
+    """Scenario definitions per route id from a ``*_scenarios.json`` file."""
+    path = Path(path)
+    try:
+        payload = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, json.JSONDecodeError) as error:
+        raise ScenarioFileError(f"cannot read scenario file {path}: {error}") from error
+    if payload.get("format") != SCENARIO_FORMAT:
+        raise ScenarioFileError(f"{path}: format is {payload.get('format')!r}, expected {SCENARIO_FORMAT!r}")
+    result: dict[str, list[ScenarioDefinition]] = {}
+    for route_id, entries in payload.get("routes", {}).items():
+        parsed = []
+        for i, entry in enumerate(entries):
+            kind = entry.get("type")
+            if kind not in SCENARIO_TYPES:
+                raise ScenarioFileError(
+                    f"{path}: route {route_id} scenario {i} has type {kind!r}; valid: {', '.join(SCENARIO_TYPES)}"
+                )
+            try:
+                parsed.append(
+                    ScenarioDefinition(
+                        type=kind,
+                        trigger_index=int(entry["trigger_index"]),
+                        trigger=(float(entry["trigger"][0]), float(entry["trigger"][1])),
+                        params=dict(entry.get("params", {})),
+                    )
+                )
+            except (KeyError, TypeError, ValueError, IndexError) as error:
+                raise ScenarioFileError(f"{path}: route {route_id} scenario {i}: {error!r}") from error
+        result[str(route_id)] = sorted(parsed, key=lambda d: d.trigger_index)
+    return result
+
+
+@dataclass
+class _ScriptedActor:
+    """An actor moved by us along a polyline at constant speed (pedestrians, cyclists, parked cars)."""
+
+    actor_id: str
+    is_person: bool
+    path: np.ndarray  # (M, 2) world points
+    speed: float
+    start_time: float
+    cumulative: np.ndarray = field(init=False)
+
+    def __post_init__(self) -> None:
+        steps = np.hypot(*np.diff(self.path, axis=0).T) if len(self.path) > 1 else np.zeros(0)
+        self.cumulative = np.concatenate([[0.0], np.cumsum(steps)])
+
+    def pose(self, time: float) -> tuple[float, float, float] | None:
+        """Position and yaw at ``time``; None once it has walked off the end of its path."""
+        travelled = max(0.0, time - self.start_time) * self.speed
+        total = self.cumulative[-1]
+        if len(self.path) == 1 or self.speed == 0.0:
+            p = self.path[0]
+            yaw = float(self.path_yaw(0))
+            return float(p[0]), float(p[1]), yaw
+        if travelled > total:
+            return None
+        i = int(np.searchsorted(self.cumulative, travelled, side="right") - 1)
+        i = min(i, len(self.path) - 2)
+        t = (travelled - self.cumulative[i]) / max(self.cumulative[i + 1] - self.cumulative[i], 1e-9)
+        p = self.path[i] + t * (self.path[i + 1] - self.path[i])
+        return float(p[0]), float(p[1]), float(self.path_yaw(i))
+
+    def path_yaw(self, i: int) -> float:
+        if len(self.path) < 2:
+            return 0.0
+        d = self.path[min(i + 1, len(self.path) - 1)] - self.path[min(i, len(self.path) - 2)]
+        return math.atan2(d[1], d[0])
+
+
+class ScenarioPlayer:
+    """Triggers and plays the scenarios of one route; call :meth:`step` once per simulation step."""
+
+    def __init__(
+        self,
+        sim: SumoSimulation,
+        definitions: list[ScenarioDefinition],
+        rng: np.random.Generator,
+        sidewalk_edge: str | None = None,
+    ) -> None:
+        self.sim = sim
+        self.pending = list(definitions)
+        self.rng = rng
+        self.active: list[str] = []
+        self.started: list[ScenarioDefinition] = []
+        self._scripted: list[_ScriptedActor] = []
+        self._parked: list[tuple[str, float, float, float]] = []
+        self._steer_noise_until = -1.0
+        self._steer_noise_std = 0.0
+        self._count = 0
+        self._sidewalk_edge = sidewalk_edge
+
+    def steer_noise(self) -> float:
+        """Extra steering (S1 control loss) to add to the agent's command this step."""
+        if self.sim.time <= self._steer_noise_until:
+            return float(self.rng.normal(0.0, self._steer_noise_std))
+        return 0.0
+
+    def step(self, progress_index: int) -> list[ScenarioDefinition]:
+        """Start scenarios whose trigger was passed, move scripted actors; returns those started."""
+        started = []
+        while self.pending and self.pending[0].trigger_index <= progress_index:
+            definition = self.pending.pop(0)
+            self._start(definition)
+            started.append(definition)
+            self.started.append(definition)
+        if self._scripted or self._parked:
+            self._move_scripted()
+        return started
+
+    # ------------------------------------------------------------------------------ internals
+    def _new_id(self, prefix: str) -> str:
+        self._count += 1
+        return f"scenario_{prefix}{self._count}"
+
+    def _start(self, definition: ScenarioDefinition) -> None:
+        params = definition.params
+        kind = definition.type
+        if kind == "S1":
+            self._steer_noise_until = self.sim.time + float(params.get("duration_s", 1.5))
+            self._steer_noise_std = float(params.get("steer_noise_std", 0.15))
+        elif kind == "S3":
+            parked = params["parked_vehicle"]
+            self._add_parked(float(parked["x"]), float(parked["y"]), float(parked["yaw"]))
+            self._add_scripted(True, params["walker_path"], float(params.get("walker_speed", 1.8)),
+                               float(params.get("start_delay_s", 0.0)))  # fmt: skip
+        elif kind == "S4":
+            is_person = params.get("actor", "pedestrian") == "pedestrian"
+            self._add_scripted(is_person, params["path"], float(params.get("speed", 2.0)),
+                               float(params.get("start_delay_s", 0.0)))  # fmt: skip
+        else:  # S7, S8, S9, S10: SUMO-driven vehicles
+            for vehicle in params.get("vehicles", []):
+                self._add_vehicle(vehicle)
+
+    def _add_vehicle(self, vehicle: dict[str, Any]) -> None:
+        api = self.sim.api
+        vid = self._new_id("veh")
+        api.route.add(f"route_{vid}", list(vehicle["edges"]))
+        api.vehicle.add(vid, f"route_{vid}", typeID=vehicle.get("type", "car_sedan"),
+                        departLane=str(vehicle.get("lane", "best")),
+                        departPos=str(float(vehicle.get("depart_pos", 0.0))),
+                        departSpeed=str(float(vehicle.get("speed", 8.0))))  # fmt: skip
+        if vehicle.get("ignore_red_light", False):
+            api.vehicle.setSpeedMode(vid, SPEED_MODE_IGNORE_SIGNALS)
+            api.vehicle.setSpeed(vid, float(vehicle.get("speed", 8.0)))
+        self.active.append(vid)
+
+    def _add_parked(self, x: float, y: float, yaw: float) -> None:
+        api = self.sim.api
+        vid = self._new_id("parked")
+        edge = api.simulation.convertRoad(x, y, False, "passenger")[0]
+        api.route.add(f"route_{vid}", [edge])
+        api.vehicle.add(vid, f"route_{vid}", typeID="car_sedan", departSpeed="0")
+        api.vehicle.setSpeedMode(vid, 0)
+        self._parked.append((vid, x, y, yaw))
+        self.active.append(vid)
+
+    def _add_scripted(self, is_person: bool, path: list, speed: float, delay: float) -> None:
+        api = self.sim.api
+        points = np.asarray(path, dtype=np.float64).reshape(-1, 2)
+        actor_id = self._new_id("walker" if is_person else "bike")
+        x, y = points[0]
+        if is_person:
+            edge = self._sidewalk_edge or api.simulation.convertRoad(x, y, True, "pedestrian")[0]
+            api.person.add(actor_id, edge, 0.0)
+            api.person.appendWaitingStage(actor_id, 10_000.0)
+        else:
+            edge = api.simulation.convertRoad(x, y, False, "bicycle")[0]
+            api.route.add(f"route_{actor_id}", [edge])
+            api.vehicle.add(actor_id, f"route_{actor_id}", typeID="bicycle", departSpeed="0")
+            api.vehicle.setSpeedMode(actor_id, 0)
+        self._scripted.append(_ScriptedActor(actor_id, is_person, points, speed, self.sim.time + delay))
+        self.active.append(actor_id)
+
+    def _move_scripted(self) -> None:
+        api = self.sim.api
+        for vid, x, y, yaw in self._parked:
+            self.sim.place_vehicle(vid, x, y, yaw)
+            api.vehicle.setSpeed(vid, 0.0)
+        remaining = []
+        for actor in self._scripted:
+            pose = actor.pose(self.sim.time)
+            if pose is None:  # finished its crossing: leave it standing at the far end
+                pose = (float(actor.path[-1][0]), float(actor.path[-1][1]), actor.path_yaw(len(actor.path) - 2))
+                actor.speed = 0.0
+                actor.path = actor.path[-1:]
+                actor.cumulative = np.zeros(1)
+            x, y, yaw = pose
+            if actor.is_person:
+                self.sim.place_person(actor.actor_id, x, y, yaw)
+            else:
+                self.sim.place_vehicle(actor.actor_id, x, y, yaw)
+            remaining.append(actor)
+        self._scripted = remaining

@@ -1,0 +1,373 @@
+"""The SUMO boundary: starting a simulation, stepping it, mirroring the ego, reading actors.
+
+This is the only module that talks to SUMO through TraCI/libsumo and the only place where SUMO's
+angle convention (degrees, clockwise from north) is converted to ours (radians, counter-clockwise
+from +x; see DESIGN.md §3). SUMO reports a vehicle's position at the middle of its front bumper;
+everything this module returns is converted to the centre of the actor's bounding box.
+
+libsumo runs one simulation per process (parallelism means processes). The ``traci`` backend is
+kept for users who need several simulations in one process or want to watch in sumo-gui; it is
+slower (a socket round trip per call).
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Literal
+
+import numpy as np
+from traci import constants as tc
+
+from cogtf_bench.world.sumo_install import INSTALL_HINT, SumoNotFoundError, sumo_binary, sumo_home
+
+Backend = Literal["libsumo", "traci"]
+
+# Actor kinds, as used for collisions (leaderboard categories) and by the sensors.
+KIND_VEHICLE = 0
+KIND_PEDESTRIAN = 1
+KIND_BICYCLE = 2  # a vehicle for the leaderboard's collision categories
+
+_VAR_POSITION = tc.VAR_POSITION
+_VAR_ANGLE = tc.VAR_ANGLE
+_VAR_SPEED = tc.VAR_SPEED
+_VAR_TYPE = tc.VAR_TYPE
+_CMD_GET_VEHICLE_VARIABLE = tc.CMD_GET_VEHICLE_VARIABLE
+_CMD_GET_PERSON_VARIABLE = tc.CMD_GET_PERSON_VARIABLE
+
+EGO_ID = "ego"
+EGO_TYPE = "ego_type"
+
+
+class SimulationError(RuntimeError):
+    """SUMO reported an error or died; the episode cannot continue (``reset`` starts a new one)."""
+
+
+def sumo_angle_to_yaw(angle_deg: float) -> float:
+    """SUMO angle (degrees, clockwise from north) to yaw (radians, counter-clockwise from +x)."""
+    return math.radians(90.0 - angle_deg)
+
+
+def yaw_to_sumo_angle(yaw: float) -> float:
+    """Yaw (radians, counter-clockwise from +x) to SUMO angle (degrees, clockwise from north)."""
+    return (90.0 - math.degrees(yaw)) % 360.0
+
+
+@dataclass(frozen=True)
+class VehicleTypeSpec:
+    """A background vehicle type: dimensions in metres, SUMO vehicle class, max speed in m/s."""
+
+    name: str
+    vclass: str
+    length: float
+    width: float
+    height: float
+    max_speed: float
+    weight: float  # relative frequency in the traffic mix
+
+
+# A mix in the spirit of CARLA's blueprint library: cars of several sizes, vans, trucks, buses,
+# motorbikes and bicycles (bicycles ride on the road, as in CARLA).
+VEHICLE_TYPES: tuple[VehicleTypeSpec, ...] = (
+    VehicleTypeSpec("car_compact", "passenger", 4.0, 1.7, 1.45, 16.0, 0.25),
+    VehicleTypeSpec("car_sedan", "passenger", 4.7, 1.85, 1.45, 16.0, 0.3),
+    VehicleTypeSpec("car_suv", "passenger", 4.9, 2.0, 1.75, 16.0, 0.15),
+    VehicleTypeSpec("van", "delivery", 5.4, 2.1, 2.3, 14.0, 0.08),
+    VehicleTypeSpec("truck", "truck", 8.5, 2.5, 3.4, 12.0, 0.05),
+    VehicleTypeSpec("bus", "bus", 12.0, 2.55, 3.2, 12.0, 0.03),
+    VehicleTypeSpec("motorcycle", "motorcycle", 2.2, 0.8, 1.5, 16.0, 0.07),
+    VehicleTypeSpec("bicycle", "bicycle", 1.8, 0.65, 1.7, 5.5, 0.07),
+)
+VEHICLE_TYPE_BY_NAME = {t.name: t for t in VEHICLE_TYPES}
+PEDESTRIAN_LENGTH = 0.5
+PEDESTRIAN_WIDTH = 0.6
+PEDESTRIAN_HEIGHT = 1.75
+
+
+@dataclass
+class ActorSnapshot:
+    """Actors near the ego at one step, as parallel arrays (world frame, box centres).
+
+    ``boxes`` (N, 5): cx, cy, yaw, half_length, half_width in metres/radians; ``speeds`` (N,) m/s;
+    ``heights`` (N,) m; ``kinds`` (N,) int (KIND_*); ``ids`` the SUMO ids; ``types`` type names.
+    """
+
+    ids: list[str]
+    types: list[str]
+    kinds: np.ndarray
+    boxes: np.ndarray
+    speeds: np.ndarray
+    heights: np.ndarray
+
+    @classmethod
+    def empty(cls) -> ActorSnapshot:
+        return cls([], [], np.zeros(0, np.int8), np.zeros((0, 5)), np.zeros(0), np.zeros(0))
+
+    def __len__(self) -> int:
+        return len(self.ids)
+
+
+class SumoSimulation:
+    """One SUMO simulation with the ego vehicle mirrored into it.
+
+    Args:
+        net_path: the town's ``.net.xml``.
+        step_length: seconds per step (0.05 s = 20 Hz, as the CARLA leaderboard).
+        backend: ``"libsumo"`` (fast, one per process) or ``"traci"`` (socket, several per process).
+        context_radius: actors within this distance (m) of the ego are read every step.
+        extra_args: further SUMO command-line arguments.
+    """
+
+    _libsumo_owner: SumoSimulation | None = None
+
+    def __init__(
+        self,
+        net_path: str | os.PathLike,
+        step_length: float = 0.05,
+        backend: Backend = "libsumo",
+        context_radius: float = 100.0,
+        extra_args: tuple[str, ...] = (),
+    ) -> None:
+        self.net_path = Path(net_path)
+        if not self.net_path.is_file():
+            raise FileNotFoundError(f"SUMO network {self.net_path} does not exist; run `cogtf-bench build-towns`")
+        self.step_length = step_length
+        self.backend = backend
+        self.context_radius = context_radius
+        self.extra_args = tuple(extra_args)
+        self._api: Any = None
+        self._connection_label = f"cogtf-{id(self)}"
+        self._type_dims: dict[str, tuple[float, float, float, int]] = {}
+        self.time = 0.0
+
+    # ----------------------------------------------------------------------------- lifecycle
+    def _load_api(self) -> Any:
+        if self.backend == "libsumo":
+            try:
+                import libsumo
+            except ImportError as error:
+                raise SumoNotFoundError(f"libsumo is not installed: {INSTALL_HINT}") from error
+            return libsumo
+        if self.backend == "traci":
+            try:
+                import traci
+            except ImportError as error:
+                raise SumoNotFoundError(f"traci is not installed: {INSTALL_HINT}") from error
+            return traci
+        raise ValueError(f"unknown SUMO backend {self.backend!r}; use 'libsumo' or 'traci'")
+
+    def _command_line(self, seed: int) -> list[str]:
+        return [
+            sumo_binary("sumo"),
+            "--net-file", str(self.net_path),
+            "--step-length", f"{self.step_length}",
+            "--seed", str(seed),
+            "--no-step-log", "true",
+            "--no-warnings", "true",
+            "--duration-log.disable", "true",
+            # Teleports would make actors vanish in front of the ego; traffic.py clears far jams.
+            "--time-to-teleport", "-1",
+            # The ego is moved by us, not SUMO: SUMO must not remove or stop anyone on contact.
+            "--collision.action", "none",
+            "--collision.check-junctions", "false",
+            "--pedestrian.model", "striping",
+            "--default.speeddev", "0.1",
+            "--lateral-resolution", "0",
+            *self.extra_args,
+        ]  # fmt: skip
+
+    def start(self, seed: int) -> None:
+        """Start (or restart, with a new seed) the simulation; an empty world at time 0."""
+        os.environ.setdefault("SUMO_HOME", str(sumo_home()))
+        command = self._command_line(seed)
+        try:
+            if self.backend == "libsumo":
+                owner = SumoSimulation._libsumo_owner
+                if owner is not None and owner is not self and owner._api is not None:
+                    raise SimulationError(
+                        "libsumo runs one simulation per process and another environment holds it; "
+                        "close() that one, use separate processes (AsyncVectorEnv), or pass "
+                        "backend='traci'"
+                    )
+                api = self._api or self._load_api()
+                if self._api is not None:
+                    api.load(command[1:])
+                else:
+                    api.start(command)
+                SumoSimulation._libsumo_owner = self
+            else:
+                api = self._api or self._load_api()
+                if self._api is not None:
+                    api.load(command[1:])
+                else:
+                    api.start(command, label=self._connection_label)
+                    api = api.getConnection(self._connection_label)
+            self._api = api
+        except SimulationError:
+            raise
+        except Exception as error:  # SUMO raises its own exception types from C++
+            self._api = None
+            raise SimulationError(f"SUMO failed to start on {self.net_path}: {error}") from error
+        self.time = 0.0
+        self._type_dims = {}
+        self._define_vehicle_types()
+
+    def close(self) -> None:
+        """Close the simulation (safe to call twice)."""
+        if self._api is None:
+            return
+        try:
+            self._api.close()
+        except Exception:
+            pass  # already dead; nothing left to release
+        self._api = None
+        if SumoSimulation._libsumo_owner is self:
+            SumoSimulation._libsumo_owner = None
+
+    @property
+    def running(self) -> bool:
+        """Whether a simulation is started (and has not crashed or been closed)."""
+        return self._api is not None
+
+    @property
+    def api(self) -> Any:
+        """The raw libsumo/traci module for world components (traffic, scenarios)."""
+        if self._api is None:
+            raise SimulationError("the SUMO simulation is not running; call reset() first")
+        return self._api
+
+    def _define_vehicle_types(self) -> None:
+        api = self._api
+        for spec in VEHICLE_TYPES:
+            api.vehicletype.copy("DEFAULT_VEHTYPE", spec.name)
+            api.vehicletype.setVehicleClass(spec.name, spec.vclass)
+            api.vehicletype.setShapeClass(spec.name, spec.vclass if spec.vclass != "passenger" else "passenger")
+            api.vehicletype.setLength(spec.name, spec.length)
+            api.vehicletype.setWidth(spec.name, spec.width)
+            api.vehicletype.setHeight(spec.name, spec.height)
+            api.vehicletype.setMaxSpeed(spec.name, spec.max_speed)
+            api.vehicletype.setMinGap(spec.name, 2.0)
+        api.vehicletype.copy("DEFAULT_VEHTYPE", EGO_TYPE)
+
+    # ------------------------------------------------------------------------------- the ego
+    def add_ego(self, edge_id: str, length: float, width: float, height: float) -> None:
+        """Insert the ego's SUMO twin (moved by :meth:`move_ego`, never driven by SUMO)."""
+        api = self.api
+        api.vehicletype.setLength(EGO_TYPE, length)
+        api.vehicletype.setWidth(EGO_TYPE, width)
+        api.vehicletype.setHeight(EGO_TYPE, height)
+        api.route.add("ego_route", [edge_id])
+        api.vehicle.add(EGO_ID, "ego_route", typeID=EGO_TYPE, depart="now")
+        api.vehicle.setSpeedMode(EGO_ID, 0)
+        api.vehicle.subscribeContext(
+            EGO_ID, _CMD_GET_VEHICLE_VARIABLE, self.context_radius,
+            [_VAR_POSITION, _VAR_ANGLE, _VAR_SPEED, _VAR_TYPE],
+        )  # fmt: skip
+        api.vehicle.subscribeContext(
+            EGO_ID, _CMD_GET_PERSON_VARIABLE, self.context_radius, [_VAR_POSITION, _VAR_ANGLE, _VAR_SPEED]
+        )
+        self._ego_length = length
+
+    def move_ego(self, x: float, y: float, yaw: float) -> None:
+        """Place the ego's twin with its bounding-box centre at (x, y) m and heading ``yaw`` rad."""
+        half = 0.5 * self._ego_length
+        front_x = x + half * math.cos(yaw)
+        front_y = y + half * math.sin(yaw)
+        try:
+            # keepRoute=2: anywhere, mapped to the nearest lane so SUMO traffic reacts to it.
+            self._api.vehicle.moveToXY(EGO_ID, "", 0, front_x, front_y, yaw_to_sumo_angle(yaw), 2)
+        except Exception as error:
+            raise SimulationError(f"SUMO could not move the ego to ({x:.1f}, {y:.1f}): {error}") from error
+
+    def place_vehicle(self, vehicle_id: str, x: float, y: float, yaw: float) -> None:
+        """Move a (scripted) vehicle so its bounding-box centre is at (x, y) m with heading ``yaw``."""
+        api = self.api
+        length = self._dims(api.vehicle.getTypeID(vehicle_id), False)[0]
+        front_x = x + 0.5 * length * math.cos(yaw)
+        front_y = y + 0.5 * length * math.sin(yaw)
+        api.vehicle.moveToXY(vehicle_id, "", 0, front_x, front_y, yaw_to_sumo_angle(yaw), 2)
+
+    def place_person(self, person_id: str, x: float, y: float, yaw: float) -> None:
+        """Move a (scripted) pedestrian to (x, y) m facing ``yaw``, anywhere (keepRoute=2)."""
+        self.api.person.moveToXY(person_id, "", x, y, yaw_to_sumo_angle(yaw), 2)
+
+    # ------------------------------------------------------------------------------- stepping
+    def step(self) -> None:
+        """Advance SUMO by one step."""
+        try:
+            self._api.simulationStep()
+        except Exception as error:
+            raise SimulationError(f"SUMO failed at t={self.time:.2f} s: {error}") from error
+        self.time += self.step_length
+
+    def _dims(self, type_id: str, is_person: bool) -> tuple[float, float, float, int]:
+        dims = self._type_dims.get(type_id)
+        if dims is None:
+            if is_person:
+                dims = (PEDESTRIAN_LENGTH, PEDESTRIAN_WIDTH, PEDESTRIAN_HEIGHT, KIND_PEDESTRIAN)
+            else:
+                api = self._api
+                vclass = api.vehicletype.getVehicleClass(type_id)
+                kind = KIND_BICYCLE if vclass == "bicycle" else KIND_VEHICLE
+                dims = (
+                    api.vehicletype.getLength(type_id),
+                    api.vehicletype.getWidth(type_id),
+                    api.vehicletype.getHeight(type_id),
+                    kind,
+                )
+            self._type_dims[type_id] = dims
+        return dims
+
+    def nearby_actors(self) -> ActorSnapshot:
+        """Vehicles and pedestrians within ``context_radius`` of the ego (the ego excluded)."""
+        try:
+            results = self._api.vehicle.getContextSubscriptionResults(EGO_ID)
+        except Exception as error:
+            raise SimulationError(f"SUMO lost the ego's context subscription: {error}") from error
+        if not results:
+            return ActorSnapshot.empty()
+        ids: list[str] = []
+        types: list[str] = []
+        rows: list[tuple[float, ...]] = []
+        for actor_id, values in results.items():
+            if actor_id == EGO_ID:
+                continue
+            type_id = values.get(_VAR_TYPE)
+            is_person = type_id is None
+            if is_person:
+                type_id = "pedestrian"
+            length, width, height, kind = self._dims(type_id, is_person)
+            fx, fy = values[_VAR_POSITION]
+            yaw = math.radians(90.0 - values[_VAR_ANGLE])
+            half = 0.5 * length
+            rows.append(
+                (fx - half * math.cos(yaw), fy - half * math.sin(yaw), yaw, half, 0.5 * width,
+                 values[_VAR_SPEED], height, kind)
+            )  # fmt: skip
+            ids.append(actor_id)
+            types.append(type_id)
+        if not rows:
+            return ActorSnapshot.empty()
+        table = np.asarray(rows, dtype=np.float64)
+        return ActorSnapshot(
+            ids=ids,
+            types=types,
+            kinds=table[:, 7].astype(np.int8),
+            boxes=table[:, :5],
+            speeds=table[:, 5],
+            heights=table[:, 6],
+        )
+
+    def traffic_light_state(self, tls_id: str) -> str:
+        """The SUMO signal string of a traffic light (one char per link: r, y, g, G, ...)."""
+        return self._api.trafficlight.getRedYellowGreenState(tls_id)
+
+    def vehicle_count(self) -> int:
+        """Number of vehicles in the simulation, the ego included."""
+        return self._api.vehicle.getIDCount()
+
+    def person_count(self) -> int:
+        """Number of pedestrians in the simulation."""
+        return self._api.person.getIDCount()

@@ -1,0 +1,361 @@
+"""Leaderboard 1.0 criteria on hand-made straight routes (expectations computed by hand).
+
+The routes run along +x from (0, 0) with 1 m spacing, so route point i is (i, 0) and its
+cumulative length is i metres. An ego at x = i + 0.5 has passed point i (dot product 0.5 > 0)
+but not point i + 1, so its route completion is i / L * 100.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from cogtf_bench import criteria as C
+from cogtf_bench.configuration import ConfigError
+
+
+def straight(length: int, **config) -> C.RouteCriteria:
+    xs = np.arange(length + 1, dtype=float)
+    points = np.stack([xs, np.zeros_like(xs)], axis=1)
+    return C.RouteCriteria(points, xs.copy(), config=C.CriteriaConfig(**config))
+
+
+def drive_to(crit: C.RouteCriteria, x_end: float, t: float, y: float = 0.0, speed: float = 10.0,
+             dt: float = 0.05, dx: float = 0.5, **step) -> tuple[float, list[C.CriteriaEvent]]:
+    """Drive along the route at dx metres per step from the criteria's last x to x_end."""
+    events = []
+    x = crit._x
+    while x < x_end - 1e-9:
+        x = min(x + dx, x_end)
+        t += dt
+        events += crit.step(t, x, y, speed, distance=dx, **step)
+    return t, events
+
+
+# -- route completion ------------------------------------------------------------------------
+
+
+def test_route_completion_percentage_follows_passed_points():
+    crit = straight(100)
+    t, events = drive_to(crit, 50.5, 0.0)
+    assert events == []
+    assert crit.route_index == 50
+    assert crit.route_completion == pytest.approx(50.0)
+    assert not crit.done and crit.status == "Failed"
+
+
+def test_completion_needs_more_than_99_percent():
+    # 100 m route: at x = 99.5 the ego has passed point 99 -> exactly 99.0 %, not > 99.
+    crit = straight(100)
+    t, _ = drive_to(crit, 99.5, 0.0)
+    assert crit.route_completion == pytest.approx(99.0)
+    assert not crit.done
+    # Passing the last point: 100 % and 0.2 m from the end -> completed.
+    events = crit.step(t + 0.05, 100.2, 0.0, 10.0)
+    assert [e.kind for e in events] == ["route_completed"]
+    assert events[0].message == "Destination was successfully reached"
+    assert crit.done and not crit.ended_early and crit.status == "Completed"
+    assert crit.route_completion == 100.0
+    assert crit.step(t + 0.1, 101.0, 0.0, 10.0) == []  # a finished route ignores further steps
+
+
+def test_completion_needs_to_be_within_10_m_of_the_end():
+    # 1000 m route driven 9 m to the left of it: at x = 991.5 RC = 99.1 % but the end is
+    # sqrt(8.5^2 + 9^2) = 12.4 m away; at x = 995.5 still sqrt(4.5^2 + 81) = 10.06 m;
+    # at x = 996.5 sqrt(3.5^2 + 81) = 9.66 m < 10 -> completed.
+    crit = straight(1000)
+    t, _ = drive_to(crit, 995.5, 0.0, y=9.0)
+    assert crit.route_completion == pytest.approx(99.5)
+    assert not crit.done
+    t, events = drive_to(crit, 996.5, t, y=9.0)
+    assert crit.done and crit.status == "Completed"
+    assert events[-1].kind == "route_completed"
+
+
+def test_route_shorter_window_loses_track_of_a_teleporting_ego():
+    # The completion window (4 points) cannot jump 10 m in one step: the index stays near.
+    crit = straight(100)
+    crit.step(0.05, 10.5, 0.0, 10.0)
+    assert crit.route_index == 4
+
+
+# -- early ends -------------------------------------------------------------------------------
+
+
+def test_deviation_30_m_ends_the_route():
+    crit = straight(100)
+    t, _ = drive_to(crit, 20.5, 0.0)
+    # 29.9 m to the side: nearest point 20 or 21 is sqrt(0.5^2 + 29.9^2) = 29.904 m < 30 away.
+    assert crit.step(t + 0.05, 20.5, 29.9, 5.0) == []
+    events = crit.step(t + 0.1, 20.5, 30.0, 5.0)
+    assert [e.kind for e in events] == ["route_dev"]
+    assert events[0].message == "Agent deviated from the route at (x=20.5, y=30.0, z=0.0)"
+    assert crit.done and crit.ended_early and crit.reason == "route_dev"
+    assert crit.status == "Failed - Agent deviated from the route"
+    record = crit.record("RouteScenario_0", 0, 10.0, 1.0)
+    assert record["status"] == "Failed - Agent deviated from the route"
+    assert record["scores"]["score_route"] == pytest.approx(20.0)
+    assert record["infractions"]["route_dev"] == [events[0].message]
+
+
+def test_deviation_by_30_percent_of_route_driven_15_m_away():
+    # Driving 20 m beside a 100 m route: each 1 m of progress counts as "out of the safe route"
+    # (>= 15 m away); once it exceeds 30 % (31 m, at x = 31) the route ends. The completion
+    # index at x = 31.0 is 30 (the dot product with point 31 is 0, not > 0).
+    crit = straight(100)
+    t = 0.0
+    for x in range(0, 31):
+        t += 0.05
+        assert crit.step(t, float(x), 20.0, 20.0) == [], x
+    events = crit.step(t + 0.05, 31.0, 20.0, 20.0)
+    assert [e.kind for e in events] == ["route_dev"]
+    assert crit.route_completion == pytest.approx(30.0)
+
+
+def test_blocked_after_180_s_below_0_1_mps():
+    crit = straight(1000)  # timeout 805 s, out of the way
+    assert crit.step(0.05, 0.5, 0.0, 0.0) == []  # first step: the reference time, 0.05 s
+    assert crit.step(100.0, 0.5, 0.0, 0.09) == []
+    assert crit.step(180.05, 0.5, 0.0, 0.0) == []  # exactly 180 s below: not yet
+    events = crit.step(180.06, 0.5, 0.0, 0.0)
+    assert [e.kind for e in events] == ["vehicle_blocked"]
+    assert events[0].message == "Agent got blocked at (x=0.5, y=0.0, z=0.0)"
+    assert crit.status == "Failed - Agent got blocked"
+
+
+def test_moving_resets_the_blocked_clock():
+    crit = straight(1000)
+    crit.step(0.05, 0.5, 0.0, 0.0)
+    crit.step(100.0, 0.5, 0.0, 0.1)  # 0.1 m/s is not below the threshold
+    assert crit.step(280.0, 0.5, 0.0, 0.0) == []
+    assert [e.kind for e in crit.step(280.01, 0.5, 0.0, 0.0)] == ["vehicle_blocked"]
+
+
+def test_timeout_is_0_8_s_per_metre_plus_5_s():
+    crit = straight(100)
+    assert crit.timeout_s == pytest.approx(0.8 * 100 + 5)  # 85 s
+    t, _ = drive_to(crit, 10.5, 0.0)
+    assert crit.step(85.0, 10.5, 0.0, 1.0) == []
+    events = crit.step(85.05, 10.5, 0.0, 1.0)
+    assert [e.kind for e in events] == ["route_timeout"]
+    assert events[0].message == "Route timeout."
+    record = crit.record("r", 3, 85.05, 2.0)
+    assert record["status"] == "Failed - Agent timed out"
+    assert record["scores"]["score_route"] == pytest.approx(10.0)
+    assert record["infractions"]["route_timeout"] == ["Route timeout."]
+
+
+def test_custom_timeout_config():
+    crit = straight(200, seconds_per_metre=0.4, timeout_offset_s=8.0)
+    assert crit.timeout_s == pytest.approx(88.0)
+
+
+def test_invalid_config_names_the_key():
+    with pytest.raises(ConfigError, match="completion_window"):
+        straight(10, completion_window=0)
+
+
+# -- collisions -------------------------------------------------------------------------------
+
+
+def test_collision_message_and_kinds():
+    mon = C.CollisionMonitor()
+    events = mon.step(1.0, 1.0, 2.0, [("veh12", "vehicle", 1.5, 2.0)])
+    assert events[0].kind == "collisions_vehicle"
+    assert events[0].message == (
+        "Agent collided against object with type=vehicle and id=veh12 at (x=1.0, y=2.0, z=0.0)")
+    assert (events[0].other_x, events[0].other_y) == (1.5, 2.0)
+    ped = mon.step(2.0, 20.0, 0.0, [("p1", "pedestrian", 20, 0)])
+    assert ped[0].kind == "collisions_pedestrian"
+    assert mon.step(3.0, 40.0, 0.0, [("pole", "layout", 40, 0)])[0].kind == "collisions_layout"
+    with pytest.raises(ValueError, match="unknown collision kind"):
+        mon.step(4.0, 60.0, 0.0, [("x", "building", 60, 0)])
+
+
+def test_same_actor_in_continuous_contact_counts_once_within_5_s():
+    mon = C.CollisionMonitor()
+    n = sum(len(mon.step(0.05 * k, 0.0, 0.0, [("veh1", "vehicle", 0.0, 0.0)]))
+            for k in range(1, 81))  # 4 s of contact
+    assert n == 1
+
+
+def test_same_actor_counts_again_after_5_s_if_more_than_3_m_away():
+    mon = C.CollisionMonitor()
+    assert len(mon.step(1.0, 0.0, 0.0, [("veh1", "vehicle", 0, 0)])) == 1
+    assert mon.step(3.0, 4.0, 0.0, [("veh1", "vehicle", 4, 0)]) == []  # same id, 2 s later
+    assert mon.step(6.0, 4.0, 0.0, [("veh1", "vehicle", 4, 0)]) == []  # 5.0 s: not > 5 s
+    # 5.05 s after registration, 4 m from the registered spot (> 3 m, still remembered <= 5 m).
+    assert len(mon.step(6.05, 4.0, 0.0, [("veh1", "vehicle", 4, 0)])) == 1
+    assert mon.step(6.1, 4.0, 0.0, [("veh1", "vehicle", 4, 0)]) == []
+    assert mon.count == 2
+
+
+def test_same_actor_after_5_s_within_3_m_is_ignored():
+    mon = C.CollisionMonitor()
+    mon.step(1.0, 0.0, 0.0, [("veh1", "vehicle", 0, 0)])
+    assert mon.step(6.5, 2.0, 0.0, [("veh1", "vehicle", 2, 0)]) == []
+    assert mon.count == 1
+
+
+def test_different_actor_within_3_m_of_a_registered_collision_is_ignored():
+    mon = C.CollisionMonitor()
+    mon.step(1.0, 0.0, 0.0, [("veh1", "vehicle", 0, 0)])
+    assert mon.step(1.5, 2.5, 0.0, [("ped7", "pedestrian", 2.5, 0)]) == []
+    assert len(mon.step(1.6, 3.5, 0.0, [("ped7", "pedestrian", 3.5, 0)])) == 1
+
+
+def test_two_contacts_in_one_step_count_once():
+    # CARLA registers the ego location, so the second contact is 0 m from the first.
+    mon = C.CollisionMonitor()
+    events = mon.step(1.0, 0.0, 0.0, [("veh1", "vehicle", 0, 0), ("ped1", "pedestrian", 0, 0)])
+    assert [e.other_id for e in events] == ["veh1"]
+
+
+def test_collision_area_is_forgotten_beyond_5_m():
+    mon = C.CollisionMonitor()
+    mon.step(1.0, 0.0, 0.0, [("veh1", "vehicle", 0, 0)])
+    mon.step(2.0, 4.9, 0.0, [])  # still within 5 m: remembered
+    assert mon.step(3.0, 1.0, 0.0, [("veh2", "vehicle", 1, 0)]) == []
+    mon.step(4.0, 5.5, 0.0, [])  # farther than 5 m: forgotten
+    assert len(mon.step(5.0, 1.0, 0.0, [("veh2", "vehicle", 1, 0)])) == 1
+
+
+def test_collisions_do_not_end_the_route():
+    crit = straight(100)
+    events = crit.step(0.05, 5.5, 0.0, 5.0, contacts=[("veh1", "vehicle", 6.0, 0.0)])
+    assert [e.kind for e in events] == ["collisions_vehicle"]
+    assert not crit.done
+
+
+# -- red lights and stop signs ----------------------------------------------------------------
+
+
+def test_red_light_states_and_one_count_per_passage():
+    crit = straight(200)
+    t, ev = drive_to(crit, 10.5, 0.0, red_light_crossings=())
+    assert crit.step(t, 11.0, 0, 5, red_light_crossings=[("tls_1", "e1_0", "y", 12.0, 3.5)]) == []
+    assert crit.step(t, 11.5, 0, 5, red_light_crossings=[("tls_1", "e1_0", "G", 12.0, 3.5)]) == []
+    assert crit.step(t, 12.0, 0, 5, red_light_crossings=[("tls_1", "e1_0", "s", 12.0, 3.5)]) == []
+    events = crit.step(t, 12.5, 0, 5, red_light_crossings=[("tls_3", "e3_0", "r", 12.0, 3.5)])
+    assert [e.message for e in events] == ["Agent ran a red light tls_3 at (x=12.0, y=3.5, z=0.0)"]
+    # The second stop line of the same light in the same passage: not counted again.
+    assert crit.step(t, 13.0, 0, 5, red_light_crossings=[("tls_3", "e3_1", "r", 12, 3.5)]) == []
+    # Red-yellow ('u') of another light counts.
+    assert len(crit.step(t, 13.5, 0, 5, red_light_crossings=[("tls_4", "e4_0", "u", 1, 1)])) == 1
+    # tls_3 again after > 50 m of progress (a loop back through the junction): counts again.
+    t, _ = drive_to(crit, 70.5, t)
+    assert len(crit.step(t, 71.0, 0, 5, red_light_crossings=[("tls_3", "e3_0", "r", 12, 3.5)])) == 1
+    assert crit.red_lights.count == 3
+
+
+def test_stop_violations_are_counted_as_given():
+    crit = straight(100)
+    events = crit.step(0.05, 1.0, 0.0, 5.0, stop_violations=[("stop_2", 3.0, 4.0)])
+    assert events[0].kind == "stop_infraction"
+    assert events[0].message == "Agent ran a stop with id=stop_2 at (x=3.0, y=4.0, z=0.0)"
+
+
+# -- outside route lanes and the record ----------------------------------------------------------
+
+
+def test_outside_lanes_percentage_of_the_completed_route_with_infractions():
+    # Drive x = 0.5, 1.5, ..., 50.5 on a 100 m route (1 m of progress per step after the first),
+    # outside the route lanes for the 10 steps reaching x = 11.5 .. 20.5 -> 10 m outside of the
+    # 50 m completed: 20 % (the leaderboard's denominator is the completed route, not 100 m).
+    crit = straight(100)
+    t = 0.0
+    for k in range(0, 51):
+        t += 0.05
+        contacts = [("veh5", "vehicle", k + 1.0, 0.0)] if k == 30 else ()
+        crossings = [("tls_0", "e_0", "r", 40.0, 2.0)] if k == 40 else ()
+        events = crit.step(t, k + 0.5, 0.0, 20.0, distance=1.0, outside_lanes=11 <= k <= 20,
+                           contacts=contacts, red_light_crossings=crossings)
+        assert all(e.kind != "outside_route_lanes" for e in events)
+    assert crit.route_completion == pytest.approx(50.0)
+    final = crit.finish()  # the env stops the episode; the outside-lanes event comes now
+    assert [e.kind for e in final] == ["outside_route_lanes"]
+    assert final[0].message == (
+        "Agent went outside its route lanes for about 10.0 meters (20.0% of the completed route)")
+    assert final[0].value == pytest.approx(20.0)
+    assert crit.finish() == []  # once
+    record = crit.record("RouteScenario_1", 1, t, 0.5)
+    # P = 0.6 (vehicle) * 0.7 (red light) * (1 - 20/100) = 0.336; DS = 50 * 0.336 = 16.8
+    assert record["scores"]["score_penalty"] == pytest.approx(0.336)
+    assert record["scores"]["score_composed"] == pytest.approx(16.8)
+    assert record["status"] == "Failed"
+    assert record["meta"]["distance_driven_m"] == pytest.approx(51.0)
+    assert len(record["infractions"]["outside_route_lanes"]) == 1
+
+
+def test_record_with_several_infractions_on_a_completed_route():
+    # 2 vehicle + 1 pedestrian collision + 1 red light, completed: P = 0.6^2 * 0.5 * 0.7 = 0.126
+    crit = straight(100)
+    feed = {
+        10: {"contacts": [("veh1", "vehicle", 10, 0)]},
+        30: {"contacts": [("veh2", "vehicle", 30, 0)]},
+        50: {"contacts": [("ped1", "pedestrian", 50, 0)]},
+        70: {"red_light_crossings": [("tls_9", "e_0", "r", 70.0, 0.0)]},
+    }
+    t = 0.0
+    kinds = []
+    for k in range(0, 101):
+        t += 0.05
+        kinds += [e.kind for e in crit.step(t, k + 0.2, 0.0, 20.0, distance=1.0,
+                                            **feed.get(k, {}))]
+    assert kinds == ["collisions_vehicle", "collisions_vehicle", "collisions_pedestrian",
+                     "red_light", "route_completed"]
+    record = crit.record("RouteScenario_2", 2, t, 1.5)
+    assert record["status"] == "Completed"
+    assert record["scores"] == pytest.approx(
+        {"score_route": 100.0, "score_penalty": 0.126, "score_composed": 12.6})
+    assert record["num_infractions"] == 4
+    assert record["meta"]["route_length"] == pytest.approx(100.0)
+    assert set(record["infractions"]) == {
+        "collisions_layout", "collisions_pedestrian", "collisions_vehicle", "outside_route_lanes",
+        "red_light", "route_dev", "route_timeout", "stop_infraction", "vehicle_blocked"}
+
+
+def test_crashed_route_records_zero():
+    crit = straight(100)
+    drive_to(crit, 40.5, 0.0, contacts=())
+    record = crit.record("r", 0, 2.0, 3.0, status_override="Failed - Agent crashed")
+    assert record["status"] == "Failed - Agent crashed"
+    assert record["scores"]["score_route"] == 0.0
+    assert record["scores"]["score_composed"] == 0.0
+
+
+def test_repeated_route_points_and_curves_are_handled():
+    # An L-shaped route with a duplicated corner point.
+    pts = [(float(i), 0.0) for i in range(11)] + [(10.0, 0.0)] + [(10.0, float(j)) for j in
+                                                                   range(1, 11)]
+    pts = np.array(pts)
+    cum = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(pts, axis=0).T))])
+    crit = C.RouteCriteria(pts, cum)
+    assert crit.route_length == pytest.approx(20.0)
+    t = 0.0
+    for x in np.arange(0.25, 10.0, 0.5):
+        t += 0.05
+        crit.step(t, float(x), 0.0, 10.0)
+    for y in np.arange(0.25, 10.5, 0.5):
+        t += 0.05
+        crit.step(t, 10.0, float(y), 10.0)
+    assert crit.done and crit.status == "Completed"
+    assert math.isclose(crit.route_completion, 100.0)
+
+
+def test_record_mid_route_is_a_snapshot():
+    crit = straight(100)
+    t = 0.0
+    for k in range(0, 21):
+        t += 0.05
+        crit.step(t, k + 0.5, 0.0, 20.0, distance=1.0, outside_lanes=k >= 16)
+    snap = crit.record("r", 0, t, 0.1)  # 5 m outside of 20 m completed: 25 %
+    assert snap["scores"]["score_penalty"] == pytest.approx(0.75)
+    for k in range(21, 41):
+        t += 0.05
+        crit.step(t, k + 0.5, 0.0, 20.0, distance=1.0, outside_lanes=False)
+    final = crit.finish()  # 5 m of 40 m: 12.5 %, issued once at the end
+    assert [e.value for e in final] == [pytest.approx(12.5)]
+    assert crit.record("r", 0, t, 0.2)["infractions"]["outside_route_lanes"] == [final[0].message]
