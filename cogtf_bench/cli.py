@@ -1,11 +1,11 @@
 """The `cogtf-bench` command line.
 
-  cogtf-bench build-towns [TOWN ...]    regenerate envs/<Town>/ from the town specs
-  cogtf-bench build-routes              regenerate routes/ from the towns
-  cogtf-bench envs                      list the registered environments
-  cogtf-bench drive ENV_ID [--route R]  drive a route with the pure-pursuit follower, print its record
-  cogtf-bench bench env                 bare SUMO vs environment steps/s
-  cogtf-bench benchmark --profile P     the study end to end (what exists of it so far)
+cogtf-bench build-towns [TOWN ...]    regenerate envs/<Town>/ from the town specs
+cogtf-bench build-routes              regenerate routes/ from the towns
+cogtf-bench envs                      list the registered environments
+cogtf-bench drive ENV_ID [--route R]  drive a route with the pure-pursuit follower, print its record
+cogtf-bench bench env                 bare SUMO vs environment steps/s
+cogtf-bench benchmark --profile P     the study end to end (what exists of it so far)
 """
 
 from __future__ import annotations
@@ -48,8 +48,9 @@ def _cmd_envs(args: argparse.Namespace) -> int:
 
 
 def _make_env(env_id: str, overrides: dict):
-    import cogtf_bench  # noqa: F401  (registers the ids)
     import gymnasium
+
+    import cogtf_bench  # noqa: F401  (registers the ids)
 
     return gymnasium.make(env_id, config=overrides).unwrapped
 
@@ -62,7 +63,11 @@ def _cmd_drive(args: argparse.Namespace) -> int:
     routes = [args.route] if args.route is not None else env.route_ids[: args.count]
     try:
         for route in routes:
-            route = int(route) if isinstance(route, str) and route.isdigit() and route not in env.route_ids else route
+            route = (
+                int(route)
+                if isinstance(route, str) and route.isdigit() and route not in env.route_ids
+                else route
+            )
             result = drive_route(env, route, seed=args.seed)
             record = result.record
             scores = record["scores"]
@@ -84,7 +89,9 @@ def _cmd_bench(args: argparse.Namespace) -> int:
         from cogtf_bench.benchmarks.env_bench import run_env_bench
 
         result = run_env_bench(args.preset, args.routes, args.steps, args.seed)
-        print(f"cogtf-bench bench env --preset {args.preset} --routes {args.routes} --steps {args.steps}")
+        print(
+            f"cogtf-bench bench env --preset {args.preset} --routes {args.routes} --steps {args.steps}"
+        )
         for line in result.lines():
             print(line)
         return 0
@@ -115,12 +122,16 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("envs", help="list the registered environments")
     p.set_defaults(func=_cmd_envs)
 
-    p = sub.add_parser("drive", help="drive routes with the pure-pursuit follower and print records")
+    p = sub.add_parser(
+        "drive", help="drive routes with the pure-pursuit follower and print records"
+    )
     p.add_argument("env_id", help="e.g. CogTF-Town05Short-v0")
     p.add_argument("--route", help="route id (default: the first --count routes)")
     p.add_argument("--count", type=int, default=1)
     p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--config", help='EnvConfig overrides as JSON, e.g. \'{"traffic": {"vehicles": 0}}\'')
+    p.add_argument(
+        "--config", help='EnvConfig overrides as JSON, e.g. \'{"traffic": {"vehicles": 0}}\''
+    )
     p.set_defaults(func=_cmd_drive)
 
     p = sub.add_parser("bench", help="speed benchmarks")

@@ -80,7 +80,9 @@ class CogTFEnv(gym.Env):
     ) -> None:
         super().__init__()
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
-            raise ValueError(f"render_mode {render_mode!r} is not supported; use one of {self.metadata['render_modes']}")
+            raise ValueError(
+                f"render_mode {render_mode!r} is not supported; use one of {self.metadata['render_modes']}"
+            )
         self.render_mode = render_mode
         self.config = make_env_config(preset, config)
         cfg = self.config
@@ -178,7 +180,9 @@ class CogTFEnv(gym.Env):
             ego_cfg = cfg.ego
             self.sim.add_ego(route.edges[0], ego_cfg.length, ego_cfg.width, ego_cfg.height)
             self.sim.move_ego(start_x, start_y, start_yaw)
-            self.traffic = BackgroundTraffic(self.sim, self.network, self._traffic_config, world_rng)
+            self.traffic = BackgroundTraffic(
+                self.sim, self.network, self._traffic_config, world_rng
+            )
             self.traffic.populate((start_x, start_y))
             for _ in range(int(round(cfg.warmup / cfg.step_length))):
                 self.sim.move_ego(start_x, start_y, start_yaw)
@@ -201,7 +205,9 @@ class CogTFEnv(gym.Env):
     # ------------------------------------------------------------------------------- step
     def step(self, action):
         if not self._episode_active:
-            raise RuntimeError("the episode has ended (or never started): call reset() before step()")
+            raise RuntimeError(
+                "the episode has ended (or never started): call reset() before step()"
+            )
         steer, throttle, brake = self._validate_action(action)
         cfg = self.config
         ego = self.ego
@@ -249,7 +255,9 @@ class CogTFEnv(gym.Env):
                 f"action must have shape (3,) = (steer, throttle, brake), got shape {array.shape}"
             )
         if not np.isfinite(array).all():
-            names = [n for n, v in zip(("steer", "throttle", "brake"), array) if not math.isfinite(v)]
+            names = [
+                n for n, v in zip(("steer", "throttle", "brake"), array, strict=True) if not math.isfinite(v)
+            ]
             raise ValueError(f"action has non-finite {', '.join(names)}: {array.tolist()}")
         # Out-of-range values are clipped, as CARLA's VehicleControl clips them.
         steer = min(1.0, max(-1.0, float(array[0])))
@@ -278,7 +286,9 @@ class CogTFEnv(gym.Env):
 
     def current_record(self) -> dict[str, Any]:
         """The route record of the episode so far (for runs stopped before the route ended)."""
-        return self._last_record if not self._episode_active and self._last_record else self._record()
+        return (
+            self._last_record if not self._episode_active and self._last_record else self._record()
+        )
 
     # ------------------------------------------------------------------------------- facts
     def _front_of(self, ego: EgoState) -> tuple[float, float]:
@@ -291,7 +301,10 @@ class CogTFEnv(gym.Env):
         contacts: list[crit.Contact] = []
         if len(actors):
             boxes = actors.boxes
-            near = np.flatnonzero((np.abs(boxes[:, 0] - ex) < CONTACT_RANGE) & (np.abs(boxes[:, 1] - ey) < CONTACT_RANGE))
+            near = np.flatnonzero(
+                (np.abs(boxes[:, 0] - ex) < CONTACT_RANGE)
+                & (np.abs(boxes[:, 1] - ey) < CONTACT_RANGE)
+            )
             for i in near:
                 other = tuple(boxes[i])
                 if boxes_overlap(box, other):
@@ -355,7 +368,14 @@ class CogTFEnv(gym.Env):
                 "lane_id": lane_id,
                 "link_index": link,
             }
-        return {"state": "proceed", "signal": "", "distance": math.inf, "tls_id": "", "lane_id": "", "link_index": -1}
+        return {
+            "state": "proceed",
+            "signal": "",
+            "distance": math.inf,
+            "tls_id": "",
+            "lane_id": "",
+            "link_index": -1,
+        }
 
     # ------------------------------------------------------------------------------- outputs
     def _target(self) -> tuple[int, float, float]:
@@ -399,7 +419,9 @@ class CogTFEnv(gym.Env):
             return None
         from cogtf_bench.world.top_down import render_top_down
 
-        return render_top_down(self.network, self.layout, self.route, self.ego, self._actors, self.config.ego)
+        return render_top_down(
+            self.network, self.layout, self.route, self.ego, self._actors, self.config.ego
+        )
 
     def close(self) -> None:
         self.sim.close()

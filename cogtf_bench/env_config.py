@@ -95,7 +95,9 @@ def load_presets() -> dict[str, dict[str, Any]]:
     return data
 
 
-def make_env_config(preset: str | None = None, overrides: dict[str, Any] | EnvConfig | None = None) -> EnvConfig:
+def make_env_config(
+    preset: str | None = None, overrides: dict[str, Any] | EnvConfig | None = None
+) -> EnvConfig:
     """An EnvConfig from a preset name (see envs/presets.yaml) with ``overrides`` applied on top.
 
     Nested sections (``traffic``, ``ego``, ``criteria``) merge key by key.
@@ -106,7 +108,9 @@ def make_env_config(preset: str | None = None, overrides: dict[str, Any] | EnvCo
     if preset is not None:
         presets = load_presets()
         if preset not in presets:
-            raise ConfigError(f"unknown environment preset {preset!r}; available: {', '.join(sorted(presets))}")
+            raise ConfigError(
+                f"unknown environment preset {preset!r}; available: {', '.join(sorted(presets))}"
+            )
         base = dict(presets[preset])
     merged = _merge(base, dict(overrides or {}))
     where = f"env preset {preset}" if preset else "env config"

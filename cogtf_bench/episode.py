@@ -23,7 +23,9 @@ class EpisodeResult:
     last_info: dict[str, Any]
 
 
-def drive_route(env: CogTFEnv, route: str | int, seed: int, max_steps: int | None = None) -> EpisodeResult:
+def drive_route(
+    env: CogTFEnv, route: str | int, seed: int, max_steps: int | None = None
+) -> EpisodeResult:
     """Drive ``route`` with :class:`PurePursuitFollower` until the episode ends (or max_steps)."""
     _, info = env.reset(seed=seed, options={"route": route})
     follower = PurePursuitFollower(env.route, env.config.ego)

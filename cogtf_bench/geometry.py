@@ -35,7 +35,9 @@ def ego_to_world(points: np.ndarray, ego_x: float, ego_y: float, ego_yaw: float)
     return np.stack([ego_x + c * px - s * py, ego_y + s * px + c * py], axis=-1)
 
 
-def point_to_ego(x: float, y: float, ego_x: float, ego_y: float, ego_yaw: float) -> tuple[float, float]:
+def point_to_ego(
+    x: float, y: float, ego_x: float, ego_y: float, ego_yaw: float
+) -> tuple[float, float]:
     """One world point to the ego frame, with plain floats (hot path: one call per step)."""
     c, s = math.cos(ego_yaw), math.sin(ego_yaw)
     dx, dy = x - ego_x, y - ego_y
@@ -47,7 +49,9 @@ def box_corners(box: Box) -> np.ndarray:
     cx, cy, yaw, hl, hw = box
     c, s = math.cos(yaw), math.sin(yaw)
     local = np.array([[hl, hw], [-hl, hw], [-hl, -hw], [hl, -hw]])
-    return np.stack([cx + c * local[:, 0] - s * local[:, 1], cy + s * local[:, 0] + c * local[:, 1]], 1)
+    return np.stack(
+        [cx + c * local[:, 0] - s * local[:, 1], cy + s * local[:, 0] + c * local[:, 1]], 1
+    )
 
 
 def boxes_overlap(a: Box, b: Box) -> bool:
@@ -97,7 +101,9 @@ def segments_intersect(
 
     d1, d2 = orient(a, b, p), orient(a, b, q)
     d3, d4 = orient(p, q, a), orient(p, q, b)
-    if ((d1 > 0) != (d2 > 0) or d1 == 0 or d2 == 0) and ((d3 > 0) != (d4 > 0) or d3 == 0 or d4 == 0):
+    if ((d1 > 0) != (d2 > 0) or d1 == 0 or d2 == 0) and (
+        (d3 > 0) != (d4 > 0) or d3 == 0 or d4 == 0
+    ):
         # Collinear touching is rare for stop lines; treat exact zeros as crossing only if within span.
         if d1 == 0 and d2 == 0:
             return _collinear_overlap(p, q, a, b)

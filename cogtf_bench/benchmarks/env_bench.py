@@ -43,7 +43,9 @@ class EnvBenchResult:
         ]
 
 
-def run_env_bench(preset: str = "Town05Short", routes: int = 4, steps: int = 600, seed: int = 0) -> EnvBenchResult:
+def run_env_bench(
+    preset: str = "Town05Short", routes: int = 4, steps: int = 600, seed: int = 0
+) -> EnvBenchResult:
     """Measure; libsumo allows one simulation per process, so both phases share one env."""
     env = CogTFEnv(preset)
     sumo_time = env_time = 0.0
@@ -65,7 +67,9 @@ def run_env_bench(preset: str = "Town05Short", routes: int = 4, steps: int = 600
             start = time.perf_counter()
             while done_steps < steps:
                 ego = info["privileged"]["ego"]
-                _, _, terminated, truncated, info = env.step(follower.act(ego["x"], ego["y"], ego["yaw"], ego["speed"]))
+                _, _, terminated, truncated, info = env.step(
+                    follower.act(ego["x"], ego["y"], ego["yaw"], ego["speed"])
+                )
                 done_steps += 1
                 if terminated or truncated:
                     env_time += time.perf_counter() - start
@@ -77,4 +81,12 @@ def run_env_bench(preset: str = "Town05Short", routes: int = 4, steps: int = 600
         env.close()
     count = min(routes, len(env.route_ids))
     total = count * steps
-    return EnvBenchResult(preset, count, steps, total / sumo_time, total / env_time, vehicles / count, pedestrians / count)
+    return EnvBenchResult(
+        preset,
+        count,
+        steps,
+        total / sumo_time,
+        total / env_time,
+        vehicles / count,
+        pedestrians / count,
+    )

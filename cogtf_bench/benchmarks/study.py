@@ -30,8 +30,17 @@ class StudyProfile:
 
 
 PROFILES = {
-    "quick": StudyProfile("quick", short_routes=4, long_routes=1, repetitions=1, bench_routes=2, bench_steps=400),
-    "paper": StudyProfile("paper", short_routes=None, long_routes=None, repetitions=3, bench_routes=8, bench_steps=1000),
+    "quick": StudyProfile(
+        "quick", short_routes=4, long_routes=1, repetitions=1, bench_routes=2, bench_steps=400
+    ),
+    "paper": StudyProfile(
+        "paper",
+        short_routes=None,
+        long_routes=None,
+        repetitions=3,
+        bench_routes=8,
+        bench_steps=1000,
+    ),
 }
 
 NOT_YET_BUILT = (
@@ -102,7 +111,10 @@ def run_study(profile_name: str) -> int:
 
     start = _stage("world check: privileged pure-pursuit follower in traffic (no learned agent)")
     summaries = []
-    for preset, count in (("Town05Short", profile.short_routes), ("Town05Long", profile.long_routes)):
+    for preset, count in (
+        ("Town05Short", profile.short_routes),
+        ("Town05Long", profile.long_routes),
+    ):
         results = _world_check(preset, count, profile.repetitions, out_dir)
         g = results["_checkpoint"]["global_record"]
         summaries.append(
@@ -111,8 +123,10 @@ def run_study(profile_name: str) -> int:
             f"{g['meta']['num_records']} runs"
         )
     print("\n".join(summaries))
-    print(f"  ({time.perf_counter() - start:.1f} s; the follower ignores lights and traffic, so "
-          "infractions are expected: this checks the world and the scoring, not a policy)")
+    print(
+        f"  ({time.perf_counter() - start:.1f} s; the follower ignores lights and traffic, so "
+        "infractions are expected: this checks the world and the scoring, not a policy)"
+    )
 
     start = _stage("speed: cogtf-bench bench env")
     from cogtf_bench.benchmarks.env_bench import run_env_bench

@@ -71,7 +71,9 @@ class KinematicBicycle:
     def __init__(self, config: EgoVehicleConfig | None = None) -> None:
         self.config = config or EgoVehicleConfig()
 
-    def step(self, state: EgoState, steer: float, throttle: float, brake: float, dt: float) -> EgoState:
+    def step(
+        self, state: EgoState, steer: float, throttle: float, brake: float, dt: float
+    ) -> EgoState:
         """Advance ``state`` by ``dt`` seconds under clipped controls; returns the same object."""
         cfg = self.config
         steer = -1.0 if steer < -1.0 else (1.0 if steer > 1.0 else steer)

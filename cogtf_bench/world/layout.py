@@ -209,6 +209,20 @@ def _right(x: float, y: float, heading: float, offset: float) -> tuple[float, fl
     return x + offset * math.sin(heading), y - offset * math.cos(heading)
 
 
+class _RoadSide:
+    """Boxes beside one road edge: stations along lane 0, offsets outward from the road border."""
+
+    def __init__(self, line: _Polyline, border: float):
+        self.line = line
+        self.border = border  # lane-0 centre line to the road's outer border, metres
+
+    def box(self, s: float, offset: float, hl: float, hw: float, yaw_offset: float = 0.0) -> Box:
+        """Box centred ``offset`` m right of the border at station ``s``, yaw along the road."""
+        x, y, heading = self.line.at(s)
+        px, py = _right(x, y, heading, self.border + offset)
+        return (px, py, heading + yaw_offset, hl, hw)
+
+
 def _road_edges(net) -> list:
     return sorted(
         (e for e in net.getEdges(withInternal=False) if e.allows("passenger")),
@@ -231,7 +245,9 @@ def _place_traffic_lights(net, placer: _Placer) -> None:
             edge = net.getEdge(edge_id)
             outer = edge.getLanes()[0]  # the sidewalk, if any: its outer edge is the road border
             line = _Polyline(outer.getShape())
-            controlled = sorted(by_edge[edge_id]["lanes"], key=lambda lid: net.getLane(lid).getIndex())
+            controlled = sorted(
+                by_edge[edge_id]["lanes"], key=lambda lid: net.getLane(lid).getIndex()
+            )
             stop = net.getLane(controlled[0]).getShape()[-1]
             box = None
             for back in (1.0, 2.5, 4.0, 6.0, 9.0):
@@ -274,10 +290,7 @@ def _place_along_edges(net, spec: TownSpec, placer: _Placer, rng: np.random.Gene
         border = outer.getWidth() / 2  # lane-0 centre to the road's outer border
         fast = edge.getSpeed() > 20.0  # highways: no parking, no speed-limit clutter
 
-        def box_at(s: float, offset: float, hl: float, hw: float, yaw_offset: float = 0.0) -> Box:
-            x, y, heading = line.at(s)
-            px, py = _right(x, y, heading, border + offset)
-            return (px, py, heading + yaw_offset, hl, hw)
+        box_at = _RoadSide(line, border).box
 
         if lay.pole_spacing > 0:
             for s in np.arange(lay.pole_spacing / 2, line.length, lay.pole_spacing):
@@ -377,10 +390,10 @@ def generate_layout(spec: TownSpec, net) -> dict[str, Any]:
         ext = [max(o["length"], o["width"]) for o in objects]
         xs = [o["x"] for o in objects]
         ys = [o["y"] for o in objects]
-        xmin = min(xmin, min(x - e for x, e in zip(xs, ext)))
-        xmax = max(xmax, max(x + e for x, e in zip(xs, ext)))
-        ymin = min(ymin, min(y - e for y, e in zip(ys, ext)))
-        ymax = max(ymax, max(y + e for y, e in zip(ys, ext)))
+        xmin = min(xmin, min(x - e for x, e in zip(xs, ext, strict=True)))
+        xmax = max(xmax, max(x + e for x, e in zip(xs, ext, strict=True)))
+        ymin = min(ymin, min(y - e for y, e in zip(ys, ext, strict=True)))
+        ymax = max(ymax, max(y + e for y, e in zip(ys, ext, strict=True)))
     return {
         "format": FORMAT,
         "town": spec.name,
@@ -432,9 +445,13 @@ class StaticLayout:
         self._cell = cell
         self._grid: dict[tuple[int, int], list[int]] = {}
         self._box_tuples: list[Box] = [tuple(map(float, b)) for b in self.boxes]
-        for index, (b, r) in enumerate(zip(self.boxes, self.radii)):
-            for i in range(int(math.floor((b[0] - r) / cell)), int(math.floor((b[0] + r) / cell)) + 1):
-                for j in range(int(math.floor((b[1] - r) / cell)), int(math.floor((b[1] + r) / cell)) + 1):
+        for index, (b, r) in enumerate(zip(self.boxes, self.radii, strict=True)):
+            for i in range(
+                int(math.floor((b[0] - r) / cell)), int(math.floor((b[0] + r) / cell)) + 1
+            ):
+                for j in range(
+                    int(math.floor((b[1] - r) / cell)), int(math.floor((b[1] + r) / cell)) + 1
+                ):
                     self._grid.setdefault((i, j), []).append(index)
 
     @classmethod
@@ -469,7 +486,7 @@ class StaticLayout:
             boxes = self._box_tuples
             return [k for k in ordered if boxes_overlap(box, boxes[k])]
         hits = boxes_overlap_many(box, self.boxes[ordered])
-        return [k for k, hit in zip(ordered, hits) if hit]
+        return [k for k, hit in zip(ordered, hits, strict=True) if hit]
 
     def within(self, x: float, y: float, radius: float) -> np.ndarray:
         """Indices of objects (including tree crowns) reaching within ``radius`` m of (x, y)."""

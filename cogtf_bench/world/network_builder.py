@@ -116,7 +116,13 @@ def plain_network(spec: TownSpec) -> PlainNetwork:
             (start.x, start.y), (end.x, end.y), edge.bulge
         )
         add_road(
-            edge.start, edge.end, edge.lanes, edge.speed, edge.sidewalks, shape, edge.id,
+            edge.start,
+            edge.end,
+            edge.lanes,
+            edge.speed,
+            edge.sidewalks,
+            shape,
+            edge.id,
             edge.both_directions,
         )
 
@@ -145,12 +151,15 @@ def _add_ring(ring, nodes: dict[str, _Node], add_road) -> None:
         params.append((t, target))
     for _ in range(ring.extra_nodes):
         ts = sorted(t for t, _ in params) if params else [0.0]
-        gaps = [((ts[(k + 1) % len(ts)] - ts[k]) % (2 * math.pi) or 2 * math.pi, k) for k in range(len(ts))]
+        gaps = [
+            ((ts[(k + 1) % len(ts)] - ts[k]) % (2 * math.pi) or 2 * math.pi, k)
+            for k in range(len(ts))
+        ]
         gap, k = max(gaps)
         params.append(((ts[k] + gap / 2) % (2 * math.pi), None))
     params.sort(key=lambda item: item[0])
     ids = [f"{ring.id}_{k}" for k in range(len(params))]
-    for nid, (t, target) in zip(ids, params):
+    for nid, (t, target) in zip(ids, params, strict=True):
         kind = ring.junction_type if target is not None else "priority"
         nodes[nid] = _Node(nid, cx + a * math.cos(t), cy + b * math.sin(t), kind, "opposites")
     prio = ring.lanes + 2  # circulating traffic has priority over the arms
@@ -161,12 +170,17 @@ def _add_ring(ring, nodes: dict[str, _Node], add_road) -> None:
             t1 += 2 * math.pi
         count = max(int((t1 - t0) * max(a, b) / 5.0), 2)
         shape = [
-            (cx + a * math.cos(t0 + (t1 - t0) * s / count), cy + b * math.sin(t0 + (t1 - t0) * s / count))
+            (
+                cx + a * math.cos(t0 + (t1 - t0) * s / count),
+                cy + b * math.sin(t0 + (t1 - t0) * s / count),
+            )
             for s in range(1, count)
         ]
         nxt = ids[(k + 1) % len(ids)]
-        add_road(nid, nxt, ring.lanes, ring.speed, ring.sidewalks, shape, None, not ring.roundabout, prio)
-    for nid, (_, target) in zip(ids, params):
+        add_road(
+            nid, nxt, ring.lanes, ring.speed, ring.sidewalks, shape, None, not ring.roundabout, prio
+        )
+    for nid, (_, target) in zip(ids, params, strict=True):
         if target is not None:
             add_road(nid, target, ring.arm_lanes, ring.arm_speed, ring.sidewalks)
 
@@ -276,9 +290,7 @@ def passenger_connectivity_problems(net) -> list[str]:
 
     Reachability follows lane-level connections whose lanes allow ``passenger``.
     """
-    drivable = sorted(
-        e.getID() for e in net.getEdges(withInternal=False) if e.allows("passenger")
-    )
+    drivable = sorted(e.getID() for e in net.getEdges(withInternal=False) if e.allows("passenger"))
     if not drivable:
         return ["no drivable edges"]
     forward: dict[str, set[str]] = defaultdict(set)
@@ -346,7 +358,9 @@ def network_summary(net) -> dict:
         "edges": sum(1 for e in edges if e.allows("passenger")),
         "driving_lane_km": round(driving_km / 1000.0, 3),
         "sidewalk_km": round(sidewalk_km / 1000.0, 3),
-        "crossings": sum(1 for e in net.getEdges(withInternal=True) if e.getFunction() == "crossing"),
+        "crossings": sum(
+            1 for e in net.getEdges(withInternal=True) if e.getFunction() == "crossing"
+        ),
         "bounds": [round(v, 3) for v in (xmin, ymin, xmax, ymax)],
     }
 

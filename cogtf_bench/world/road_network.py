@@ -416,16 +416,18 @@ def _rasterise(
 
     junction_polys = [pixels(j.shape) for j in junctions if len(j.shape) >= 3]
     internal_polys = [pixels(_lane_polygon(lane)) for lane in lanes if lane.is_internal and lane.allows_passenger]
-    if junction_polys or internal_polys:
-        cv2.fillPoly(raster, junction_polys + internal_polys, JUNCTION, lineType=cv2.LINE_8, shift=_SHIFT)
+    # One fillPoly call per polygon: a single call with several overlapping contours fills them
+    # with an even-odd rule, leaving holes where they overlap (e.g. mid-junction).
+    for polygon in junction_polys + internal_polys:
+        cv2.fillPoly(raster, [polygon], JUNCTION, lineType=cv2.LINE_8, shift=_SHIFT)
     for lane in lanes:
         if lane.function == "" and lane.allows_passenger:
             cv2.fillPoly(raster, [pixels(_lane_polygon(lane))], lane.index, lineType=cv2.LINE_8, shift=_SHIFT)
     walk_polys = [pixels(_lane_polygon(lane)) for lane in lanes if lane.is_sidewalk]
     walk_polys += [pixels(_walkingarea_polygon(lane)) for lane in lanes if lane.function == "walkingarea"]
     walk_polys = [p for p in walk_polys if len(p) >= 3]
-    if walk_polys:
-        cv2.fillPoly(sidewalk, walk_polys, 1, lineType=cv2.LINE_8, shift=_SHIFT)
+    for polygon in walk_polys:
+        cv2.fillPoly(sidewalk, [polygon], 1, lineType=cv2.LINE_8, shift=_SHIFT)
     return raster.astype(dtype), sidewalk
 
 

@@ -52,7 +52,9 @@ def load_scenarios(path: str | Path) -> dict[str, list[ScenarioDefinition]]:
     except (OSError, json.JSONDecodeError) as error:
         raise ScenarioFileError(f"cannot read scenario file {path}: {error}") from error
     if payload.get("format") != SCENARIO_FORMAT:
-        raise ScenarioFileError(f"{path}: format is {payload.get('format')!r}, expected {SCENARIO_FORMAT!r}")
+        raise ScenarioFileError(
+            f"{path}: format is {payload.get('format')!r}, expected {SCENARIO_FORMAT!r}"
+        )
     result: dict[str, list[ScenarioDefinition]] = {}
     for route_id, entries in payload.get("routes", {}).items():
         parsed = []
@@ -72,7 +74,9 @@ def load_scenarios(path: str | Path) -> dict[str, list[ScenarioDefinition]]:
                     )
                 )
             except (KeyError, TypeError, ValueError, IndexError) as error:
-                raise ScenarioFileError(f"{path}: route {route_id} scenario {i}: {error!r}") from error
+                raise ScenarioFileError(
+                    f"{path}: route {route_id} scenario {i}: {error!r}"
+                ) from error
         result[str(route_id)] = sorted(parsed, key=lambda d: d.trigger_index)
     return result
 
@@ -104,7 +108,9 @@ class _ScriptedActor:
             return None
         i = int(np.searchsorted(self.cumulative, travelled, side="right") - 1)
         i = min(i, len(self.path) - 2)
-        t = (travelled - self.cumulative[i]) / max(self.cumulative[i + 1] - self.cumulative[i], 1e-9)
+        t = (travelled - self.cumulative[i]) / max(
+            self.cumulative[i + 1] - self.cumulative[i], 1e-9
+        )
         p = self.path[i] + t * (self.path[i + 1] - self.path[i])
         return float(p[0]), float(p[1]), float(self.path_yaw(i))
 
@@ -216,7 +222,9 @@ class ScenarioPlayer:
             api.route.add(f"route_{actor_id}", [edge])
             api.vehicle.add(actor_id, f"route_{actor_id}", typeID="bicycle", departSpeed="0")
             api.vehicle.setSpeedMode(actor_id, 0)
-        self._scripted.append(_ScriptedActor(actor_id, is_person, points, speed, self.sim.time + delay))
+        self._scripted.append(
+            _ScriptedActor(actor_id, is_person, points, speed, self.sim.time + delay)
+        )
         self.active.append(actor_id)
 
     def _move_scripted(self) -> None:
@@ -228,7 +236,11 @@ class ScenarioPlayer:
         for actor in self._scripted:
             pose = actor.pose(self.sim.time)
             if pose is None:  # finished its crossing: leave it standing at the far end
-                pose = (float(actor.path[-1][0]), float(actor.path[-1][1]), actor.path_yaw(len(actor.path) - 2))
+                pose = (
+                    float(actor.path[-1][0]),
+                    float(actor.path[-1][1]),
+                    actor.path_yaw(len(actor.path) - 2),
+                )
                 actor.speed = 0.0
                 actor.path = actor.path[-1:]
                 actor.cumulative = np.zeros(1)

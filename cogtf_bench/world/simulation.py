@@ -12,6 +12,7 @@ slower (a socket round trip per call).
 
 from __future__ import annotations
 
+import contextlib
 import math
 import os
 from dataclasses import dataclass
@@ -132,7 +133,9 @@ class SumoSimulation:
     ) -> None:
         self.net_path = Path(net_path)
         if not self.net_path.is_file():
-            raise FileNotFoundError(f"SUMO network {self.net_path} does not exist; run `cogtf-bench build-towns`")
+            raise FileNotFoundError(
+                f"SUMO network {self.net_path} does not exist; run `cogtf-bench build-towns`"
+            )
         self.step_length = step_length
         self.backend = backend
         self.context_radius = context_radius
@@ -218,10 +221,8 @@ class SumoSimulation:
         """Close the simulation (safe to call twice)."""
         if self._api is None:
             return
-        try:
+        with contextlib.suppress(Exception):  # already dead: nothing left to release
             self._api.close()
-        except Exception:
-            pass  # already dead; nothing left to release
         self._api = None
         if SumoSimulation._libsumo_owner is self:
             SumoSimulation._libsumo_owner = None
@@ -243,7 +244,9 @@ class SumoSimulation:
         for spec in VEHICLE_TYPES:
             api.vehicletype.copy("DEFAULT_VEHTYPE", spec.name)
             api.vehicletype.setVehicleClass(spec.name, spec.vclass)
-            api.vehicletype.setShapeClass(spec.name, spec.vclass if spec.vclass != "passenger" else "passenger")
+            api.vehicletype.setShapeClass(
+                spec.name, spec.vclass if spec.vclass != "passenger" else "passenger"
+            )
             api.vehicletype.setLength(spec.name, spec.length)
             api.vehicletype.setWidth(spec.name, spec.width)
             api.vehicletype.setHeight(spec.name, spec.height)
@@ -266,7 +269,10 @@ class SumoSimulation:
             [_VAR_POSITION, _VAR_ANGLE, _VAR_SPEED, _VAR_TYPE],
         )  # fmt: skip
         api.vehicle.subscribeContext(
-            EGO_ID, _CMD_GET_PERSON_VARIABLE, self.context_radius, [_VAR_POSITION, _VAR_ANGLE, _VAR_SPEED]
+            EGO_ID,
+            _CMD_GET_PERSON_VARIABLE,
+            self.context_radius,
+            [_VAR_POSITION, _VAR_ANGLE, _VAR_SPEED],
         )
         self._ego_length = length
 
@@ -279,7 +285,9 @@ class SumoSimulation:
             # keepRoute=2: anywhere, mapped to the nearest lane so SUMO traffic reacts to it.
             self._api.vehicle.moveToXY(EGO_ID, "", 0, front_x, front_y, yaw_to_sumo_angle(yaw), 2)
         except Exception as error:
-            raise SimulationError(f"SUMO could not move the ego to ({x:.1f}, {y:.1f}): {error}") from error
+            raise SimulationError(
+                f"SUMO could not move the ego to ({x:.1f}, {y:.1f}): {error}"
+            ) from error
 
     def place_vehicle(self, vehicle_id: str, x: float, y: float, yaw: float) -> None:
         """Move a (scripted) vehicle so its bounding-box centre is at (x, y) m with heading ``yaw``."""

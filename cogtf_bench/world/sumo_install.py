@@ -42,7 +42,9 @@ def sumo_binary(name: str) -> str:
     found = shutil.which(name)
     if found:
         return found
-    raise SumoNotFoundError(f"the SUMO binary {name!r} was not found in {candidate.parent}: {INSTALL_HINT}")
+    raise SumoNotFoundError(
+        f"the SUMO binary {name!r} was not found in {candidate.parent}: {INSTALL_HINT}"
+    )
 
 
 def sumo_subprocess_env() -> dict[str, str]:

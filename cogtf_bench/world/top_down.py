@@ -62,13 +62,21 @@ def render_top_down(
         py = size / 2 - (points[:, 1] - ego.y) * scale
         return np.round(np.stack([px, py], 1) * 8).astype(np.int32)
 
-    cv2.polylines(image, [to_pixels(route.points)], False, _COLOURS["route"], 2, cv2.LINE_AA, shift=3)
+    cv2.polylines(
+        image, [to_pixels(route.points)], False, _COLOURS["route"], 2, cv2.LINE_AA, shift=3
+    )
     for index in layout.within(ego.x, ego.y, metres):
         corners = box_corners(tuple(layout.boxes[index]))
         cv2.fillConvexPoly(image, to_pixels(corners), _COLOURS["layout"], cv2.LINE_AA, shift=3)
     for i in range(len(actors)):
-        colour = _COLOURS["pedestrian"] if actors.kinds[i] == KIND_PEDESTRIAN else _COLOURS["vehicle"]
-        cv2.fillConvexPoly(image, to_pixels(box_corners(tuple(actors.boxes[i]))), colour, cv2.LINE_AA, shift=3)
+        colour = (
+            _COLOURS["pedestrian"] if actors.kinds[i] == KIND_PEDESTRIAN else _COLOURS["vehicle"]
+        )
+        cv2.fillConvexPoly(
+            image, to_pixels(box_corners(tuple(actors.boxes[i]))), colour, cv2.LINE_AA, shift=3
+        )
     ego_box = (ego.x, ego.y, ego.yaw, 0.5 * ego_config.length, 0.5 * ego_config.width)
-    cv2.fillConvexPoly(image, to_pixels(box_corners(ego_box)), _COLOURS["ego"], cv2.LINE_AA, shift=3)
+    cv2.fillConvexPoly(
+        image, to_pixels(box_corners(ego_box)), _COLOURS["ego"], cv2.LINE_AA, shift=3
+    )
     return image

@@ -45,7 +45,9 @@ def _positive(value: float, key: str) -> None:
 def _range(values: tuple[float, float], key: str, minimum: float = 0.0) -> None:
     low, high = values
     if low < minimum or high < low:
-        raise ConfigError(f"{key} must be [low, high] with {minimum} <= low <= high, got {list(values)}")
+        raise ConfigError(
+            f"{key} must be [low, high] with {minimum} <= low <= high, got {list(values)}"
+        )
 
 
 @dataclass
@@ -91,7 +93,9 @@ class GridSpec:
 
     def validate(self) -> None:
         if self.columns < 2 or self.rows < 1:
-            raise ConfigError(f"grid needs columns >= 2 and rows >= 1, got {self.columns}x{self.rows}")
+            raise ConfigError(
+                f"grid needs columns >= 2 and rows >= 1, got {self.columns}x{self.rows}"
+            )
         _positive(self.spacing_x, "spacing_x")
         _positive(self.spacing_y, "spacing_y")
         _positive(self.speed, "speed")
@@ -392,6 +396,9 @@ def arc_points(start: Point, end: Point, bulge: float, spacing: float = 5.0) -> 
             sweep += 2 * math.pi
     count = max(int(abs(sweep) * radius / spacing), 2)
     return [
-        (cx + radius * math.cos(a0 + sweep * k / count), cy + radius * math.sin(a0 + sweep * k / count))
+        (
+            cx + radius * math.cos(a0 + sweep * k / count),
+            cy + radius * math.sin(a0 + sweep * k / count),
+        )
         for k in range(1, count)
     ]

@@ -47,12 +47,18 @@ class BackgroundTraffic:
     """Spawns and maintains the background population of one episode."""
 
     def __init__(
-        self, sim: SumoSimulation, network: RoadNetwork, config: TrafficConfig, rng: np.random.Generator
+        self,
+        sim: SumoSimulation,
+        network: RoadNetwork,
+        config: TrafficConfig,
+        rng: np.random.Generator,
     ) -> None:
         self.sim = sim
         self.network = network
         if config.vehicles is None or config.pedestrians is None:
-            raise ValueError("BackgroundTraffic needs resolved counts; the env fills them from the town")
+            raise ValueError(
+                "BackgroundTraffic needs resolved counts; the env fills them from the town"
+            )
         self.config = config
         self.rng = rng
         self._edges = sorted(network.drivable_edges)
@@ -72,7 +78,9 @@ class BackgroundTraffic:
         api = self.sim.api
         for _ in range(attempts):
             origin, destination = self.rng.choice(len(self._edges), size=2, replace=False)
-            route = api.simulation.findRoute(self._edges[origin], self._edges[destination], vType=vclass)
+            route = api.simulation.findRoute(
+                self._edges[origin], self._edges[destination], vType=vclass
+            )
             if len(route.edges) >= 2:
                 return list(route.edges)
         return None
@@ -164,7 +172,9 @@ class BackgroundTraffic:
                     continue  # on a crossing or walking area; extend once back on an edge
                 final_edge = api.person.getEdges(pid)[-1]
                 self._walk(pid, final_edge)
-        missing = self.config.pedestrians - sum(1 for p in api.person.getIDList() if p.startswith("ped"))
+        missing = self.config.pedestrians - sum(
+            1 for p in api.person.getIDList() if p.startswith("ped")
+        )
         for _ in range(max(0, missing)):
             self._spawn_person(ego_xy)
 

@@ -1,0 +1,187 @@
+"""Leaderboard criteria in the real world: SUMO actors, the town layout and signals, measured
+through the environment on a straight route across Town05's signalised junction g2_2."""
+
+import math
+
+import numpy as np
+import pytest
+
+from cogtf_bench.env import CogTFEnv
+from cogtf_bench.geometry import world_to_ego
+from cogtf_bench.planning.route_files import RouteDefinition, write_routes
+
+LANE_Y = 214.75  # g1_2_g2_2_1 and g2_2_g3_2_1: eastbound, inner of the two lanes
+NO_TRAFFIC = {"traffic": {"vehicles": 0, "pedestrians": 0}, "scenarios": False, "warmup": 0.0}
+
+
+@pytest.fixture
+def env(tmp_path):
+    route_file = tmp_path / "straight.xml"
+    write_routes(
+        route_file,
+        [RouteDefinition("east", "Town05", [(150.0, LANE_Y, 0.0), (300.0, LANE_Y, 0.0)])],
+    )
+    environment = CogTFEnv("Town05Short", config={**NO_TRAFFIC, "route_set": str(route_file)})
+    yield environment
+    environment.close()
+
+
+def hold(env, action, steps):
+    info = None
+    for _ in range(steps):
+        _, _, terminated, truncated, info = env.step(np.asarray(action, dtype=np.float32))
+        if terminated or truncated:
+            break
+    return info
+
+
+def set_signals(env, char):
+    api = env.sim.api
+    state = api.trafficlight.getRedYellowGreenState("g2_2")
+    api.trafficlight.setRedYellowGreenState("g2_2", char * len(state))
+
+
+def test_running_a_red_light_counts_once_and_green_not_at_all(env):
+    env.reset(seed=0)
+    set_signals(env, "r")
+    record = drive_route_from_here(env)
+    assert len(record["infractions"]["red_light"]) == 1, record["infractions"]
+    assert "g2_2" in record["infractions"]["red_light"][0]
+
+    env.reset(seed=0)
+    set_signals(env, "G")
+    record = drive_route_from_here(env)
+    assert record["infractions"]["red_light"] == []
+
+
+def drive_route_from_here(env):
+    from cogtf_bench.control.pure_pursuit import PurePursuitFollower
+
+    follower = PurePursuitFollower(env.route, env.config.ego)
+    while True:
+        ego = env.ego
+        _, _, terminated, truncated, info = env.step(follower.act(ego.x, ego.y, ego.yaw, ego.speed))
+        if terminated or truncated:
+            return info["route_record"]
+
+
+def test_privileged_light_ahead_reports_stop_and_distance_to_the_stop_line(env):
+    _, info = env.reset(seed=0)
+    set_signals(env, "r")
+    light = info["privileged"]["traffic_light"]
+    assert light["state"] == "proceed" and light["distance"] == math.inf  # stop line 79 m ahead
+    while env.ego.x < 205.0:  # drive to 24 m before the stop line at x = 229
+        _, _, _, _, info = env.step(np.array([0.0, 0.5, 0.0], np.float32))
+    light = info["privileged"]["traffic_light"]
+    assert light["state"] == "stop" and light["tls_id"] == "g2_2"
+    assert light["distance"] == pytest.approx(229.0 - env.ego.x, abs=1.5)
+    set_signals(env, "G")
+    _, _, _, _, info = env.step(np.zeros(3, np.float32))
+    assert info["privileged"]["traffic_light"]["state"] == "proceed"
+
+
+def test_a_vehicle_ahead_is_reported_where_it_stands_and_hit_once(env):
+    env.reset(seed=0)
+    api = env.sim.api
+    api.route.add("blocker_route", ["g1_2_g2_2"])
+    # Its centre 10 m ahead of the ego's centre: front bumper at 160 + 2.35 (sedan 4.7 m).
+    api.vehicle.add("blocker", "blocker_route", typeID="car_sedan", departLane="1",
+                    departPos=str(160.0 + 2.35 - 131.0), departSpeed="0")  # fmt: skip
+    api.vehicle.setSpeed("blocker", 0.0)
+    _, _, _, _, info = env.step(np.zeros(3, np.float32))
+    actors = info["privileged"]["actors"]
+    i = actors["ids"].index("blocker")
+    ex, ey = world_to_ego(actors["boxes"][i, :2], env.ego.x, env.ego.y, env.ego.yaw)
+    assert ex == pytest.approx(10.0, abs=0.05) and ey == pytest.approx(0.0, abs=0.05)
+
+    info = hold(env, [0.0, 0.6, 0.0], 200)  # drives into and through it: one collision
+    record = env.current_record()
+    assert len(record["infractions"]["collisions_vehicle"]) == 1, record["infractions"]
+    assert "blocker" in record["infractions"]["collisions_vehicle"][0]
+
+
+def test_hitting_a_pedestrian_on_the_road(env):
+    env.reset(seed=0)
+    api = env.sim.api
+    api.person.add("walker", "g1_2_g2_2", 20.0)
+    api.person.appendWaitingStage("walker", 1000.0)
+    for _ in range(120):  # stands on the ego's lane 20 m ahead, held there like a scenario actor
+        env.sim.place_person("walker", 170.0, LANE_Y, math.pi / 2)
+        hold(env, [0.0, 0.6, 0.0], 1)
+    record = env.current_record()
+    assert len(record["infractions"]["collisions_pedestrian"]) == 1, record["infractions"]
+
+
+def test_driving_off_the_road_into_a_building(env):
+    env.reset(seed=0)
+    layout = env.layout
+    buildings = [i for i, kind in enumerate(layout.kinds) if kind == "building"]
+    cx, cy, yaw, hl, hw = layout.boxes[
+        min(
+            buildings,
+            key=lambda i: math.hypot(layout.boxes[i, 0] - 180, layout.boxes[i, 1] - LANE_Y),
+        )
+    ]
+    # Start 8 m from the building's centre outside its footprint, facing it.
+    heading = math.atan2(cy - LANE_Y, cx - 180.0)
+    env.ego.x, env.ego.y, env.ego.yaw = (
+        cx - (max(hl, hw) + 6.0) * math.cos(heading),
+        cy - (max(hl, hw) + 6.0) * math.sin(heading),
+        heading,
+    )
+    env._front = env._front_of(env.ego)
+    hold(env, [0.0, 0.5, 0.0], 80)
+    record = env.current_record()
+    assert len(record["infractions"]["collisions_layout"]) >= 1, record["infractions"]
+    assert "building" in record["infractions"]["collisions_layout"][0]
+
+
+def test_driving_against_traffic_counts_as_outside_route_lanes(env):
+    env.reset(seed=0)
+    env.ego.y = 208.25  # the westbound lane, driving east
+    hold(env, [0.0, 0.5, 0.0], 120)
+    record = env.current_record()
+    assert record["meta"]["outside_route_lanes_percentage"] > 50.0
+    assert len(record["infractions"]["outside_route_lanes"]) == 1
+
+
+def test_leaving_the_route_by_30_m_ends_it_as_a_deviation(env):
+    env.reset(seed=0)
+    env.ego.yaw = math.pi / 2
+    info = hold(env, [0.0, 1.0, 0.0], 400)
+    assert info["route_record"]["status"] == "Failed - Agent deviated from the route"
+    assert info["route_record"]["infractions"]["route_dev"]
+
+
+def test_standing_still_times_out_after_0_8_s_per_metre_plus_5_s(env):
+    env.reset(seed=0)
+    info = hold(env, [0.0, 0.0, 1.0], 10_000)
+    record = info["route_record"]
+    assert record["status"] == "Failed - Agent timed out"
+    expected = 0.8 * env.route.length + 5.0
+    assert record["meta"]["duration_game"] == pytest.approx(expected, abs=0.06)
+
+
+def test_standing_still_for_180_s_is_blocked(tmp_path):
+    route_file = tmp_path / "straight.xml"
+    write_routes(
+        route_file,
+        [RouteDefinition("east", "Town05", [(150.0, LANE_Y, 0.0), (300.0, LANE_Y, 0.0)])],
+    )
+    env = CogTFEnv("Town05Short", config={**NO_TRAFFIC, "route_set": str(route_file),
+                                          "criteria": {"seconds_per_metre": 5.0}})  # fmt: skip
+    try:
+        env.reset(seed=0)
+        info = hold(env, [0.0, 0.0, 1.0], 10_000)
+        assert info["route_record"]["status"] == "Failed - Agent got blocked"
+        assert info["time"] == pytest.approx(180.0, abs=0.2)
+    finally:
+        env.close()
+
+
+def test_completing_the_straight_route_on_green_scores_100(env):
+    env.reset(seed=0)
+    set_signals(env, "G")
+    record = drive_route_from_here(env)
+    assert record["status"] == "Completed"
+    assert record["scores"]["score_composed"] == pytest.approx(100.0), record["infractions"]
