@@ -12,7 +12,8 @@ sensors add ``rgb`` and ``lidar``.
 ``info`` at every step: ``events`` (the leaderboard events of this step, as dicts), ``time`` (s),
 ``route_id``, ``route_completion`` (%), and ``privileged`` — ground truth that the expert, data
 collection and scoring may use and a learned agent never may: ego pose, the traffic light
-governing the ego's lane ahead, nearby actors, route progress. When the episode ends ``info``
+governing the ego's lane ahead, nearby actors (an
+:class:`~cogtf_bench.world.simulation.ActorSnapshot`, world frame), route progress. When the episode ends ``info``
 holds ``route_record``: the leaderboard 1.0 route record with its three scores.
 
 Episodes terminate when the route is completed and truncate on the leaderboard's early ends
@@ -42,7 +43,7 @@ from cogtf_bench.planning.route_files import RouteDefinition, load_route_set
 from cogtf_bench.world.ego import EgoState, KinematicBicycle
 from cogtf_bench.world.layout import StaticLayout
 from cogtf_bench.world.road_network import JUNCTION, OFF_ROAD, RoadNetwork
-from cogtf_bench.world.scenarios import ScenarioPlayer, load_scenarios
+from cogtf_bench.world.scenarios import ScenarioPlayer, scenario_definitions
 from cogtf_bench.world.simulation import (
     KIND_PEDESTRIAN,
     ActorSnapshot,
@@ -92,10 +93,7 @@ class CogTFEnv(gym.Env):
         self.layout = StaticLayout.load(cfg.layout_path)
         self.routes: list[RouteDefinition] = load_route_set(cfg.route_set)
         self._route_by_id = {route.id: route for route in self.routes}
-        if cfg.scenarios and cfg.scenario_path.is_file():
-            self._scenarios = load_scenarios(cfg.scenario_path)
-        else:
-            self._scenarios = {}
+        self._scenarios = scenario_definitions(cfg.route_set) if cfg.scenarios else {}
         spec = load_town_spec(cfg.town_dir / "town.yaml")
         self._traffic_config = TrafficConfig(
             **{**vars(cfg.traffic),
@@ -164,7 +162,14 @@ class CogTFEnv(gym.Env):
 
     # ------------------------------------------------------------------------------- reset
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
+        """Start an episode: ``options["route"]`` (id or index) or the next route in order.
+
+        Passing ``seed`` re-seeds the environment and restarts the route order at the first
+        route, so a seed alone determines the whole sequence of episodes that follows.
+        """
         super().reset(seed=seed)
+        if seed is not None:
+            self._next_route = 0
         route_id = self._choose_route(options)
         self.route_id = route_id
         self.route = route = self.dense_route(route_id)
@@ -256,7 +261,9 @@ class CogTFEnv(gym.Env):
             )
         if not np.isfinite(array).all():
             names = [
-                n for n, v in zip(("steer", "throttle", "brake"), array, strict=True) if not math.isfinite(v)
+                n
+                for n, v in zip(("steer", "throttle", "brake"), array, strict=True)
+                if not math.isfinite(v)
             ]
             raise ValueError(f"action has non-finite {', '.join(names)}: {array.tolist()}")
         # Out-of-range values are clipped, as CARLA's VehicleControl clips them.
@@ -406,8 +413,7 @@ class CogTFEnv(gym.Env):
                 "ego": {"x": ego.x, "y": ego.y, "yaw": ego.yaw, "speed": ego.speed,
                         "steer_angle": ego.steer_angle, "acceleration": ego.acceleration},
                 "traffic_light": self._traffic_light_ahead(),
-                "actors": {"ids": list(actors.ids), "types": list(actors.types), "kinds": actors.kinds,
-                           "boxes": actors.boxes, "speeds": actors.speeds},
+                "actors": actors,
                 "route": {"progress_index": self.criteria.route_index,
                           "progress_m": self.criteria.progress.progress_m,
                           "length_m": float(self.route.length)},

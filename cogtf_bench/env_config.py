@@ -13,7 +13,7 @@ from typing import Any, Literal
 
 from cogtf_bench.configuration import ConfigError, from_mapping, load_yaml, to_mapping
 from cogtf_bench.criteria import CriteriaConfig
-from cogtf_bench.resources import envs_dir, routes_dir
+from cogtf_bench.resources import envs_dir
 from cogtf_bench.world.ego import EgoVehicleConfig
 from cogtf_bench.world.traffic import TrafficConfig
 
@@ -76,10 +76,6 @@ class EnvConfig:
     @property
     def layout_path(self) -> Path:
         return self.town_dir / "layout.json"
-
-    @property
-    def scenario_path(self) -> Path:
-        return routes_dir() / f"{self.route_set}_scenarios.json"
 
 
 def available_towns() -> list[str]:

@@ -95,8 +95,8 @@ def test_same_seed_and_actions_give_identical_trajectories(make_env):
             obs, reward, terminated, truncated, info = env.step(action)
             ego = info["privileged"]["ego"]
             actors = info["privileged"]["actors"]
-            trace.append((ego["x"], ego["y"], ego["yaw"], reward, tuple(actors["ids"]),
-                          actors["boxes"].round(6).tobytes()))  # fmt: skip
+            trace.append((ego["x"], ego["y"], ego["yaw"], reward, tuple(actors.ids),
+                          actors.boxes.round(6).tobytes()))  # fmt: skip
             if terminated or truncated:
                 break
         return trace
@@ -109,12 +109,16 @@ def test_reset_picks_routes_in_order_or_by_id(make_env):
     ids = env.route_ids
     _, info = env.reset(seed=0)
     assert info["route_id"] == ids[0]
-    _, info = env.reset(seed=0)
+    _, info = env.reset()
     assert info["route_id"] == ids[1]
-    _, info = env.reset(seed=0, options={"route": ids[5]})
+    _, info = env.reset(options={"route": ids[5]})
     assert info["route_id"] == ids[5]
-    _, info = env.reset(seed=0, options={"route": 7})
+    _, info = env.reset(options={"route": 7})
     assert info["route_id"] == ids[7]
+    _, info = env.reset()
+    assert info["route_id"] == ids[2]
+    _, info = env.reset(seed=4)  # a new seed restarts the order
+    assert info["route_id"] == ids[0]
 
 
 def test_unknown_route_and_town_name_the_valid_ones(make_env):

@@ -90,8 +90,8 @@ def test_a_vehicle_ahead_is_reported_where_it_stands_and_hit_once(env):
     api.vehicle.setSpeed("blocker", 0.0)
     _, _, _, _, info = env.step(np.zeros(3, np.float32))
     actors = info["privileged"]["actors"]
-    i = actors["ids"].index("blocker")
-    ex, ey = world_to_ego(actors["boxes"][i, :2], env.ego.x, env.ego.y, env.ego.yaw)
+    i = actors.ids.index("blocker")
+    ex, ey = world_to_ego(actors.boxes[i, :2], env.ego.x, env.ego.y, env.ego.yaw)
     assert ex == pytest.approx(10.0, abs=0.05) and ey == pytest.approx(0.0, abs=0.05)
 
     info = hold(env, [0.0, 0.6, 0.0], 200)  # drives into and through it: one collision

@@ -373,7 +373,8 @@ def build_town(spec_path: Path, out_dir: Path | None = None) -> dict[str, Path]:
 
     ``out_dir`` defaults to the spec's folder. Raises RuntimeError if netconvert fails or the
     network is not strongly connected for passenger cars. Returns ``{"nodes", "edges", "net",
-    "layout", "manifest"}`` → paths.
+    "layout", "manifest"}`` → paths (plus ``"spec"``, a copy of town.yaml, when ``out_dir`` is
+    not the spec's folder).
     """
     from cogtf_bench.world.layout import build_layout  # layout needs the built network
 
@@ -381,6 +382,9 @@ def build_town(spec_path: Path, out_dir: Path | None = None) -> dict[str, Path]:
     spec = load_town_spec(spec_path)
     out_dir = Path(out_dir) if out_dir is not None else spec_path.parent
     paths = build_network(spec, out_dir)
+    if out_dir.resolve() != spec_path.parent.resolve():
+        # A town folder is self-contained: the env reads traffic counts from its town.yaml.
+        paths["spec"] = write_bytes_atomic(out_dir / "town.yaml", spec_path.read_bytes())
     net = read_net(paths["net"])
     unreachable = passenger_connectivity_problems(net)
     if unreachable:

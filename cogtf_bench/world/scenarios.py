@@ -14,7 +14,6 @@ scenario starts when the ego's route progress passes its ``trigger_index`` on th
 
 from __future__ import annotations
 
-import json
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -22,10 +21,9 @@ from typing import Any
 
 import numpy as np
 
+from cogtf_bench.planning.route_files import load_scenarios
 from cogtf_bench.world.simulation import SumoSimulation
 
-SCENARIO_TYPES = ("S1", "S3", "S4", "S7", "S8", "S9", "S10")
-SCENARIO_FORMAT = "cogtf-scenarios/1"
 # SUMO speed mode 7: keep safe gaps and physical limits but ignore right of way and red lights.
 SPEED_MODE_IGNORE_SIGNALS = 7
 
@@ -44,30 +42,21 @@ class ScenarioDefinition:
     params: dict[str, Any] = field(default_factory=dict)
 
 
-def load_scenarios(path: str | Path) -> dict[str, list[ScenarioDefinition]]:
-    """Scenario definitions per route id from a ``*_scenarios.json`` file."""
-    path = Path(path)
-    try:
-        payload = json.loads(path.read_text(encoding="utf-8"))
-    except (OSError, json.JSONDecodeError) as error:
-        raise ScenarioFileError(f"cannot read scenario file {path}: {error}") from error
-    if payload.get("format") != SCENARIO_FORMAT:
-        raise ScenarioFileError(
-            f"{path}: format is {payload.get('format')!r}, expected {SCENARIO_FORMAT!r}"
-        )
+def scenario_definitions(name_or_path: str | Path) -> dict[str, list[ScenarioDefinition]]:
+    """Scenario definitions per route id for a route set (name, or path of its XML/JSON file).
+
+    A route set without a scenario file has none. Reading and format checks are
+    :func:`cogtf_bench.planning.route_files.load_scenarios`'s; this adds typed parameters.
+    """
+    raw = load_scenarios(name_or_path)
     result: dict[str, list[ScenarioDefinition]] = {}
-    for route_id, entries in payload.get("routes", {}).items():
+    for route_id, entries in raw.items():
         parsed = []
         for i, entry in enumerate(entries):
-            kind = entry.get("type")
-            if kind not in SCENARIO_TYPES:
-                raise ScenarioFileError(
-                    f"{path}: route {route_id} scenario {i} has type {kind!r}; valid: {', '.join(SCENARIO_TYPES)}"
-                )
             try:
                 parsed.append(
                     ScenarioDefinition(
-                        type=kind,
+                        type=entry["type"],
                         trigger_index=int(entry["trigger_index"]),
                         trigger=(float(entry["trigger"][0]), float(entry["trigger"][1])),
                         params=dict(entry.get("params", {})),
@@ -75,7 +64,7 @@ def load_scenarios(path: str | Path) -> dict[str, list[ScenarioDefinition]]:
                 )
             except (KeyError, TypeError, ValueError, IndexError) as error:
                 raise ScenarioFileError(
-                    f"{path}: route {route_id} scenario {i}: {error!r}"
+                    f"scenarios of {name_or_path}: route {route_id} scenario {i} is malformed ({error!r})"
                 ) from error
         result[str(route_id)] = sorted(parsed, key=lambda d: d.trigger_index)
     return result

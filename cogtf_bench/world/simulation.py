@@ -87,7 +87,7 @@ PEDESTRIAN_WIDTH = 0.6
 PEDESTRIAN_HEIGHT = 1.75
 
 
-@dataclass
+@dataclass(eq=False)
 class ActorSnapshot:
     """Actors near the ego at one step, as parallel arrays (world frame, box centres).
 
@@ -101,6 +101,20 @@ class ActorSnapshot:
     boxes: np.ndarray
     speeds: np.ndarray
     heights: np.ndarray
+
+    def __eq__(self, other: object) -> bool:
+        if not isinstance(other, ActorSnapshot):
+            return NotImplemented
+        return (
+            self.ids == other.ids
+            and self.types == other.types
+            and np.array_equal(self.kinds, other.kinds)
+            and np.array_equal(self.boxes, other.boxes)
+            and np.array_equal(self.speeds, other.speeds)
+            and np.array_equal(self.heights, other.heights)
+        )
+
+    __hash__ = None  # mutable arrays inside
 
     @classmethod
     def empty(cls) -> ActorSnapshot:

@@ -1,0 +1,102 @@
+"""RoadNetwork: lane raster, stop lines, connections, loading speed."""
+
+from __future__ import annotations
+
+import math
+import time
+
+import numpy as np
+import pytest
+from small_net import build_small_net
+
+from cogtf_bench.resources import envs_dir
+from cogtf_bench.world import road_network
+from cogtf_bench.world.road_network import JUNCTION, OFF_ROAD, RoadNetwork
+
+
+@pytest.fixture(scope="module")
+def small(tmp_path_factory) -> RoadNetwork:
+    return RoadNetwork.load(build_small_net(tmp_path_factory.mktemp("grid")))
+
+
+def _lane_middle(lane) -> np.ndarray:
+    cum = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(lane.shape, axis=0).T))])
+    s = cum[-1] / 2
+    return np.array([np.interp(s, cum, lane.shape[:, 0]), np.interp(s, cum, lane.shape[:, 1])])
+
+
+def test_lanes_and_edges(small: RoadNetwork) -> None:
+    assert len(small.drivable_edges) == 24
+    lane = small.lane("e00_01_1")
+    assert lane.allows_passenger and not lane.is_internal and lane.edge_id == "e00_01"
+    assert small.lane("e00_01_0").is_sidewalk
+    assert small.lanes[small.lane_index_of["e00_01_1"]] is lane
+    assert small.crossings and small.sidewalk_lanes
+    x0, y0, x1, y1 = small.bounds
+    assert x0 < 1000 < x1 and y0 < 2000 < y1  # world coordinates, not normalised
+    tls = {j.id: j.tls_id for j in small.junctions}
+    assert tls["n11"] == "n11" and tls["n00"] is None
+
+
+def test_lane_at_centres_and_off_road(small: RoadNetwork) -> None:
+    for lane in small.lanes:
+        if lane.function == "" and lane.allows_passenger:
+            assert small.lane_at(*_lane_middle(lane)) == lane.index, lane.id
+    assert small.lane_at(1075.0, 2075.0) == OFF_ROAD  # middle of a block
+    assert small.lane_at(-1e6, 5.0) == OFF_ROAD
+    assert small.lane_at(1150.0, 2150.0) == JUNCTION  # centre of the signalised junction
+    sidewalk = small.lane("e00_01_0")
+    assert small.is_sidewalk_at(*_lane_middle(sidewalk))
+    assert not small.is_sidewalk_at(*_lane_middle(small.lane("e00_01_1")))
+
+
+def test_lane_at_is_fast(small: RoadNetwork) -> None:
+    rng = np.random.default_rng(0)
+    points = rng.uniform([950, 1950], [1350, 2350], size=(20000, 2)).tolist()
+    lane_at = small.lane_at
+    start = time.perf_counter()
+    for x, y in points:
+        lane_at(x, y)
+    per_call = (time.perf_counter() - start) / len(points)
+    assert per_call < 5e-6  # target 3 µs; margin for slow CI machines
+
+
+def test_stop_lines_at_ends_of_signalised_lanes(small: RoadNetwork) -> None:
+    assert small.stop_lines
+    for line in small.stop_lines:
+        lane = small.lane(line.lane_id)
+        assert any(c.tls_id == line.tls_id for c in small.connections_from(lane.id))
+        cx, cy = line.centre
+        assert math.hypot(cx - lane.shape[-1, 0], cy - lane.shape[-1, 1]) < 1e-6
+        width = math.hypot(line.p1[0] - line.p0[0], line.p1[1] - line.p0[1])
+        assert width == pytest.approx(lane.width)
+        assert line in small.stop_lines_near(cx + 3.0, cy - 2.0, 10.0)
+    # Every signalised incoming passenger lane has one; unsignalised ones have none.
+    lanes = {line.lane_id for line in small.stop_lines}
+    assert "e01_11_1" in lanes and "e01_00_1" not in lanes
+
+
+def test_connections(small: RoadNetwork) -> None:
+    conns = small.connections_from("e01_11_2")  # eastbound into n11, left lane
+    assert conns
+    for to_lane, via, direction, tls_id, link_index in conns:
+        assert small.lane(via).is_internal
+        assert direction in road_network.DIRECTIONS
+        assert tls_id == "n11" and link_index >= 0
+        assert small.lane(to_lane).edge_id.startswith("e11_")
+
+
+def test_load_is_cached(small: RoadNetwork) -> None:
+    assert RoadNetwork.load(small.path) is small
+
+
+@pytest.mark.skipif(not (envs_dir() / "Town05" / "Town05.net.xml").is_file(), reason="no Town05")
+def test_town05_loads_fast() -> None:
+    start = time.perf_counter()
+    network = road_network._build((envs_dir() / "Town05" / "Town05.net.xml").resolve())
+    assert time.perf_counter() - start < 2.0
+    assert len(network.stop_lines) > 20
+    for line in network.stop_lines[:20]:
+        lane = network.lane(line.lane_id)
+        inside = np.array(lane.shape[-1]) - 1.0 * np.array([math.cos(line.yaw), math.sin(line.yaw)])
+        assert network.lane_at(*inside) == lane.index
