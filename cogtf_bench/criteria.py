@@ -168,8 +168,12 @@ class CriteriaConfig:
     def validate(self) -> None:
         """Raise :class:`ConfigError` on values that make no sense."""
         positive = (
-            "seconds_per_metre", "completion_distance_m", "deviation_distance_m",
-            "deviation_safe_distance_m", "blocked_time_s", "collision_max_area_m",
+            "seconds_per_metre",
+            "completion_distance_m",
+            "deviation_distance_m",
+            "deviation_safe_distance_m",
+            "blocked_time_s",
+            "collision_max_area_m",
         )
         for name in positive:
             if not getattr(self, name) > 0:
@@ -178,10 +182,17 @@ class CriteriaConfig:
             if getattr(self, name) < 1:
                 raise ConfigError(f"{name} must be >= 1, got {getattr(self, name)!r}")
         if not 0 <= self.completion_percentage <= 100:
-            raise ConfigError(f"completion_percentage must be in [0, 100], got "
-                              f"{self.completion_percentage!r}")
-        for name in ("timeout_offset_s", "blocked_speed_mps", "collision_min_area_m",
-                     "collision_max_id_time_s", "red_light_passage_m", "deviation_max_percentage"):
+            raise ConfigError(
+                f"completion_percentage must be in [0, 100], got {self.completion_percentage!r}"
+            )
+        for name in (
+            "timeout_offset_s",
+            "blocked_speed_mps",
+            "collision_min_area_m",
+            "collision_max_id_time_s",
+            "red_light_passage_m",
+            "deviation_max_percentage",
+        ):
             if getattr(self, name) < 0:
                 raise ConfigError(f"{name} must be >= 0, got {getattr(self, name)!r}")
 
@@ -210,8 +221,9 @@ class CollisionMonitor:
     environment bug).
     """
 
-    def __init__(self, min_area_m: float = 3.0, max_area_m: float = 5.0,
-                 max_id_time_s: float = 5.0):
+    def __init__(
+        self, min_area_m: float = 3.0, max_area_m: float = 5.0, max_id_time_s: float = 5.0
+    ):
         self._min_area2 = min_area_m * min_area_m
         self._max_area2 = max_area_m * max_area_m
         self._max_id_time = max_id_time_s
@@ -220,14 +232,21 @@ class CollisionMonitor:
         self.last_time = 0.0
         self.count = 0
 
-    def step(self, t: float, x: float, y: float, contacts: Sequence[Contact],
-             events: list[CriteriaEvent] | None = None) -> list[CriteriaEvent]:
+    def step(
+        self,
+        t: float,
+        x: float,
+        y: float,
+        contacts: Sequence[Contact],
+        events: list[CriteriaEvent] | None = None,
+    ) -> list[CriteriaEvent]:
         if events is None:
             events = []
         if self.registered:
             max2 = self._max_area2
-            self.registered = [p for p in self.registered
-                               if (p[0] - x) ** 2 + (p[1] - y) ** 2 <= max2]
+            self.registered = [
+                p for p in self.registered if (p[0] - x) ** 2 + (p[1] - y) ** 2 <= max2
+            ]
         if self.last_id is not None and t - self.last_time > self._max_id_time:
             self.last_id = None
         if not contacts:
@@ -235,8 +254,10 @@ class CollisionMonitor:
         for other_id, kind, cx, cy in contacts:
             key = COLLISION_KINDS.get(kind)
             if key is None:
-                raise ValueError(f"unknown collision kind {kind!r} for actor {other_id!r}; "
-                                 f"expected one of {sorted(COLLISION_KINDS)}")
+                raise ValueError(
+                    f"unknown collision kind {kind!r} for actor {other_id!r}; "
+                    f"expected one of {sorted(COLLISION_KINDS)}"
+                )
             if other_id == self.last_id:
                 continue
             min2 = self._min_area2
@@ -246,8 +267,9 @@ class CollisionMonitor:
             self.last_id = other_id
             self.last_time = t
             self.count += 1
-            message = (f"Agent collided against object with type={kind} and id={other_id} "
-                       f"at {_at(x, y)}")
+            message = (
+                f"Agent collided against object with type={kind} and id={other_id} at {_at(x, y)}"
+            )
             events.append(CriteriaEvent(key, message, t, x, y, other_id, kind, cx, cy))
         return events
 
@@ -270,8 +292,13 @@ class RedLightMonitor:
         self._last_progress = 0.0
         self.count = 0
 
-    def step(self, t: float, progress_m: float, crossings: Sequence[Crossing],
-             events: list[CriteriaEvent] | None = None) -> list[CriteriaEvent]:
+    def step(
+        self,
+        t: float,
+        progress_m: float,
+        crossings: Sequence[Crossing],
+        events: list[CriteriaEvent] | None = None,
+    ) -> list[CriteriaEvent]:
         """``progress_m``: metres of route passed so far (for the passage rule)."""
         if events is None:
             events = []
@@ -283,8 +310,17 @@ class RedLightMonitor:
             self.last_id = tls_id
             self._last_progress = progress_m
             self.count += 1
-            events.append(CriteriaEvent(RED_LIGHT, f"Agent ran a red light {tls_id} at {_at(x, y)}",
-                                        t, x, y, tls_id, "traffic_light"))
+            events.append(
+                CriteriaEvent(
+                    RED_LIGHT,
+                    f"Agent ran a red light {tls_id} at {_at(x, y)}",
+                    t,
+                    x,
+                    y,
+                    tls_id,
+                    "traffic_light",
+                )
+            )
         return events
 
 
@@ -299,15 +335,27 @@ class StopSignMonitor:
     def __init__(self):
         self.count = 0
 
-    def step(self, t: float, violations: Sequence[StopViolation],
-             events: list[CriteriaEvent] | None = None) -> list[CriteriaEvent]:
+    def step(
+        self,
+        t: float,
+        violations: Sequence[StopViolation],
+        events: list[CriteriaEvent] | None = None,
+    ) -> list[CriteriaEvent]:
         if events is None:
             events = []
         for stop_id, x, y in violations:
             self.count += 1
-            events.append(CriteriaEvent(STOP_INFRACTION,
-                                        f"Agent ran a stop with id={stop_id} at {_at(x, y)}",
-                                        t, x, y, stop_id, "stop"))
+            events.append(
+                CriteriaEvent(
+                    STOP_INFRACTION,
+                    f"Agent ran a stop with id={stop_id} at {_at(x, y)}",
+                    t,
+                    x,
+                    y,
+                    stop_id,
+                    "stop",
+                )
+            )
         return events
 
 
@@ -325,8 +373,14 @@ class RouteProgress:
     ``points``: (N, 2) world metres; ``cumulative``: (N,) metres along the route, from 0.
     """
 
-    def __init__(self, points: np.ndarray, cumulative: np.ndarray, window: int = 4,
-                 completion_percentage: float = 99.0, completion_distance_m: float = 10.0):
+    def __init__(
+        self,
+        points: np.ndarray,
+        cumulative: np.ndarray,
+        window: int = 4,
+        completion_percentage: float = 99.0,
+        completion_distance_m: float = 10.0,
+    ):
         points = np.asarray(points, dtype=np.float64)
         cumulative = np.asarray(cumulative, dtype=np.float64)
         if points.ndim != 2 or points.shape[1] != 2 or len(points) < 2:
@@ -415,14 +469,17 @@ class OutsideLanesMonitor:
             self.outside_m += progress_delta_m
             self.outside_odometer_m += distance_m
 
-    def finish(self, t: float, x: float, y: float,
-               events: list[CriteriaEvent] | None = None) -> list[CriteriaEvent]:
+    def finish(
+        self, t: float, x: float, y: float, events: list[CriteriaEvent] | None = None
+    ) -> list[CriteriaEvent]:
         if events is None:
             events = []
         if self.outside_m > 0:
             pct = self.percentage
-            message = (f"Agent went outside its route lanes for about {round(self.outside_m, 3)} "
-                       f"meters ({round(pct, 2)}% of the completed route)")
+            message = (
+                f"Agent went outside its route lanes for about {round(self.outside_m, 3)} "
+                f"meters ({round(pct, 2)}% of the completed route)"
+            )
             events.append(CriteriaEvent(OUTSIDE_ROUTE_LANES, message, t, x, y, value=pct))
         return events
 
@@ -436,8 +493,14 @@ class InRouteMonitor:
     ``max_percentage`` (30 %) of the route length (the leaderboard's second rule).
     """
 
-    def __init__(self, progress: RouteProgress, window: int = 5, max_distance_m: float = 30.0,
-                 safe_distance_m: float = 15.0, max_percentage: float = 30.0):
+    def __init__(
+        self,
+        progress: RouteProgress,
+        window: int = 5,
+        max_distance_m: float = 30.0,
+        safe_distance_m: float = 15.0,
+        max_percentage: float = 30.0,
+    ):
         self._route = progress  # shares the point lists
         self._window = window
         self._max2 = max_distance_m * max_distance_m
@@ -514,26 +577,40 @@ class RouteCriteria:
     ended, call :meth:`finish` for the end-of-route event; :meth:`record` gives the record.
     """
 
-    def __init__(self, points: np.ndarray, cumulative: np.ndarray,
-                 route_length: float | None = None, config: CriteriaConfig | None = None):
+    def __init__(
+        self,
+        points: np.ndarray,
+        cumulative: np.ndarray,
+        route_length: float | None = None,
+        config: CriteriaConfig | None = None,
+    ):
         self.config = config = config or CriteriaConfig()
         config.validate()
-        self.progress = RouteProgress(points, cumulative, config.completion_window,
-                                      config.completion_percentage, config.completion_distance_m)
+        self.progress = RouteProgress(
+            points,
+            cumulative,
+            config.completion_window,
+            config.completion_percentage,
+            config.completion_distance_m,
+        )
         self.route_length = float(self.progress.total if route_length is None else route_length)
-        self.collisions = CollisionMonitor(config.collision_min_area_m,
-                                           config.collision_max_area_m,
-                                           config.collision_max_id_time_s)
+        self.collisions = CollisionMonitor(
+            config.collision_min_area_m, config.collision_max_area_m, config.collision_max_id_time_s
+        )
         self.red_lights = RedLightMonitor(config.red_light_passage_m)
         self.stop_signs = StopSignMonitor()
         self.outside_lanes = OutsideLanesMonitor()
-        self.in_route = InRouteMonitor(self.progress, config.deviation_window,
-                                       config.deviation_distance_m,
-                                       config.deviation_safe_distance_m,
-                                       config.deviation_max_percentage)
+        self.in_route = InRouteMonitor(
+            self.progress,
+            config.deviation_window,
+            config.deviation_distance_m,
+            config.deviation_safe_distance_m,
+            config.deviation_max_percentage,
+        )
         self.blocked = BlockedMonitor(config.blocked_speed_mps, config.blocked_time_s)
-        self.timeout = TimeoutMonitor(config.seconds_per_metre * self.progress.total
-                                      + config.timeout_offset_s)
+        self.timeout = TimeoutMonitor(
+            config.seconds_per_metre * self.progress.total + config.timeout_offset_s
+        )
         self.events: list[CriteriaEvent] = []
         self.done = False
         self.reason = ""  # "route_completed", "route_dev", "vehicle_blocked" or "route_timeout"
@@ -545,10 +622,18 @@ class RouteCriteria:
 
     # -- per step ------------------------------------------------------------------------------
 
-    def step(self, t: float, x: float, y: float, speed: float, distance: float = 0.0,
-             outside_lanes: bool = False, contacts: Sequence[Contact] = (),
-             red_light_crossings: Sequence[Crossing] = (),
-             stop_violations: Sequence[StopViolation] = ()) -> list[CriteriaEvent]:
+    def step(
+        self,
+        t: float,
+        x: float,
+        y: float,
+        speed: float,
+        distance: float = 0.0,
+        outside_lanes: bool = False,
+        contacts: Sequence[Contact] = (),
+        red_light_crossings: Sequence[Crossing] = (),
+        stop_violations: Sequence[StopViolation] = (),
+    ) -> list[CriteriaEvent]:
         """Feed one simulation step; returns the events new at this step (usually empty).
 
         Args:
@@ -579,8 +664,9 @@ class RouteCriteria:
         delta = progress.step(x, y)
         self.outside_lanes.step(delta, distance, outside_lanes)
         if red_light_crossings:
-            self.red_lights.step(t, progress.cumulative[progress.index], red_light_crossings,
-                                 events)
+            self.red_lights.step(
+                t, progress.cumulative[progress.index], red_light_crossings, events
+            )
         if stop_violations:
             self.stop_signs.step(t, stop_violations, events)
         # The in-route tracker follows the ego even after completion is decided, but a completed
@@ -661,8 +747,14 @@ class RouteCriteria:
                 out[event.kind].append(event.message)
         return out
 
-    def record(self, route_id: str, index: int, duration_game: float, duration_system: float,
-               status_override: str | None = None) -> dict:
+    def record(
+        self,
+        route_id: str,
+        index: int,
+        duration_game: float,
+        duration_system: float,
+        status_override: str | None = None,
+    ) -> dict:
         """The leaderboard 1.0 route record of this run (see :func:`scoring.route_record`).
 
         ``status_override`` replaces the status, e.g. ``"Failed - Agent crashed"`` or

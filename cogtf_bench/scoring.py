@@ -76,7 +76,10 @@ CRASH_STATUSES = (STATUS_SIMULATION_CRASHED, STATUS_AGENT_CRASHED)
 ENTRY_STATUSES = ("Started", "Finished", "Crashed")
 # What leaderboard 1.0 itself may also write; accepted when loading a file.
 _KNOWN_ENTRY_STATUSES = ENTRY_STATUSES + (
-    "Finished with missing data", "Finished with agent errors", "Rejected", "Invalid",
+    "Finished with missing data",
+    "Finished with agent errors",
+    "Rejected",
+    "Invalid",
 )
 
 LABELS = [
@@ -203,8 +206,18 @@ def crashed_record(
     the evaluation goes on and the mean counts it."""
     if status not in CRASH_STATUSES:
         raise ValueError(f"crashed_record status must be one of {list(CRASH_STATUSES)}")
-    return route_record(route_id, index, status, infractions, 0.0, route_length,
-                        duration_game, duration_system, 0.0, 0.0)
+    return route_record(
+        route_id,
+        index,
+        status,
+        infractions,
+        0.0,
+        route_length,
+        duration_game,
+        duration_system,
+        0.0,
+        0.0,
+    )
 
 
 def record_distance_km(record: Mapping[str, Any]) -> float:
@@ -254,8 +267,9 @@ def global_record(records: Sequence[Mapping[str, Any]]) -> dict:
     columns = {key: [float(r["scores"][key]) for r in records] for key in SCORE_KEYS}
     totals = {key: sum(len(r["infractions"][key]) for r in records) for key in INFRACTION_KEYS}
     km = sum(record_distance_km(r) for r in records)
-    exceptions = [[r["route_id"], r["index"], r["status"]] for r in records
-                  if r["status"] != STATUS_COMPLETED]
+    exceptions = [
+        [r["route_id"], r["index"], r["status"]] for r in records if r["status"] != STATUS_COMPLETED
+    ]
     return {
         "index": -1,
         "route_id": -1,
@@ -269,8 +283,9 @@ def global_record(records: Sequence[Mapping[str, Any]]) -> dict:
             "num_records": count,
         },
         "infractions_total": totals,
-        "infractions_per_route": {key: totals[key] / count if count else 0.0
-                                  for key in INFRACTION_KEYS},
+        "infractions_per_route": {
+            key: totals[key] / count if count else 0.0 for key in INFRACTION_KEYS
+        },
     }
 
 
@@ -303,8 +318,12 @@ def _sort_key(record: Mapping[str, Any]) -> tuple:
     return (record["index"], str(record["route_id"]))
 
 
-def build_results(records: Iterable[Mapping[str, Any]], total: int,
-                  sensors: Sequence[Any] = (), entry_status: str | None = None) -> dict:
+def build_results(
+    records: Iterable[Mapping[str, Any]],
+    total: int,
+    sensors: Sequence[Any] = (),
+    entry_status: str | None = None,
+) -> dict:
     """The full checkpoint JSON for ``records`` out of ``total`` planned route runs.
 
     Records are sorted by index. ``entry_status`` defaults to "Finished" when every planned run
@@ -315,8 +334,9 @@ def build_results(records: Iterable[Mapping[str, Any]], total: int,
     if entry_status is None:
         entry_status = "Finished" if len(records) >= total else "Started"
     if entry_status not in ENTRY_STATUSES:
-        raise ValueError(f"entry_status must be one of {list(ENTRY_STATUSES)}, "
-                         f"got {entry_status!r}")
+        raise ValueError(
+            f"entry_status must be one of {list(ENTRY_STATUSES)}, got {entry_status!r}"
+        )
     results = empty_results(total, sensors)
     results["_checkpoint"]["records"] = records
     results["_checkpoint"]["progress"] = [len(records), int(total)]
@@ -365,23 +385,34 @@ def validate_record(record: Any, path: Path, where: str) -> None:
     _require(isinstance(record, dict), path, where, "a record must be an object")
     for name in ("index", "route_id", "status", "infractions", "scores", "meta"):
         _require(name in record, path, where, f"missing key {name!r}")
-    _require(isinstance(record["index"], int) and not isinstance(record["index"], bool)
-             and record["index"] >= 0, path, f"{where}.index", "must be an integer >= 0")
+    _require(
+        isinstance(record["index"], int)
+        and not isinstance(record["index"], bool)
+        and record["index"] >= 0,
+        path,
+        f"{where}.index",
+        "must be an integer >= 0",
+    )
     _require(isinstance(record["status"], str), path, f"{where}.status", "must be a string")
     infractions = record["infractions"]
     _require(isinstance(infractions, dict), path, f"{where}.infractions", "must be an object")
     for key in INFRACTION_KEYS:
         value = infractions.get(key)
-        _require(isinstance(value, list) and all(isinstance(m, str) for m in value), path,
-                 f"{where}.infractions.{key}", "must be a list of message strings")
+        _require(
+            isinstance(value, list) and all(isinstance(m, str) for m in value),
+            path,
+            f"{where}.infractions.{key}",
+            "must be a list of message strings",
+        )
     scores = record["scores"]
     _require(isinstance(scores, dict), path, f"{where}.scores", "must be an object")
     for key in SCORE_KEYS:
         _require(_is_number(scores.get(key)), path, f"{where}.scores.{key}", "must be a number")
     meta = record["meta"]
     _require(isinstance(meta, dict), path, f"{where}.meta", "must be an object")
-    _require(_is_number(meta.get("route_length")), path, f"{where}.meta.route_length",
-             "must be a number")
+    _require(
+        _is_number(meta.get("route_length")), path, f"{where}.meta.route_length", "must be a number"
+    )
 
 
 def load_results(path: str | os.PathLike) -> dict:
@@ -399,29 +430,48 @@ def load_results(path: str | os.PathLike) -> dict:
     try:
         data = json.loads(text)
     except json.JSONDecodeError as error:
-        raise ResultsError(f"{path}: not valid JSON at line {error.lineno} column "
-                           f"{error.colno}: {error.msg}") from None
+        raise ResultsError(
+            f"{path}: not valid JSON at line {error.lineno} column {error.colno}: {error.msg}"
+        ) from None
     _require(isinstance(data, dict), path, "top level", "must be an object")
-    _require(isinstance(data.get("_checkpoint"), dict), path, "_checkpoint",
-             "missing or not an object")
+    _require(
+        isinstance(data.get("_checkpoint"), dict), path, "_checkpoint", "missing or not an object"
+    )
     checkpoint = data["_checkpoint"]
     records = checkpoint.get("records")
     _require(isinstance(records, list), path, "_checkpoint.records", "missing or not a list")
     progress = checkpoint.get("progress")
-    _require(isinstance(progress, list) and len(progress) == 2
-             and all(isinstance(v, int) and not isinstance(v, bool) and v >= 0 for v in progress),
-             path, "_checkpoint.progress", "must be [done, total] with integers >= 0")
-    _require(isinstance(checkpoint.get("global_record", {}), dict), path,
-             "_checkpoint.global_record", "must be an object")
+    _require(
+        isinstance(progress, list)
+        and len(progress) == 2
+        and all(isinstance(v, int) and not isinstance(v, bool) and v >= 0 for v in progress),
+        path,
+        "_checkpoint.progress",
+        "must be [done, total] with integers >= 0",
+    )
+    _require(
+        isinstance(checkpoint.get("global_record", {}), dict),
+        path,
+        "_checkpoint.global_record",
+        "must be an object",
+    )
     entry = data.get("entry_status")
-    _require(entry in _KNOWN_ENTRY_STATUSES, path, "entry_status",
-             f"{entry!r} is not one of {list(_KNOWN_ENTRY_STATUSES)}")
+    _require(
+        entry in _KNOWN_ENTRY_STATUSES,
+        path,
+        "entry_status",
+        f"{entry!r} is not one of {list(_KNOWN_ENTRY_STATUSES)}",
+    )
     seen: dict[tuple, int] = {}
     for number, record in enumerate(records):
         where = f"_checkpoint.records[{number}]"
         validate_record(record, path, where)
         key = (record["route_id"], record["index"])
-        _require(key not in seen, path, where,
-                 f"duplicate (route_id, index) {key!r}, also in records[{seen.get(key)}]")
+        _require(
+            key not in seen,
+            path,
+            where,
+            f"duplicate (route_id, index) {key!r}, also in records[{seen.get(key)}]",
+        )
         seen[key] = number
     return data

@@ -37,9 +37,23 @@ def build_small_net(folder: Path) -> Path:
     (folder / "grid.edg.xml").write_text("<edges>\n" + "\n".join(edges) + "\n</edges>\n")
     out = folder / "grid.net.xml"
     subprocess.run(
-        [sumo_binary("netconvert"), "-n", str(folder / "grid.nod.xml"), "-e",
-         str(folder / "grid.edg.xml"), "-o", str(out), "--offset.disable-normalization", "true",
-         "--crossings.guess", "true", "--no-warnings", "true"],
-        check=True, env=sumo_subprocess_env(), capture_output=True,
+        [
+            sumo_binary("netconvert"),
+            "-n",
+            str(folder / "grid.nod.xml"),
+            "-e",
+            str(folder / "grid.edg.xml"),
+            "-o",
+            str(out),
+            "--offset.disable-normalization",
+            "true",
+            "--crossings.guess",
+            "true",
+            "--no-warnings",
+            "true",
+        ],
+        check=True,
+        env=sumo_subprocess_env(),
+        capture_output=True,
     )
     return out

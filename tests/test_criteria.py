@@ -22,8 +22,16 @@ def straight(length: int, **config) -> C.RouteCriteria:
     return C.RouteCriteria(points, xs.copy(), config=C.CriteriaConfig(**config))
 
 
-def drive_to(crit: C.RouteCriteria, x_end: float, t: float, y: float = 0.0, speed: float = 10.0,
-             dt: float = 0.05, dx: float = 0.5, **step) -> tuple[float, list[C.CriteriaEvent]]:
+def drive_to(
+    crit: C.RouteCriteria,
+    x_end: float,
+    t: float,
+    y: float = 0.0,
+    speed: float = 10.0,
+    dt: float = 0.05,
+    dx: float = 0.5,
+    **step,
+) -> tuple[float, list[C.CriteriaEvent]]:
     """Drive along the route at dx metres per step from the criteria's last x to x_end."""
     events = []
     x = crit._x
@@ -165,7 +173,8 @@ def test_collision_message_and_kinds():
     events = mon.step(1.0, 1.0, 2.0, [("veh12", "vehicle", 1.5, 2.0)])
     assert events[0].kind == "collisions_vehicle"
     assert events[0].message == (
-        "Agent collided against object with type=vehicle and id=veh12 at (x=1.0, y=2.0, z=0.0)")
+        "Agent collided against object with type=vehicle and id=veh12 at (x=1.0, y=2.0, z=0.0)"
+    )
     assert (events[0].other_x, events[0].other_y) == (1.5, 2.0)
     ped = mon.step(2.0, 20.0, 0.0, [("p1", "pedestrian", 20, 0)])
     assert ped[0].kind == "collisions_pedestrian"
@@ -176,8 +185,9 @@ def test_collision_message_and_kinds():
 
 def test_same_actor_in_continuous_contact_counts_once_within_5_s():
     mon = C.CollisionMonitor()
-    n = sum(len(mon.step(0.05 * k, 0.0, 0.0, [("veh1", "vehicle", 0.0, 0.0)]))
-            for k in range(1, 81))  # 4 s of contact
+    n = sum(
+        len(mon.step(0.05 * k, 0.0, 0.0, [("veh1", "vehicle", 0.0, 0.0)])) for k in range(1, 81)
+    )  # 4 s of contact
     assert n == 1
 
 
@@ -270,14 +280,23 @@ def test_outside_lanes_percentage_of_the_completed_route_with_infractions():
         t += 0.05
         contacts = [("veh5", "vehicle", k + 1.0, 0.0)] if k == 30 else ()
         crossings = [("tls_0", "e_0", "r", 40.0, 2.0)] if k == 40 else ()
-        events = crit.step(t, k + 0.5, 0.0, 20.0, distance=1.0, outside_lanes=11 <= k <= 20,
-                           contacts=contacts, red_light_crossings=crossings)
+        events = crit.step(
+            t,
+            k + 0.5,
+            0.0,
+            20.0,
+            distance=1.0,
+            outside_lanes=11 <= k <= 20,
+            contacts=contacts,
+            red_light_crossings=crossings,
+        )
         assert all(e.kind != "outside_route_lanes" for e in events)
     assert crit.route_completion == pytest.approx(50.0)
     final = crit.finish()  # the env stops the episode; the outside-lanes event comes now
     assert [e.kind for e in final] == ["outside_route_lanes"]
     assert final[0].message == (
-        "Agent went outside its route lanes for about 10.0 meters (20.0% of the completed route)")
+        "Agent went outside its route lanes for about 10.0 meters (20.0% of the completed route)"
+    )
     assert final[0].value == pytest.approx(20.0)
     assert crit.finish() == []  # once
     record = crit.record("RouteScenario_1", 1, t, 0.5)
@@ -302,19 +321,32 @@ def test_record_with_several_infractions_on_a_completed_route():
     kinds = []
     for k in range(0, 101):
         t += 0.05
-        kinds += [e.kind for e in crit.step(t, k + 0.2, 0.0, 20.0, distance=1.0,
-                                            **feed.get(k, {}))]
-    assert kinds == ["collisions_vehicle", "collisions_vehicle", "collisions_pedestrian",
-                     "red_light", "route_completed"]
+        kinds += [e.kind for e in crit.step(t, k + 0.2, 0.0, 20.0, distance=1.0, **feed.get(k, {}))]
+    assert kinds == [
+        "collisions_vehicle",
+        "collisions_vehicle",
+        "collisions_pedestrian",
+        "red_light",
+        "route_completed",
+    ]
     record = crit.record("RouteScenario_2", 2, t, 1.5)
     assert record["status"] == "Completed"
     assert record["scores"] == pytest.approx(
-        {"score_route": 100.0, "score_penalty": 0.126, "score_composed": 12.6})
+        {"score_route": 100.0, "score_penalty": 0.126, "score_composed": 12.6}
+    )
     assert record["num_infractions"] == 4
     assert record["meta"]["route_length"] == pytest.approx(100.0)
     assert set(record["infractions"]) == {
-        "collisions_layout", "collisions_pedestrian", "collisions_vehicle", "outside_route_lanes",
-        "red_light", "route_dev", "route_timeout", "stop_infraction", "vehicle_blocked"}
+        "collisions_layout",
+        "collisions_pedestrian",
+        "collisions_vehicle",
+        "outside_route_lanes",
+        "red_light",
+        "route_dev",
+        "route_timeout",
+        "stop_infraction",
+        "vehicle_blocked",
+    }
 
 
 def test_crashed_route_records_zero():
@@ -328,8 +360,11 @@ def test_crashed_route_records_zero():
 
 def test_repeated_route_points_and_curves_are_handled():
     # An L-shaped route with a duplicated corner point.
-    pts = [(float(i), 0.0) for i in range(11)] + [(10.0, 0.0)] + [(10.0, float(j)) for j in
-                                                                   range(1, 11)]
+    pts = (
+        [(float(i), 0.0) for i in range(11)]
+        + [(10.0, 0.0)]
+        + [(10.0, float(j)) for j in range(1, 11)]
+    )
     pts = np.array(pts)
     cum = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(pts, axis=0).T))])
     crit = C.RouteCriteria(pts, cum)

@@ -34,7 +34,9 @@ def test_astar_matches_sumolib_on_200_pairs(small: RoadNetwork) -> None:
         edges = sorted(network.drivable_edges)
         a, b = rng.choice(edges), rng.choice(edges)
         net = network.sumo_net
-        expected_path, expected = net.getShortestPath(net.getEdge(a), net.getEdge(b), vClass="passenger")
+        expected_path, expected = net.getShortestPath(
+            net.getEdge(a), net.getEdge(b), vClass="passenger"
+        )
         if expected_path is None:
             with pytest.raises(NoPathError):
                 shortest_path(network, a, b)
@@ -55,7 +57,7 @@ def _check_continuous_and_connected(network: RoadNetwork, route) -> None:
     for lane_id in route.lane_ids[1:]:
         if lane_id != lanes[-1]:
             lanes.append(lane_id)
-    for a, b in zip(lanes, lanes[1:]):
+    for a, b in zip(lanes, lanes[1:], strict=False):
         la, lb = network.lane(a), network.lane(b)
         linked = any(b in (c.to_lane_id, c.via_lane_id) for c in network.connections_from(a))
         lane_change = la.edge_id == lb.edge_id and abs(la.lane_index - lb.lane_index) == 1
@@ -78,7 +80,7 @@ def test_dense_route_left_turn(small: RoadNetwork) -> None:
     turn = [i for i, o in enumerate(route.road_options) if o == RoadOption.LEFT]
     assert all(small.lane(route.lane_ids[i]).is_internal for i in turn)
     # The stop line sits where the route leaves the signalised lane, before the turn.
-    (index, tls_id, link_index, lane_id), = route.stop_lines
+    ((index, tls_id, link_index, lane_id),) = route.stop_lines
     assert tls_id == "n11" and lane_id == "e10_11_2" and link_index >= 0
     assert abs(index - turn[0]) <= 1
     # Yaw: heading north at the start and west at the end.
@@ -89,15 +91,23 @@ def test_dense_route_left_turn(small: RoadNetwork) -> None:
 def test_dense_route_right_and_straight(small: RoadNetwork) -> None:
     route = plan_route(
         small,
-        [(1155.0, 2030.0, math.pi / 2), (1250.0, 2154.0, 0.0), (1296.0, 2250.0, math.pi / 2),
-         (1050.0, 2296.0, math.pi)],
+        [
+            (1155.0, 2030.0, math.pi / 2),
+            (1250.0, 2154.0, 0.0),
+            (1296.0, 2250.0, math.pi / 2),
+            (1050.0, 2296.0, math.pi),
+        ],
     )
     _check_continuous_and_connected(small, route)
     options = route.road_options.tolist()
-    assert RoadOption.RIGHT in options and RoadOption.LEFT in options and RoadOption.STRAIGHT in options
+    assert (
+        RoadOption.RIGHT in options
+        and RoadOption.LEFT in options
+        and RoadOption.STRAIGHT in options
+    )
     assert route.edges == ["e10_11", "e11_21", "e21_22", "e22_12", "e12_02"]
     # The corner n22 is a bend, not a decision: its internal lanes are LANE_FOLLOW.
-    corner = [o for o, lane in zip(options, route.lane_ids) if lane.startswith(":n22")]
+    corner = [o for o, lane in zip(options, route.lane_ids, strict=True) if lane.startswith(":n22")]
     assert corner and set(corner) == {RoadOption.LANE_FOLLOW}
     assert len(route.keypoint_indices) == 4
     assert route.keypoint_indices == sorted(route.keypoint_indices)

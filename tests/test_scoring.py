@@ -14,18 +14,37 @@ def infr(**counts: int) -> dict[str, list[str]]:
     return {key: [f"{key} #{i}" for i in range(n)] for key, n in counts.items()}
 
 
-def record(index: int, rc: float, route_length: float = 100.0, status: str = "Failed",
-           distance: float | None = None, outside: float = 0.0, **counts: int) -> dict:
-    return S.route_record(f"RouteScenario_{index}", index, status, infr(**counts), rc,
-                          route_length, 10.0, 1.0, outside, distance)
+def record(
+    index: int,
+    rc: float,
+    route_length: float = 100.0,
+    status: str = "Failed",
+    distance: float | None = None,
+    outside: float = 0.0,
+    **counts: int,
+) -> dict:
+    return S.route_record(
+        f"RouteScenario_{index}",
+        index,
+        status,
+        infr(**counts),
+        rc,
+        route_length,
+        10.0,
+        1.0,
+        outside,
+        distance,
+    )
 
 
 def test_penalty_products():
-    assert S.infraction_penalty({"collisions_vehicle": 2, "collisions_pedestrian": 1,
-                                 "red_light": 1}) == pytest.approx(0.6 ** 2 * 0.5 * 0.7)  # 0.126
+    assert S.infraction_penalty(
+        {"collisions_vehicle": 2, "collisions_pedestrian": 1, "red_light": 1}
+    ) == pytest.approx(0.6**2 * 0.5 * 0.7)  # 0.126
     # 1 layout + 1 stop sign + 10 % outside route lanes: 0.65 * 0.8 * 0.9 = 0.468
-    assert S.infraction_penalty({"collisions_layout": 1, "stop_infraction": 1}, 10.0) == \
-        pytest.approx(0.468)
+    assert S.infraction_penalty(
+        {"collisions_layout": 1, "stop_infraction": 1}, 10.0
+    ) == pytest.approx(0.468)
     # route_dev / timeout / blocked carry no penalty
     assert S.infraction_penalty({"route_dev": 1, "route_timeout": 1, "vehicle_blocked": 1}) == 1.0
 
@@ -36,8 +55,12 @@ def test_route_record_format_and_scores():
     assert list(r["infractions"]) == list(S.INFRACTION_KEYS)
     assert r["scores"]["score_penalty"] == pytest.approx(0.126)
     assert r["scores"]["score_composed"] == pytest.approx(80 * 0.126)  # 10.08
-    assert r["meta"] == {"route_length": 100.0, "duration_game": 10.0, "duration_system": 1.0,
-                         "outside_route_lanes_percentage": 0.0}
+    assert r["meta"] == {
+        "route_length": 100.0,
+        "duration_game": 10.0,
+        "duration_system": 1.0,
+        "outside_route_lanes_percentage": 0.0,
+    }
     assert r["num_infractions"] == 4
     with pytest.raises(ValueError, match="unknown route status"):
         S.route_record("r", 0, "Finished", {}, 10.0, 100.0, 0.0, 0.0)
@@ -59,32 +82,49 @@ def test_crashed_route_scores_zero_and_is_recorded():
 
 def test_global_means_and_sample_std():
     # RC 100, 80, 60; IP 1, 0.6, 0.5 * 0.7 = 0.35; DS 100, 48, 21.
-    records = [record(0, 100.0, status="Completed"), record(1, 80.0, collisions_vehicle=1),
-               record(2, 60.0, collisions_pedestrian=1, red_light=1)]
+    records = [
+        record(0, 100.0, status="Completed"),
+        record(1, 80.0, collisions_vehicle=1),
+        record(2, 60.0, collisions_pedestrian=1, red_light=1),
+    ]
     g = S.global_record(records)
     assert g["scores"]["score_route"] == pytest.approx(80.0)
     assert g["scores"]["score_penalty"] == pytest.approx(0.65)
     assert g["scores"]["score_composed"] == pytest.approx(169 / 3)  # 56.33, not 80 * 0.65 = 52
     assert g["scores_std_dev"]["score_route"] == pytest.approx(20.0)  # sqrt((400+0+400)/2)
     assert g["scores_std_dev"]["score_penalty"] == pytest.approx(
-        math.sqrt((0.35 ** 2 + 0.05 ** 2 + 0.3 ** 2) / 2))
+        math.sqrt((0.35**2 + 0.05**2 + 0.3**2) / 2)
+    )
     ds_mean = 169 / 3
     assert g["scores_std_dev"]["score_composed"] == pytest.approx(
-        math.sqrt(((100 - ds_mean) ** 2 + (48 - ds_mean) ** 2 + (21 - ds_mean) ** 2) / 2))
+        math.sqrt(((100 - ds_mean) ** 2 + (48 - ds_mean) ** 2 + (21 - ds_mean) ** 2) / 2)
+    )
     assert (g["route_id"], g["index"], g["status"]) == (-1, -1, "Failed")
-    assert g["meta"]["exceptions"] == [["RouteScenario_1", 1, "Failed"],
-                                       ["RouteScenario_2", 2, "Failed"]]
+    assert g["meta"]["exceptions"] == [
+        ["RouteScenario_1", 1, "Failed"],
+        ["RouteScenario_2", 2, "Failed"],
+    ]
     one = S.global_record(records[:1])
-    assert one["scores_std_dev"] == {"score_route": 0.0, "score_penalty": 0.0,
-                                     "score_composed": 0.0}
+    assert one["scores_std_dev"] == {
+        "score_route": 0.0,
+        "score_penalty": 0.0,
+        "score_composed": 0.0,
+    }
     assert one["status"] == "Completed"
 
 
 def test_infractions_per_km_are_totals_over_total_km():
     # Route A: 1.0 km driven (odometer), 2 vehicle collisions, 1 red light.
     # Route B: no odometer -> 500 m * 60 % = 0.3 km, 1 vehicle collision, 1 red light.
-    a = record(0, 100.0, route_length=1000.0, status="Completed", distance=1000.0,
-               collisions_vehicle=2, red_light=1)
+    a = record(
+        0,
+        100.0,
+        route_length=1000.0,
+        status="Completed",
+        distance=1000.0,
+        collisions_vehicle=2,
+        red_light=1,
+    )
     b = record(1, 60.0, route_length=500.0, collisions_vehicle=1, red_light=1)
     g = S.global_record([a, b])
     assert g["meta"]["distance_driven_km"] == pytest.approx(1.3)
@@ -104,8 +144,14 @@ def test_zero_distance_does_not_divide_by_zero():
 def test_checkpoint_layout_progress_and_entry_status():
     records = [record(1, 50.0, collisions_vehicle=1), record(0, 100.0, status="Completed")]
     partial = S.build_results(records, total=3, sensors=[{"id": "rgb"}])
-    assert set(partial) == {"_checkpoint", "entry_status", "eligible", "sensors", "values",
-                            "labels"}
+    assert set(partial) == {
+        "_checkpoint",
+        "entry_status",
+        "eligible",
+        "sensors",
+        "values",
+        "labels",
+    }
     assert partial["_checkpoint"]["progress"] == [2, 3]
     assert [r["index"] for r in partial["_checkpoint"]["records"]] == [0, 1]  # sorted by index
     assert partial["entry_status"] == "Started" and partial["eligible"] is False
@@ -130,13 +176,19 @@ def test_merge_record_replaces_same_route_and_index():
     assert results["_checkpoint"]["progress"] == [3, 3]
     assert results["entry_status"] == "Finished"
     assert results["_checkpoint"]["global_record"]["scores"]["score_route"] == pytest.approx(
-        (100 + 40 + 60) / 3)
+        (100 + 40 + 60) / 3
+    )
 
 
 def test_checkpoint_round_trip(tmp_path):
     path = tmp_path / "results" / "town05_short.json"
-    results = S.build_results([record(0, 100.0, status="Completed", distance=101.0),
-                               S.crashed_record("RouteScenario_1", 1, 90.0)], total=2)
+    results = S.build_results(
+        [
+            record(0, 100.0, status="Completed", distance=101.0),
+            S.crashed_record("RouteScenario_1", 1, 90.0),
+        ],
+        total=2,
+    )
     S.save_results(path, results)
     assert S.load_results(path) == json.loads(json.dumps(results))
     assert not list(path.parent.glob("*.tmp-*"))  # written through a temporary file

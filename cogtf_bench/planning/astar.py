@@ -137,15 +137,19 @@ def shortest_path(network: RoadNetwork, from_edge: str, to_edge: str) -> tuple[l
                 best[next_id] = new_cost
                 parent[next_id] = edge_id
                 counter += 1
-                heapq.heappush(frontier, (new_cost + heuristic(next_id), new_cost, counter, next_id))
-    raise NoPathError(f"no passenger route from edge {from_edge!r} to {to_edge!r} in {network.path.name}")
+                heapq.heappush(
+                    frontier, (new_cost + heuristic(next_id), new_cost, counter, next_id)
+                )
+    raise NoPathError(
+        f"no passenger route from edge {from_edge!r} to {to_edge!r} in {network.path.name}"
+    )
 
 
 def path_cost(network: RoadNetwork, edges: list[str]) -> float:
     """Cost of a given edge sequence with the same semantics as :func:`shortest_path`."""
     graph = edge_graph(network)
     total = graph.length[edges[0]]
-    for a, b in zip(edges, edges[1:]):
+    for a, b in zip(edges, edges[1:], strict=False):
         steps = dict(graph.successors[a])
         if b not in steps:
             raise ValueError(f"edge {b!r} does not follow {a!r} for passenger cars")

@@ -212,8 +212,11 @@ def _choose_lanes(
     for entry_id, (entry_cost, _) in layers[-1].items():
         entry = network.lane(entry_id)
         for exit_lane in _passenger_lanes(network, visits[-1].edge_id):
-            cost = (entry_cost + abs(exit_lane.lane_index - entry.lane_index)
-                    + 0.5 * abs(exit_lane.lane_index - last_lane.lane_index))
+            cost = (
+                entry_cost
+                + abs(exit_lane.lane_index - entry.lane_index)
+                + 0.5 * abs(exit_lane.lane_index - last_lane.lane_index)
+            )
             if best is None or cost < best[0]:
                 best = (cost, entry_id, exit_lane.id)
     assert best is not None
@@ -249,7 +252,10 @@ def _shape_point(shape: np.ndarray, cumulative: np.ndarray, fraction: np.ndarray
     """Points at fractions of a polyline's length, (K, 2)."""
     stations = np.clip(fraction, 0.0, 1.0) * cumulative[-1]
     return np.stack(
-        [np.interp(stations, cumulative, shape[:, 0]), np.interp(stations, cumulative, shape[:, 1])],
+        [
+            np.interp(stations, cumulative, shape[:, 0]),
+            np.interp(stations, cumulative, shape[:, 1]),
+        ],
         axis=1,
     )
 
@@ -311,7 +317,7 @@ def _assemble(
     # (piece index whose end is the stop line, tls id, link index, lane id)
     stop_marks: list[tuple[int, str, int, str]] = []
     visit_pieces: list[tuple[int, int]] = []  # per visit: first and last piece on the edge
-    for k, (visit, (entry, exit_lane, conn)) in enumerate(zip(visits, lanes)):
+    for visit, (entry, exit_lane, conn) in zip(visits, lanes, strict=True):
         f0, f1 = visit.f0, visit.f1
         changes = exit_lane.lane_index - entry.lane_index
         first_piece = len(pieces)
@@ -321,20 +327,30 @@ def _assemble(
             step = 1 if changes > 0 else -1
             option = RoadOption.CHANGE_LANE_LEFT if step > 0 else RoadOption.CHANGE_LANE_RIGHT
             driven = max((f1 - f0) * entry.length, 1e-6)
-            blend = min(LANE_CHANGE_LENGTH, max(MIN_LANE_CHANGE_LENGTH, 0.6 * driven / abs(changes)))
+            blend = min(
+                LANE_CHANGE_LENGTH, max(MIN_LANE_CHANGE_LENGTH, 0.6 * driven / abs(changes))
+            )
             blend = min(blend, driven / abs(changes))
             start = f0 + (driven - blend * abs(changes)) / 2 / entry.length
             cursor = f0
             current = entry
             edge_lanes = network.edge_lanes(visit.edge_id)
-            pieces.append(_Piece(_lane_piece(current, cursor, start), RoadOption.LANE_FOLLOW, current.id))
+            pieces.append(
+                _Piece(_lane_piece(current, cursor, start), RoadOption.LANE_FOLLOW, current.id)
+            )
             cursor = start
             for _ in range(abs(changes)):
                 target = edge_lanes[current.lane_index + step]
                 end = cursor + blend / entry.length
-                pieces.append(_Piece(_blend_piece(current, target, cursor, end), option, current.id, target.id))
+                pieces.append(
+                    _Piece(
+                        _blend_piece(current, target, cursor, end), option, current.id, target.id
+                    )
+                )
                 current, cursor = target, end
-            pieces.append(_Piece(_lane_piece(current, cursor, f1), RoadOption.LANE_FOLLOW, current.id))
+            pieces.append(
+                _Piece(_lane_piece(current, cursor, f1), RoadOption.LANE_FOLLOW, current.id)
+            )
         visit_pieces.append((first_piece, len(pieces) - 1))
         if conn is None:
             continue
@@ -400,7 +416,9 @@ def _assemble(
         hi = _nearest_station(stations, piece_end_station[last]) + 1
         x, y = keypoints[kp][:2]
         chunk = points[lo:hi]
-        keypoint_indices.append(lo + int(np.argmin((chunk[:, 0] - x) ** 2 + (chunk[:, 1] - y) ** 2)))
+        keypoint_indices.append(
+            lo + int(np.argmin((chunk[:, 0] - x) ** 2 + (chunk[:, 1] - y) ** 2))
+        )
     keypoint_indices.append(len(points) - 1)
 
     route_lane_ids: set[str] = set()

@@ -106,7 +106,9 @@ def read_routes(path: str | os.PathLike) -> list[RouteDefinition]:
                 ) from None
             keypoints.append((x, y, yaw))
         if len(keypoints) < 2:
-            raise ValueError(f"{path}: route {route_id!r} has {len(keypoints)} waypoints, needs >= 2")
+            raise ValueError(
+                f"{path}: route {route_id!r} has {len(keypoints)} waypoints, needs >= 2"
+            )
         routes.append(RouteDefinition(route_id, town, keypoints))
     if not routes:
         raise ValueError(f"{path}: no <route> elements")
@@ -145,7 +147,9 @@ def scenarios_to_json(route_set: str, scenarios: dict[str, list[dict[str, Any]]]
     return json.dumps(payload, indent=2) + "\n"
 
 
-def write_scenarios(path: str | os.PathLike, route_set: str, scenarios: dict[str, list[dict]]) -> Path:
+def write_scenarios(
+    path: str | os.PathLike, route_set: str, scenarios: dict[str, list[dict]]
+) -> Path:
     return write_text_atomic(path, scenarios_to_json(route_set, scenarios))
 
 
@@ -158,7 +162,9 @@ def load_scenarios(name_or_path: str | os.PathLike) -> dict[str, list[dict[str, 
     if candidate.suffix == ".json":
         path = candidate
     else:
-        stem = route_set_path(name_or_path).stem if candidate.suffix == ".xml" else str(name_or_path)
+        stem = (
+            route_set_path(name_or_path).stem if candidate.suffix == ".xml" else str(name_or_path)
+        )
         folder = candidate.parent if candidate.suffix == ".xml" else routes_dir()
         path = folder / f"{Path(stem).name}_scenarios.json"
         if not path.is_file():
@@ -168,12 +174,16 @@ def load_scenarios(name_or_path: str | os.PathLike) -> dict[str, list[dict[str, 
     except (OSError, json.JSONDecodeError) as error:
         raise ValueError(f"{path}: cannot read scenario file ({error})") from None
     if payload.get("format") != SCENARIO_FORMAT:
-        raise ValueError(f"{path}: format is {payload.get('format')!r}, expected {SCENARIO_FORMAT!r}")
+        raise ValueError(
+            f"{path}: format is {payload.get('format')!r}, expected {SCENARIO_FORMAT!r}"
+        )
     routes = payload.get("routes")
     if not isinstance(routes, dict):
         raise ValueError(f"{path}: 'routes' must map route ids to scenario lists")
     for route_id, items in routes.items():
         for item in items:
             if item.get("type") not in SCENARIO_TYPES:
-                raise ValueError(f"{path}: route {route_id!r} has unknown scenario {item.get('type')!r}")
+                raise ValueError(
+                    f"{path}: route {route_id!r} has unknown scenario {item.get('type')!r}"
+                )
     return routes

@@ -79,8 +79,9 @@ def junction_crossings(network: RoadNetwork, route: DenseRoute) -> list[Junction
         out_lane = route.lane_ids[j + 1] if j + 1 < n else route.lane_ids[j]
         signalised = any(c.tls_id for c in network.connections_from(in_lane))
         crossings.append(
-            JunctionCrossing(node_id, i, j, RoadOption(int(route.road_options[i])), signalised,
-                             in_lane, out_lane)
+            JunctionCrossing(
+                node_id, i, j, RoadOption(int(route.road_options[i])), signalised, in_lane, out_lane
+            )
         )
         i = j + 1
     return crossings
@@ -88,8 +89,10 @@ def junction_crossings(network: RoadNetwork, route: DenseRoute) -> list[Junction
 
 def _is_plain(network: RoadNetwork, route: DenseRoute, index: int) -> bool:
     """A point on a normal lane, outside lane-change blends: a good keypoint or trigger."""
-    return (route.road_options[index] == RoadOption.LANE_FOLLOW
-            and not network.lane(route.lane_ids[index]).is_internal)
+    return (
+        route.road_options[index] == RoadOption.LANE_FOLLOW
+        and not network.lane(route.lane_ids[index]).is_internal
+    )
 
 
 def _plain_index_near(network: RoadNetwork, route: DenseRoute, index: int, reach: int = 15) -> int:
@@ -240,15 +243,24 @@ def _around_junction(network, node_id, in_edge, out_edge):
     except ValueError:
         return None
     crossing = [c for c in junction_crossings(network, route) if c.option in TURN_OPTIONS]
-    if (len(crossing) != 1 or crossing[0].node_id != node_id or crossing[0].option != target[0].option
-            or not 80.0 <= route.length <= 130.0 or not _lane_change_ok(route)):
+    if (
+        len(crossing) != 1
+        or crossing[0].node_id != node_id
+        or crossing[0].option != target[0].option
+        or not 80.0 <= route.length <= 130.0
+        or not _lane_change_ok(route)
+    ):
         return None
     return keypoints
 
 
 def _walk_routes(
-    network: RoadNetwork, town: str, set_name: str, lengths: list[float],
-    min_signalised: int = 0, want_unsignalised: int = 0,
+    network: RoadNetwork,
+    town: str,
+    set_name: str,
+    lengths: list[float],
+    min_signalised: int = 0,
+    want_unsignalised: int = 0,
 ) -> list[RouteDefinition]:
     """Random non-repeating drives of the given lengths; keypoints on every edge passed."""
     rng = _rng(set_name)
@@ -334,9 +346,9 @@ def _lateral_extent(network: RoadNetwork, point, yaw: float, edge_ids) -> tuple[
 def _reverse_edge(network: RoadNetwork, edge_id: str) -> list[str]:
     edge = network.sumo_net.getEdge(edge_id)
     for other in edge.getToNode().getOutgoing():
-        if other.getToNode() == edge.getFromNode() and other.getFunction() == "":
-            if other.allows("passenger"):
-                return [other.getID()]
+        back = other.getToNode() == edge.getFromNode() and other.getFunction() == ""
+        if back and other.allows("passenger"):
+            return [other.getID()]
     return []
 
 
@@ -344,8 +356,9 @@ def _xy(x: float, y: float) -> list[float]:
     return [round(float(x), 2), round(float(y), 2)]
 
 
-def _approach_vehicle(network, route, crossing, relation: str, speed: float, ignore_red: bool,
-                      trigger: int):
+def _approach_vehicle(
+    network, route, crossing, relation: str, speed: float, ignore_red: bool, trigger: int
+):
     """A vehicle going straight through the crossing's junction from a relative approach.
 
     relation: "left" (comes from the ego's left), "right" or "opposite". Its depart position
@@ -384,8 +397,13 @@ def _approach_vehicle(network, route, crossing, relation: str, speed: float, ign
     ego_distance = route.cumulative[crossing.start] - route.cumulative[trigger]
     length = _edge_length(network, edge_id)
     depart = max(0.0, min(length - 5.0, length - speed * ego_distance / EGO_APPROACH_SPEED))
-    return {"edges": [edge_id, out_edge], "lane": lane_index, "depart_pos": round(depart, 1),
-            "speed": speed, "ignore_red_light": ignore_red}
+    return {
+        "edges": [edge_id, out_edge],
+        "lane": lane_index,
+        "depart_pos": round(depart, 1),
+        "speed": speed,
+        "ignore_red_light": ignore_red,
+    }
 
 
 def _scenario(kind: str, route: DenseRoute, trigger: int, params: dict) -> dict:
@@ -396,8 +414,9 @@ def _scenario(kind: str, route: DenseRoute, trigger: int, params: dict) -> dict:
 def _junction_scenario(network, route, crossing, kind, rng):
     trigger = _index_at(route, max(0.0, route.cumulative[crossing.start] - 30.0))
     if kind == "S7":
-        vehicle = (_approach_vehicle(network, route, crossing, "left", 10.0, True, trigger)
-                   or _approach_vehicle(network, route, crossing, "right", 10.0, True, trigger))
+        vehicle = _approach_vehicle(
+            network, route, crossing, "left", 10.0, True, trigger
+        ) or _approach_vehicle(network, route, crossing, "right", 10.0, True, trigger)
         vehicles = [vehicle] if vehicle else []
     elif kind == "S8":
         first = _approach_vehicle(network, route, crossing, "opposite", 9.0, False, trigger)
@@ -407,10 +426,17 @@ def _junction_scenario(network, route, crossing, kind, rng):
     elif kind in ("S9", "S10"):
         relation = "left" if kind == "S9" else rng.choice(["left", "right"])
         speed = 9.0 if kind == "S9" else 8.0
-        vehicle = (_approach_vehicle(network, route, crossing, relation, speed, False, trigger)
-                   or _approach_vehicle(network, route, crossing,
-                                        "right" if relation == "left" else "left", speed, False,
-                                        trigger))
+        vehicle = _approach_vehicle(
+            network, route, crossing, relation, speed, False, trigger
+        ) or _approach_vehicle(
+            network,
+            route,
+            crossing,
+            "right" if relation == "left" else "left",
+            speed,
+            False,
+            trigger,
+        )
         vehicles = [vehicle] if vehicle else []
     else:
         raise ValueError(kind)
@@ -431,7 +457,11 @@ def _s4_scenario(network, route, crossing, rng):
     a = point + np.array([nx, ny]) * (right - 1.5)
     b = point + np.array([nx, ny]) * (left + 1.5)
     actor = rng.choice(["pedestrian", "bicycle"])
-    params = {"actor": actor, "path": [_xy(*a), _xy(*b)], "speed": 1.4 if actor == "pedestrian" else 3.5}
+    params = {
+        "actor": actor,
+        "path": [_xy(*a), _xy(*b)],
+        "speed": 1.4 if actor == "pedestrian" else 3.5,
+    }
     trigger = _index_at(route, max(0.0, route.cumulative[crossing.start] - 5.0))
     return _scenario("S4", route, trigger, params)
 
@@ -460,8 +490,13 @@ def _s3_scenario(network, route, trigger):
     start = car + np.array([fx, fy]) * (length / 2 + 0.8)
     end = point + np.array([nx, ny]) * (ego_left + 1.5) + np.array([fx, fy]) * (length / 2 + 0.8)
     params = {
-        "parked_vehicle": {"x": round(float(car[0]), 2), "y": round(float(car[1]), 2),
-                           "yaw": round(yaw, 4), "length": length, "width": width},
+        "parked_vehicle": {
+            "x": round(float(car[0]), 2),
+            "y": round(float(car[1]), 2),
+            "yaw": round(yaw, 4),
+            "length": length,
+            "width": width,
+        },
         "walker_path": [_xy(*start), _xy(*end)],
         "walker_speed": 1.8,
         "start_delay_s": 0,
@@ -539,15 +574,21 @@ def _route_scenarios(network, route, rng, gap: float = 60.0, s1_probability: flo
     with_s1 = rng.random() < s1_probability
     for station in np.arange(min(40.0, 0.2 * route.length), route.length - 35.0, 150.0):
         kind = "S1" if with_s1 and not any(s["type"] == "S1" for s in scenarios) else "S3"
-        built = (_s1_scenario(network, route, float(station)) if kind == "S1"
-                 else _s3_scenario(network, route, _index_at(route, float(station))))
+        built = (
+            _s1_scenario(network, route, float(station))
+            if kind == "S1"
+            else _s3_scenario(network, route, _index_at(route, float(station)))
+        )
         if built is not None:
             scenarios.append(built)
     scenarios.sort(key=lambda s: s["trigger_index"])
     kept = []
     for scenario in scenarios:
-        if not kept or (route.cumulative[scenario["trigger_index"]]
-                        - route.cumulative[kept[-1]["trigger_index"]] >= gap):
+        if not kept or (
+            route.cumulative[scenario["trigger_index"]]
+            - route.cumulative[kept[-1]["trigger_index"]]
+            >= gap
+        ):
             kept.append(scenario)
     return kept
 
@@ -580,29 +621,57 @@ def build_routes(towns_root: str | os.PathLike, routes_root: str | os.PathLike) 
     towns_root, routes_root = Path(towns_root), Path(routes_root)
     nets = _town_nets(towns_root)
     if not nets:
-        raise FileNotFoundError(f"no <Town>/<Town>.net.xml under {towns_root}; build the towns first")
+        raise FileNotFoundError(
+            f"no <Town>/<Town>.net.xml under {towns_root}; build the towns first"
+        )
     written: list[Path] = []
     for town, net_path in nets.items():
         network = RoadNetwork.load(net_path)
         if town == EVALUATION_TOWN:
             short = _short_routes(network, town, SHORT_COUNT)
             rng = _rng("town05_short_scenarios")
-            written += _write_set(routes_root, "town05_short", network, short,
-                                  lambda routes, rng=rng, net=network: _short_set_scenarios(net, routes, rng))
-            long = _walk_routes(network, town, "town05_long", list(LONG_TARGET_LENGTHS),
-                                min_signalised=3, want_unsignalised=5)
+            written += _write_set(
+                routes_root,
+                "town05_short",
+                network,
+                short,
+                lambda routes, rng=rng, net=network: _short_set_scenarios(net, routes, rng),
+            )
+            long = _walk_routes(
+                network,
+                town,
+                "town05_long",
+                list(LONG_TARGET_LENGTHS),
+                min_signalised=3,
+                want_unsignalised=5,
+            )
             rng = _rng("town05_long_scenarios")
-            written += _write_set(routes_root, "town05_long", network, long,
-                                  lambda routes, rng=rng, net=network: {
-                                      d.id: _route_scenarios(net, r, rng) for d, r in routes})
+            written += _write_set(
+                routes_root,
+                "town05_long",
+                network,
+                long,
+                lambda routes, rng=rng, net=network: {
+                    d.id: _route_scenarios(net, r, rng) for d, r in routes
+                },
+            )
             continue
         rng = _rng(f"{town}_lengths")
         tiny = _walk_routes(network, town, f"{town}_tiny", [TINY_LENGTH] * TINY_COUNT)
-        short_lengths = [round(rng.uniform(*TRAINING_SHORT_RANGE), 1) for _ in range(TRAINING_SHORT_COUNT)]
+        short_lengths = [
+            round(rng.uniform(*TRAINING_SHORT_RANGE), 1) for _ in range(TRAINING_SHORT_COUNT)
+        ]
         short = _walk_routes(network, town, f"{town}_short", short_lengths, min_signalised=0)
         for name, definitions in ((f"{town}_tiny", tiny), (f"{town}_short", short)):
             rng = _rng(f"{name}_scenarios")
-            written += _write_set(routes_root, name, network, definitions,
-                                  lambda routes, rng=rng, net=network: {
-                                      d.id: _route_scenarios(net, r, rng, gap=40.0, s1_probability=0.25) for d, r in routes})
+            written += _write_set(
+                routes_root,
+                name,
+                network,
+                definitions,
+                lambda routes, rng=rng, net=network: {
+                    d.id: _route_scenarios(net, r, rng, gap=40.0, s1_probability=0.25)
+                    for d, r in routes
+                },
+            )
     return written

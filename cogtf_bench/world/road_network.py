@@ -95,7 +95,9 @@ class Connection:
 
     def __iter__(self):
         # Unpacks as the tuple (to_lane_id, via, direction, tls_id, link_index).
-        return iter((self.to_lane_id, self.via_lane_id, self.direction, self.tls_id, self.link_index))
+        return iter(
+            (self.to_lane_id, self.via_lane_id, self.direction, self.tls_id, self.link_index)
+        )
 
 
 @dataclass(frozen=True)
@@ -254,7 +256,9 @@ class RoadNetwork:
             dist = np.where(diff < max_angle, dist, np.inf)
         best = int(np.argmin(dist))
         if not np.isfinite(dist[best]):
-            raise ValueError(f"no passenger lane near ({x:.1f}, {y:.1f}) heading {yaw} in {self.path.name}")
+            raise ValueError(
+                f"no passenger lane near ({x:.1f}, {y:.1f}) heading {yaw} in {self.path.name}"
+            )
         lane = self.lanes[int(lane_of[best])]
         # Convert the shape station to SUMO lane position (they differ when length != shape length).
         shape_len = _polyline_length(lane.shape)
@@ -279,7 +283,9 @@ def _build(path: Path) -> RoadNetwork:
                 shape = np.vstack([shape, shape])
             passenger = sumo_lane.allows("passenger")
             pedestrian_only = (
-                function == "" and not passenger and sumo_lane.allows("pedestrian")
+                function == ""
+                and not passenger
+                and sumo_lane.allows("pedestrian")
                 and sumo_lane.getPermissions() <= {"pedestrian"}
             )
             lane = Lane(
@@ -346,7 +352,9 @@ def _build(path: Path) -> RoadNetwork:
     grid: dict[tuple[int, int], list[int]] = {}
     for index, line in enumerate(stop_lines):
         mx, my = line.centre
-        grid.setdefault((int(math.floor(mx / _STOP_LINE_CELL)), int(math.floor(my / _STOP_LINE_CELL))), []).append(index)
+        grid.setdefault(
+            (int(math.floor(mx / _STOP_LINE_CELL)), int(math.floor(my / _STOP_LINE_CELL))), []
+        ).append(index)
 
     # The traffic light of a junction is the one its incoming connections refer to (a joined TLS
     # may carry a different id than the node).
@@ -362,8 +370,14 @@ def _build(path: Path) -> RoadNetwork:
         shape = np.asarray(outline, dtype=np.float64).reshape(-1, 2)
         x, y = node.getCoord()[:2]
         junctions.append(
-            Junction(id=node.getID(), type=node.getType(), x=float(x), y=float(y), shape=shape,
-                     tls_id=node_tls.get(node.getID()))
+            Junction(
+                id=node.getID(),
+                type=node.getType(),
+                x=float(x),
+                y=float(y),
+                shape=shape,
+                tls_id=node_tls.get(node.getID()),
+            )
         )
 
     all_points = np.concatenate([lane.shape for lane in lanes]) if lanes else np.zeros((1, 2))
@@ -384,7 +398,12 @@ def _build(path: Path) -> RoadNetwork:
         drivable_edges=drivable_edges,
         stop_lines=stop_lines,
         junctions=junctions,
-        bounds=(float(x_min + margin), float(y_min + margin), float(x_max - margin), float(y_max - margin)),
+        bounds=(
+            float(x_min + margin),
+            float(y_min + margin),
+            float(x_max - margin),
+            float(y_max - margin),
+        ),
         _connections=connections,
         _raster=raster,
         _sidewalk_raster=sidewalk,
@@ -399,8 +418,12 @@ _SHIFT = 3
 
 
 def _rasterise(
-    lanes: list[Lane], junctions: list[Junction], origin: tuple[float, float], resolution: float,
-    x_max: float, y_max: float,
+    lanes: list[Lane],
+    junctions: list[Junction],
+    origin: tuple[float, float],
+    resolution: float,
+    x_max: float,
+    y_max: float,
 ) -> tuple[np.ndarray, np.ndarray]:
     cols = int(math.ceil((x_max - origin[0]) / resolution)) + 1
     rows = int(math.ceil((y_max - origin[1]) / resolution)) + 1
@@ -415,16 +438,22 @@ def _rasterise(
         return np.round((polygon - origin) * scale - (1 << (_SHIFT - 1))).astype(np.int32)
 
     junction_polys = [pixels(j.shape) for j in junctions if len(j.shape) >= 3]
-    internal_polys = [pixels(_lane_polygon(lane)) for lane in lanes if lane.is_internal and lane.allows_passenger]
+    internal_polys = [
+        pixels(_lane_polygon(lane)) for lane in lanes if lane.is_internal and lane.allows_passenger
+    ]
     # One fillPoly call per polygon: a single call with several overlapping contours fills them
     # with an even-odd rule, leaving holes where they overlap (e.g. mid-junction).
     for polygon in junction_polys + internal_polys:
         cv2.fillPoly(raster, [polygon], JUNCTION, lineType=cv2.LINE_8, shift=_SHIFT)
     for lane in lanes:
         if lane.function == "" and lane.allows_passenger:
-            cv2.fillPoly(raster, [pixels(_lane_polygon(lane))], lane.index, lineType=cv2.LINE_8, shift=_SHIFT)
+            cv2.fillPoly(
+                raster, [pixels(_lane_polygon(lane))], lane.index, lineType=cv2.LINE_8, shift=_SHIFT
+            )
     walk_polys = [pixels(_lane_polygon(lane)) for lane in lanes if lane.is_sidewalk]
-    walk_polys += [pixels(_walkingarea_polygon(lane)) for lane in lanes if lane.function == "walkingarea"]
+    walk_polys += [
+        pixels(_walkingarea_polygon(lane)) for lane in lanes if lane.function == "walkingarea"
+    ]
     walk_polys = [p for p in walk_polys if len(p) >= 3]
     for polygon in walk_polys:
         cv2.fillPoly(sidewalk, [polygon], 1, lineType=cv2.LINE_8, shift=_SHIFT)
