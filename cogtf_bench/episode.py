@@ -1,7 +1,8 @@
-"""Driving one episode of an environment with a privileged route follower.
+"""Driving one episode: an :class:`~cogtf_bench.agent_api.Agent` through an environment.
 
-Used by ``cogtf-bench drive``, ``cogtf-bench bench env`` and the tests; the leaderboard runner
-(evaluation) drives learned agents through the same environment.
+The one loop every driver goes through (``cogtf-bench drive``, the benchmarks, the tests, and the
+leaderboard runner): the agent is set up with the route plan, then gets exactly the observation
+keys it declared, and ``info["privileged"]`` only if it is a privileged agent.
 """
 
 from __future__ import annotations
@@ -9,7 +10,10 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any
 
-from cogtf_bench.control.pure_pursuit import PurePursuitFollower
+import numpy as np
+
+from cogtf_bench.agent_api import Agent, validate_sensors
+from cogtf_bench.control.pure_pursuit import PurePursuitAgent
 from cogtf_bench.env import CogTFEnv
 
 
@@ -23,21 +27,34 @@ class EpisodeResult:
     last_info: dict[str, Any]
 
 
+def run_episode(
+    env: CogTFEnv, agent: Agent, route: str | int, seed: int, max_steps: int | None = None
+) -> EpisodeResult:
+    """Drive ``route`` with ``agent`` until the episode ends (or ``max_steps`` steps)."""
+    keys = validate_sensors(agent)
+    observation, info = env.reset(seed=seed, options={"route": route})
+    agent.setup(env.route)
+    events: list[dict[str, Any]] = []
+    steps = 0
+    try:
+        while True:
+            seen = {key: observation[key] for key in keys}
+            action = agent.run_step(seen, info["privileged"] if agent.privileged else None)
+            observation, _, terminated, truncated, info = env.step(
+                np.asarray(action, dtype=np.float64)
+            )
+            steps += 1
+            events.extend(info["events"])
+            if terminated or truncated:
+                return EpisodeResult(info["route_record"], steps, events, info)
+            if max_steps is not None and steps >= max_steps:
+                return EpisodeResult(env.current_record(), steps, events, info)
+    finally:
+        agent.destroy()
+
+
 def drive_route(
     env: CogTFEnv, route: str | int, seed: int, max_steps: int | None = None
 ) -> EpisodeResult:
-    """Drive ``route`` with :class:`PurePursuitFollower` until the episode ends (or max_steps)."""
-    _, info = env.reset(seed=seed, options={"route": route})
-    follower = PurePursuitFollower(env.route, env.config.ego)
-    events: list[dict[str, Any]] = []
-    steps = 0
-    while True:
-        ego = info["privileged"]["ego"]
-        action = follower.act(ego["x"], ego["y"], ego["yaw"], ego["speed"])
-        _, _, terminated, truncated, info = env.step(action)
-        steps += 1
-        events.extend(info["events"])
-        if terminated or truncated:
-            return EpisodeResult(info["route_record"], steps, events, info)
-        if max_steps is not None and steps >= max_steps:
-            return EpisodeResult(env.current_record(), steps, events, info)
+    """Drive ``route`` with the privileged pure-pursuit follower (ignores lights and traffic)."""
+    return run_episode(env, PurePursuitAgent(env.config.ego), route, seed, max_steps)

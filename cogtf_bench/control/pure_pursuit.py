@@ -8,6 +8,9 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
+
+from cogtf_bench.agent_api import Agent
 from cogtf_bench.planning.dense_route import DenseRoute
 from cogtf_bench.world.ego import EgoVehicleConfig
 
@@ -51,3 +54,22 @@ class PurePursuitFollower:
         throttle = max(0.0, min(0.75, self.speed_gain * error + 0.2)) if error > 0 else 0.0
         brake = max(0.0, min(1.0, -self.speed_gain * error)) if error < -0.5 else 0.0
         return max(-1.0, min(1.0, steer)), throttle, brake
+
+
+class PurePursuitAgent(Agent):
+    """:class:`PurePursuitFollower` as an :class:`~cogtf_bench.agent_api.Agent` (privileged)."""
+
+    sensors = ("speed",)
+    privileged = True
+
+    def __init__(self, ego: EgoVehicleConfig | None = None, target_speed: float = 6.0) -> None:
+        self.ego = ego or EgoVehicleConfig()
+        self.target_speed = target_speed
+        self.follower: PurePursuitFollower | None = None
+
+    def setup(self, route: DenseRoute) -> None:
+        self.follower = PurePursuitFollower(route, self.ego, self.target_speed)
+
+    def run_step(self, observation, privileged=None) -> np.ndarray:
+        ego = privileged["ego"]
+        return np.array(self.follower.act(ego["x"], ego["y"], ego["yaw"], ego["speed"]))

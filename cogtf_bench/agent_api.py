@@ -1,0 +1,69 @@
+"""The driving-agent interface, in the spirit of CARLA's ``AutonomousAgent``.
+
+An agent declares up front which observation keys it reads (``sensors``) and whether it is
+privileged (only the expert and the reference followers are). For each route it is set up once
+with the route plan, then asked for one action per simulation step::
+
+    class MyAgent(Agent):
+        sensors = ("rgb", "lidar", "speed", "target_point", "command")
+
+        def setup(self, route):            # route: RoutePlan (dense 1 m route + target points)
+            ...
+
+        def run_step(self, observation, privileged=None):
+            return np.array([steer, throttle, brake])
+
+The runner (``cogtf_bench.episode.run_episode``) hands a non-privileged agent only the keys it
+declared and ``privileged=None``; the environment renders only the sensors some agent reads.
+A config in agents/ may name any importable ``module:Class`` implementing this interface.
+"""
+
+from __future__ import annotations
+
+from abc import ABC, abstractmethod
+from typing import Any, ClassVar
+
+import numpy as np
+
+from cogtf_bench.planning.dense_route import DenseRoute
+
+OBSERVATION_KEYS = ("rgb", "lidar", "speed", "target_point", "command")
+
+# The route an agent is set up with: the dense 1 m route (world frame) with its road options and
+# sparse target points (``route.sparse_indices``), exactly what the environment uses.
+RoutePlan = DenseRoute
+
+
+class Agent(ABC):
+    """Base class of everything that drives an episode.
+
+    Attributes:
+        sensors: observation keys the agent reads (a subset of :data:`OBSERVATION_KEYS`).
+        privileged: whether the agent receives ``info["privileged"]`` (ground truth). Learned
+            agents must leave this False; the leaderboard runner enforces what they see.
+    """
+
+    sensors: ClassVar[tuple[str, ...]] = ("speed", "target_point", "command")
+    privileged: ClassVar[bool] = False
+
+    def setup(self, route: RoutePlan) -> None:  # noqa: B027  (optional hook)
+        """Called once per route before the first step."""
+
+    @abstractmethod
+    def run_step(
+        self, observation: dict[str, Any], privileged: dict[str, Any] | None = None
+    ) -> np.ndarray:
+        """The action (steer, throttle, brake) for this step; see the module docstring."""
+
+    def destroy(self) -> None:  # noqa: B027  (optional hook)
+        """Called when the route ends (release resources)."""
+
+
+def validate_sensors(agent: Agent) -> tuple[str, ...]:
+    """The agent's declared sensors, checked against :data:`OBSERVATION_KEYS`."""
+    unknown = [key for key in agent.sensors if key not in OBSERVATION_KEYS]
+    if unknown:
+        raise ValueError(
+            f"{type(agent).__name__}.sensors has unknown key(s) {unknown}; valid: {', '.join(OBSERVATION_KEYS)}"
+        )
+    return tuple(agent.sensors)
