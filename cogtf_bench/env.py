@@ -40,6 +40,7 @@ from cogtf_bench.geometry import boxes_overlap, point_to_ego, segments_intersect
 from cogtf_bench.planning.dense_route import DenseRoute, plan_route
 from cogtf_bench.planning.road_option import RoadOption
 from cogtf_bench.planning.route_files import RouteDefinition, load_route_set
+from cogtf_bench.sensors.scene import StaticScene
 from cogtf_bench.world.ego import EgoState, KinematicBicycle
 from cogtf_bench.world.layout import StaticLayout
 from cogtf_bench.world.road_network import JUNCTION, OFF_ROAD, RoadNetwork
@@ -50,6 +51,7 @@ from cogtf_bench.world.simulation import (
     SimulationError,
     SumoSimulation,
 )
+from cogtf_bench.world.top_down import render_top_down
 from cogtf_bench.world.town_spec import load_town_spec
 from cogtf_bench.world.traffic import BackgroundTraffic, TrafficConfig
 
@@ -119,6 +121,7 @@ class CogTFEnv(gym.Env):
             }
         )
         self._episode_active = False
+        self._scene: StaticScene | None = None
         self.ego: EgoState | None = None
         self.route: DenseRoute | None = None
         self.route_id = ""
@@ -420,14 +423,17 @@ class CogTFEnv(gym.Env):
             },
         }  # fmt: skip
 
+    @property
+    def scene(self) -> StaticScene:
+        """The town's sensor scene (built on first use: sensors and rendering need it)."""
+        if self._scene is None:
+            self._scene = StaticScene.for_town(self.config.net_path, self.config.layout_path)
+        return self._scene
+
     def render(self):
         if self.render_mode != "rgb_array" or self.ego is None:
             return None
-        from cogtf_bench.world.top_down import render_top_down
-
-        return render_top_down(
-            self.network, self.layout, self.route, self.ego, self._actors, self.config.ego
-        )
+        return render_top_down(self.scene, self.route, self.ego, self._actors, self.config.ego)
 
     def close(self) -> None:
         self.sim.close()
