@@ -1,0 +1,1 @@
+"""Imitation data: collection by the expert, the on-disk format, the torch dataset."""

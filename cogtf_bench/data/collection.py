@@ -1,0 +1,293 @@
+"""`cogtf-bench collect`: the expert drives route runs and records imitation data at 2 Hz.
+
+Jobs (one route run each: town, route set, route, weather, seed) go through an executor (a local
+process pool by default, one SUMO per worker). Sensors are rendered only on recorded ticks: the
+environment runs without per-step sensors and :meth:`CogTFEnv.render_sensors` is called every
+``1 / record_hz`` seconds. An interrupted collection resumes: complete runs are skipped,
+temporary folders of interrupted ones are removed and their runs redone.
+
+Profiles (``envs/collection.yaml``): ``quick`` (a few thousand frames, minutes on a laptop) and
+``paper`` (≈150k frames over the seven training towns and 14 weathers, as TransFuser's dataset),
+each with a Town05 validation split.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import cv2
+import numpy as np
+
+from cogtf_bench.atomic_files import write_json_atomic
+from cogtf_bench.configuration import ConfigError, from_mapping, load_yaml
+from cogtf_bench.data.format import (
+    MEASUREMENTS_FILE,
+    RunKey,
+    finish_run,
+    is_complete,
+    remove_leftovers,
+    temporary_run_dir,
+    write_manifest,
+)
+from cogtf_bench.executor import make_executor
+from cogtf_bench.geometry import point_to_ego
+from cogtf_bench.planning.route_files import load_route_set
+from cogtf_bench.resources import envs_dir
+
+COLLECTION_FILE = "collection.yaml"
+EVALUATION_TOWN = "Town05"
+
+
+@dataclass(frozen=True)
+class RouteSetSelection:
+    """Which routes of one route set a profile drives. ``routes``: how many, from the start of the
+    file (None: all)."""
+
+    town: str
+    route_set: str
+    routes: int | None = None
+    split: str = "train"  # "train" or "val"
+
+
+@dataclass(frozen=True)
+class CollectionProfile:
+    """A data-collection profile (envs/collection.yaml).
+
+    route_sets: what to drive. weathers: the weather presets used (names, see
+    cogtf_bench/sensors/weather.py); each route run takes ``weathers_per_route`` of them, rotating
+    with the route index so the set is covered evenly. seeds: repetitions with different traffic
+    seeds. record_hz: frames per simulated second (TransFuser: 2). steer_noise_std: Gaussian noise
+    added to the expert's steering for recovery data (0: none); applied in bursts of
+    ``noise_duration`` s every ``noise_period`` s. raw_points: also store raw LiDAR points.
+    traffic: overrides of the environment's traffic section (e.g. fewer vehicles).
+    """
+
+    route_sets: list[RouteSetSelection]
+    weathers: list[str]
+    weathers_per_route: int = 1
+    seeds: list[int] = field(default_factory=lambda: [0])
+    record_hz: float = 2.0
+    steer_noise_std: float = 0.0
+    noise_period: float = 10.0
+    noise_duration: float = 1.0
+    raw_points: bool = False
+    traffic: dict[str, Any] = field(default_factory=dict)
+
+    def validate(self) -> None:
+        if not self.route_sets:
+            raise ConfigError("route_sets must not be empty")
+        if not 1 <= self.weathers_per_route <= len(self.weathers):
+            raise ConfigError(f"weathers_per_route must be 1..{len(self.weathers)}")
+        if self.record_hz <= 0 or self.record_hz > 20:
+            raise ConfigError("record_hz must be in (0, 20]")
+        for selection in self.route_sets:
+            if selection.split not in ("train", "val"):
+                raise ConfigError(f"route_sets: split {selection.split!r} must be 'train' or 'val'")
+            if selection.split == "train" and selection.town == EVALUATION_TOWN:
+                raise ConfigError("Town05 is the evaluation town: use it only with split: val")
+
+
+def load_collection_profile(name: str, path: Path | None = None) -> CollectionProfile:
+    """A named profile from envs/collection.yaml (errors name the bad key)."""
+    path = path or envs_dir() / COLLECTION_FILE
+    data = load_yaml(path) or {}
+    if name not in data:
+        raise ConfigError(f"{path}: no collection profile {name!r}; available: {', '.join(sorted(data))}")
+    return from_mapping(CollectionProfile, data[name], where=f"{path}:{name}")
+
+
+@dataclass(frozen=True)
+class CollectionJob:
+    """One route run to record."""
+
+    key: RunKey
+    split: str
+    root: str
+    profile: CollectionProfile
+
+
+def plan_jobs(profile: CollectionProfile, root: Path) -> list[CollectionJob]:
+    """Every route run of a profile, in a deterministic order (grouped by town)."""
+    from cogtf_bench.sensors.weather import weather_preset
+
+    for name in profile.weathers:
+        weather_preset(name)  # fails early, naming a bad weather
+    jobs = []
+    for selection in profile.route_sets:
+        routes = load_route_set(selection.route_set)
+        routes = routes if selection.routes is None else routes[: selection.routes]
+        for route_number, route in enumerate(routes):
+            for k in range(profile.weathers_per_route):
+                weather = profile.weathers[(route_number * profile.weathers_per_route + k) % len(profile.weathers)]
+                for seed in profile.seeds:
+                    key = RunKey(selection.town, selection.route_set, route.id, weather, seed)
+                    jobs.append(CollectionJob(key, selection.split, str(root), profile))
+    return jobs
+
+
+# One environment per worker process, kept between jobs of the same town (libsumo: one simulation
+# per process, so a new town closes the old one).
+_WORKER: dict[str, Any] = {}
+
+
+def _worker_env(town: str, route_set: str, profile: CollectionProfile):
+    from cogtf_bench.env import CogTFEnv
+
+    key = (town, route_set)
+    if _WORKER.get("key") != key:
+        if "env" in _WORKER:
+            _WORKER["env"].close()
+        config = {
+            "town": town,
+            "route_set": route_set,
+            "sensors": {"observations": []},
+            "traffic": dict(profile.traffic),
+        }
+        _WORKER["env"] = CogTFEnv(config=config)
+        _WORKER["key"] = key
+    return _WORKER["env"]
+
+
+def collect_route(job: CollectionJob) -> dict[str, Any]:
+    """Drive one route run with the expert and write its folder; returns its summary."""
+    from cogtf_bench.expert.agent import ExpertAgent
+
+    key, profile, root = job.key, job.profile, Path(job.root)
+    if is_complete(root, key):
+        return {"folder": key.folder, "skipped": True}
+    env = _worker_env(key.town, key.route_set, profile)
+    tmp = temporary_run_dir(root, key)
+    wall = time.perf_counter()
+    observation, info = env.reset(seed=key.seed, options={"route": key.route_id, "weather": key.weather})
+    expert = ExpertAgent(ego=env.config.ego)
+    expert.setup(env.route)
+    rng = np.random.default_rng(key.seed)
+    every = max(1, int(round(1.0 / (profile.record_hz * env.config.step_length))))
+    records: list[dict[str, Any]] = []
+    step = 0
+    render_time = 0.0
+    while True:
+        action = np.asarray(expert.run_step(observation, info["privileged"]), dtype=np.float64)
+        if step % every == 0:
+            start = time.perf_counter()
+            records.append(_record_frame(env, tmp, len(records), info, observation, action, expert, key, profile))
+            render_time += time.perf_counter() - start
+        if profile.steer_noise_std > 0 and (info["time"] % profile.noise_period) < profile.noise_duration:
+            action[0] = float(np.clip(action[0] + rng.normal(0.0, profile.steer_noise_std), -1.0, 1.0))
+        observation, _, terminated, truncated, info = env.step(action)
+        step += 1
+        if terminated or truncated:
+            break
+    write_json_atomic(tmp / MEASUREMENTS_FILE, records, indent=None)
+    record = info["route_record"]
+    run_info = {
+        "split": job.split,
+        "frames": len(records),
+        "steps": step,
+        "record_hz": profile.record_hz,
+        "status": record["status"],
+        "route_record": record,
+        "wall_seconds": time.perf_counter() - wall,
+        "render_seconds": render_time,
+    }
+    finish_run(tmp, root, key, run_info)
+    return {"folder": key.folder, "skipped": False, "frames": len(records), "status": record["status"],
+            "wall_seconds": run_info["wall_seconds"]}  # fmt: skip
+
+
+def _record_frame(env, run_dir: Path, index: int, info, observation, action, expert, key: RunKey, profile) -> dict:
+    sensors = env.render_sensors(
+        ("rgb", "semantic", "lidar", "traffic_light_boxes") + (("lidar_points",) if profile.raw_points else ())
+    )
+    name = f"{index:04d}"
+    cv2.imwrite(str(run_dir / "rgb" / f"{name}.png"), cv2.cvtColor(sensors["rgb"], cv2.COLOR_RGB2BGR))
+    cv2.imwrite(str(run_dir / "semantic" / f"{name}.png"), sensors["semantic"])
+    counts = np.round(sensors["lidar"] * 5.0).astype(np.uint8)
+    np.savez_compressed(run_dir / "lidar" / f"{name}.npz", counts=counts)
+    if profile.raw_points:
+        np.savez_compressed(run_dir / "points" / f"{name}.npz", points=sensors["lidar_points"].astype(np.float32))
+    privileged = info["privileged"]
+    ego = privileged["ego"]
+    decision = expert.last_decision
+    light = privileged["traffic_light"]
+    target = observation["target_point"]
+    return {
+        "frame": index,
+        "time": info["time"],
+        "x": ego["x"],
+        "y": ego["y"],
+        "theta": ego["yaw"],
+        "speed": ego["speed"],
+        "target_speed": decision.get("target_speed", 0.0),
+        "target_point": [float(target[0]), float(target[1])],
+        "command": int(observation["command"]),
+        "steer": float(action[0]),
+        "throttle": float(action[1]),
+        "brake": float(action[2]),
+        "weather": key.weather,
+        "is_red_light_present": bool(decision.get("is_red_light_present", False)),
+        "is_vehicle_present": bool(decision.get("is_vehicle_present", False)),
+        "is_pedestrian_present": bool(decision.get("is_pedestrian_present", False)),
+        "traffic_light_state": light["state"],
+        "traffic_light_distance": light["distance"] if math.isfinite(light["distance"]) else None,
+        "traffic_light_boxes": sensors["traffic_light_boxes"],
+        "route_progress_m": privileged["route"]["progress_m"],
+    }
+
+
+def collect(profile_name: str, root: Path, workers: int = 2, log=print) -> dict[str, Any]:
+    """Collect a whole profile into ``root`` (resuming); returns the manifest."""
+    profile = load_collection_profile(profile_name)
+    root.mkdir(parents=True, exist_ok=True)
+    for path in remove_leftovers(root):
+        log(f"removed the interrupted run {path}")
+    jobs = plan_jobs(profile, root)
+    pending = [job for job in jobs if not is_complete(root, job.key)]
+    log(f"collect {profile_name}: {len(jobs)} route runs, {len(jobs) - len(pending)} already complete, "
+        f"{len(pending)} to go, {workers} worker(s)")  # fmt: skip
+    executor = make_executor(min(workers, max(1, len(pending))))
+    start = time.perf_counter()
+    frames = 0
+    try:
+        for done, (job, summary) in enumerate(executor.map_unordered(collect_route, pending), start=1):
+            frames += summary.get("frames", 0)
+            rate = frames / max(time.perf_counter() - start, 1e-9)
+            log(f"[{done}/{len(pending)}] {job.key.folder}: {summary.get('frames', 0)} frames, "
+                f"{summary.get('status', 'skipped')} ({rate:.1f} frames/s overall)")  # fmt: skip
+            write_manifest(root, profile_name)
+    finally:
+        executor.close()
+        _close_worker_env()
+    manifest = write_manifest(root, profile_name)
+    log(f"collect {profile_name}: {manifest['frames']} frames in {len(manifest['runs'])} runs at {root}")
+    return manifest
+
+
+def _close_worker_env() -> None:
+    env = _WORKER.pop("env", None)
+    _WORKER.pop("key", None)
+    if env is not None:
+        env.close()
+
+
+def frame_targets(measurements: list[dict[str, Any]], index: int, horizon: int = 4) -> np.ndarray:
+    """The ``horizon`` future ego positions after frame ``index`` in that frame's ego frame (m).
+
+    At 2 Hz the next four frames are the poses 0.5, 1.0, 1.5 and 2.0 s ahead (DESIGN.md §3).
+    """
+    here = measurements[index]
+    points = []
+    for k in range(1, horizon + 1):
+        future = measurements[index + k]
+        points.append(point_to_ego(future["x"], future["y"], here["x"], here["y"], here["theta"]))
+    return np.asarray(points, dtype=np.float32)
+
+
+def read_measurements(run_dir: Path) -> list[dict[str, Any]]:
+    """The per-frame records of a run folder."""
+    return json.loads((run_dir / MEASUREMENTS_FILE).read_text(encoding="utf-8"))

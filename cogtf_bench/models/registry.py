@@ -1,0 +1,159 @@
+"""Model configs in agents/ and the one place that turns them into modules.
+
+Schema of an agents/<row>.yaml model config::
+
+    name: Early fusion (SS)            # the leaderboard row label (DESIGN.md §1 Table 1)
+    class: module:AgentClass           # optional for now: the driving agent wrapping the model
+    params: {...}                      # optional: agent parameters (controller etc.), not read here
+    model:                             # the model section; keys of the architecture's config
+      architecture: transfuser         #   transfuser | aim | cilrs
+      ss_fusion: early                 #   transfuser only: none | early | late | all
+      tl_fusion: none                  #   transfuser only: none | early | late | all
+      aux_heads: none                  #   transfuser only: none | tl | ss | tl_ss
+      loss_weights: {wp: 1.0, tl: 1.0, ss: 0.3}
+      ...                              #   any other field of TransFuserConfig / AIMConfig / CILRSConfig
+    profiles:                          # per-profile overrides, deep-merged into `model`
+      quick: {image_size: 128, width_mult: 0.25, n_layer: 2, anchors: 4, ss_net: {...}}
+      paper: {}
+
+Unknown keys anywhere, an unknown architecture or profile, and knobs that do not apply to the
+architecture raise :class:`~cogtf_bench.configuration.ConfigError` naming the file and key.
+"""
+
+from __future__ import annotations
+
+import copy
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any
+
+import torch.nn as nn
+
+from cogtf_bench.configuration import ConfigError, from_mapping, load_yaml
+from cogtf_bench.models.aim import AIM, AIMConfig
+from cogtf_bench.models.cilrs import CILRS, CILRSConfig
+from cogtf_bench.models.transfuser import TransFuser, TransFuserConfig
+
+ARCHITECTURES: dict[str, tuple[type, type[nn.Module]]] = {
+    "transfuser": (TransFuserConfig, TransFuser),
+    "aim": (AIMConfig, AIM),
+    "cilrs": (CILRSConfig, CILRS),
+}
+PROFILES = ("quick", "paper")
+TOP_LEVEL_KEYS = ("name", "class", "params", "model", "profiles")
+# The Cognitive TransFuser knobs exist on TransFuser only.
+TRANSFUSER_ONLY = ("ss_fusion", "tl_fusion", "aux_heads")
+
+ModelConfig = TransFuserConfig | AIMConfig | CILRSConfig
+
+
+def model_config_path(path_or_name: str | Path) -> Path:
+    """A path to a YAML file, or a row's file stem in agents/ (``early_fusion_ss``)."""
+    path = Path(path_or_name)
+    if path.suffix in (".yaml", ".yml") or path.exists():
+        return path
+    from cogtf_bench.resources import agents_dir
+
+    candidate = agents_dir() / f"{path_or_name}.yaml"
+    if not candidate.is_file():
+        raise ConfigError(
+            f"no model config {path_or_name!r}: {candidate} does not exist; "
+            f"available: {', '.join(list_model_configs())}"
+        )
+    return candidate
+
+
+def list_model_configs() -> list[str]:
+    """File stems of agents/*.yaml that have a ``model`` section."""
+    from cogtf_bench.resources import agents_dir
+
+    names = []
+    for file in sorted(agents_dir().glob("*.yaml")):
+        data = load_yaml(file)
+        if isinstance(data, Mapping) and "model" in data:
+            names.append(file.stem)
+    return names
+
+
+def _deep_merge(base: dict, override: Mapping, where: str) -> dict:
+    out = copy.deepcopy(base)
+    for key, value in override.items():
+        if isinstance(value, Mapping) and isinstance(out.get(key), Mapping):
+            out[key] = _deep_merge(dict(out[key]), value, f"{where}.{key}")
+        else:
+            out[key] = copy.deepcopy(value)
+    return out
+
+
+def read_model_file(path_or_name: str | Path) -> tuple[Path, dict[str, Any]]:
+    """Load and shape-check the top level of a model config file."""
+    path = model_config_path(path_or_name)
+    data = load_yaml(path)
+    if not isinstance(data, Mapping):
+        raise ConfigError(f"{path}: expected a mapping at the top level")
+    unknown = sorted(str(k) for k in data if k not in TOP_LEVEL_KEYS)
+    if unknown:
+        raise ConfigError(
+            f"{path}: unknown key(s) {', '.join(map(repr, unknown))}; valid keys: "
+            f"{', '.join(TOP_LEVEL_KEYS)}"
+        )
+    for key in ("name", "model"):
+        if key not in data:
+            raise ConfigError(f"{path}: missing required key {key!r}")
+    if not isinstance(data["model"], Mapping):
+        raise ConfigError(f"{path}: 'model' must be a mapping")
+    return path, dict(data)
+
+
+def model_config_from_mapping(data: Mapping[str, Any], where: str = "model") -> ModelConfig:
+    """Pick the architecture's config class and validate ``data`` into it."""
+    data = dict(data)
+    arch = data.get("architecture", "transfuser")
+    if arch not in ARCHITECTURES:
+        raise ConfigError(
+            f"{where}.architecture: {arch!r} is not one of {', '.join(map(repr, ARCHITECTURES))}"
+        )
+    if arch != "transfuser":
+        for key in TRANSFUSER_ONLY:
+            if key in data and data[key] != "none":
+                raise ConfigError(
+                    f"{where}.{key}: {data[key]!r} is invalid for architecture {arch!r}; "
+                    f"{key} applies to architecture 'transfuser' only (use 'none')"
+                )
+            data.pop(key, None)
+    config_cls, _ = ARCHITECTURES[arch]
+    return from_mapping(config_cls, data, where=where)
+
+
+def load_model_config(path_or_name: str | Path, profile: str = "paper") -> ModelConfig:
+    """Model config of one leaderboard row at one profile (``quick`` or ``paper``)."""
+    if profile not in PROFILES:
+        raise ConfigError(f"unknown profile {profile!r}; choose one of {', '.join(PROFILES)}")
+    path, data = read_model_file(path_or_name)
+    profiles = data.get("profiles") or {}
+    if not isinstance(profiles, Mapping):
+        raise ConfigError(f"{path}: 'profiles' must be a mapping")
+    bad = sorted(str(k) for k in profiles if k not in PROFILES)
+    if bad:
+        raise ConfigError(f"{path}: unknown profile(s) {', '.join(map(repr, bad))}; valid: {PROFILES}")
+    overrides = profiles.get(profile) or {}
+    if not isinstance(overrides, Mapping):
+        raise ConfigError(f"{path}: profiles.{profile} must be a mapping")
+    merged = _deep_merge(dict(data["model"]), overrides, f"{path}:profiles.{profile}")
+    return model_config_from_mapping(merged, where=f"{path}:model[{profile}]")
+
+
+def model_row_name(path_or_name: str | Path) -> str:
+    """The leaderboard row label (``name``) of a model config."""
+    path, data = read_model_file(path_or_name)
+    if not isinstance(data["name"], str):
+        raise ConfigError(f"{path}: 'name' must be a string")
+    return data["name"]
+
+
+def build_model(config: ModelConfig) -> nn.Module:
+    """The module for a config (TransFuser with its variant knobs, AIM or CILRS)."""
+    for config_cls, model_cls in ARCHITECTURES.values():
+        if isinstance(config, config_cls):
+            return model_cls(config)
+    raise TypeError(f"build_model: {type(config).__name__} is not a model config")
