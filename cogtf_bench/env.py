@@ -294,11 +294,17 @@ class CogTFEnv(gym.Env):
         self._last_record = record
         return record
 
-    def current_record(self) -> dict[str, Any]:
-        """The route record of the episode so far (for runs stopped before the route ended)."""
-        return (
-            self._last_record if not self._episode_active and self._last_record else self._record()
-        )
+    def current_record(self, status_override: str | None = None) -> dict[str, Any]:
+        """The route record of the episode so far (for runs stopped before the route ended).
+
+        With ``status_override`` (e.g. "Failed - Agent crashed") the episode is ended with it.
+        """
+        if status_override is not None and self._episode_active:
+            self._episode_active = False
+            return self._record(status_override=status_override)
+        if not self._episode_active and self._last_record:
+            return self._last_record
+        return self._record()
 
     # ------------------------------------------------------------------------------- facts
     def _front_of(self, ego: EgoState) -> tuple[float, float]:

@@ -50,7 +50,9 @@ class LocalProcessExecutor:
         if workers < 1:
             raise ValueError(f"workers must be >= 1, got {workers}")
         self.workers = workers
-        self._pool = multiprocessing.get_context("spawn").Pool(processes=workers, maxtasksperchild=None)
+        self._pool = multiprocessing.get_context("spawn").Pool(
+            processes=workers, maxtasksperchild=None
+        )
 
     def map_unordered(self, fn: Callable[[J], R], jobs: Iterable[J]) -> Iterator[tuple[J, R]]:
         yield from self._pool.imap_unordered(_call, ((fn, job) for job in jobs), chunksize=1)

@@ -97,7 +97,9 @@ def load_collection_profile(name: str, path: Path | None = None) -> CollectionPr
     path = path or envs_dir() / COLLECTION_FILE
     data = load_yaml(path) or {}
     if name not in data:
-        raise ConfigError(f"{path}: no collection profile {name!r}; available: {', '.join(sorted(data))}")
+        raise ConfigError(
+            f"{path}: no collection profile {name!r}; available: {', '.join(sorted(data))}"
+        )
     return from_mapping(CollectionProfile, data[name], where=f"{path}:{name}")
 
 
@@ -123,7 +125,9 @@ def plan_jobs(profile: CollectionProfile, root: Path) -> list[CollectionJob]:
         routes = routes if selection.routes is None else routes[: selection.routes]
         for route_number, route in enumerate(routes):
             for k in range(profile.weathers_per_route):
-                weather = profile.weathers[(route_number * profile.weathers_per_route + k) % len(profile.weathers)]
+                weather = profile.weathers[
+                    (route_number * profile.weathers_per_route + k) % len(profile.weathers)
+                ]
                 for seed in profile.seeds:
                     key = RunKey(selection.town, selection.route_set, route.id, weather, seed)
                     jobs.append(CollectionJob(key, selection.split, str(root), profile))
@@ -163,7 +167,9 @@ def collect_route(job: CollectionJob) -> dict[str, Any]:
     env = _worker_env(key.town, key.route_set, profile)
     tmp = temporary_run_dir(root, key)
     wall = time.perf_counter()
-    observation, info = env.reset(seed=key.seed, options={"route": key.route_id, "weather": key.weather})
+    observation, info = env.reset(
+        seed=key.seed, options={"route": key.route_id, "weather": key.weather}
+    )
     expert = ExpertAgent(ego=env.config.ego)
     expert.setup(env.route)
     rng = np.random.default_rng(key.seed)
@@ -175,10 +181,19 @@ def collect_route(job: CollectionJob) -> dict[str, Any]:
         action = np.asarray(expert.run_step(observation, info["privileged"]), dtype=np.float64)
         if step % every == 0:
             start = time.perf_counter()
-            records.append(_record_frame(env, tmp, len(records), info, observation, action, expert, key, profile))
+            records.append(
+                _record_frame(
+                    env, tmp, len(records), info, observation, action, expert, key, profile
+                )
+            )
             render_time += time.perf_counter() - start
-        if profile.steer_noise_std > 0 and (info["time"] % profile.noise_period) < profile.noise_duration:
-            action[0] = float(np.clip(action[0] + rng.normal(0.0, profile.steer_noise_std), -1.0, 1.0))
+        if (
+            profile.steer_noise_std > 0
+            and (info["time"] % profile.noise_period) < profile.noise_duration
+        ):
+            action[0] = float(
+                np.clip(action[0] + rng.normal(0.0, profile.steer_noise_std), -1.0, 1.0)
+            )
         observation, _, terminated, truncated, info = env.step(action)
         step += 1
         if terminated or truncated:
@@ -200,17 +215,24 @@ def collect_route(job: CollectionJob) -> dict[str, Any]:
             "wall_seconds": run_info["wall_seconds"]}  # fmt: skip
 
 
-def _record_frame(env, run_dir: Path, index: int, info, observation, action, expert, key: RunKey, profile) -> dict:
+def _record_frame(
+    env, run_dir: Path, index: int, info, observation, action, expert, key: RunKey, profile
+) -> dict:
     sensors = env.render_sensors(
-        ("rgb", "semantic", "lidar", "traffic_light_boxes") + (("lidar_points",) if profile.raw_points else ())
+        ("rgb", "semantic", "lidar", "traffic_light_boxes")
+        + (("lidar_points",) if profile.raw_points else ())
     )
     name = f"{index:04d}"
-    cv2.imwrite(str(run_dir / "rgb" / f"{name}.png"), cv2.cvtColor(sensors["rgb"], cv2.COLOR_RGB2BGR))
+    cv2.imwrite(
+        str(run_dir / "rgb" / f"{name}.png"), cv2.cvtColor(sensors["rgb"], cv2.COLOR_RGB2BGR)
+    )
     cv2.imwrite(str(run_dir / "semantic" / f"{name}.png"), sensors["semantic"])
     counts = np.round(sensors["lidar"] * 5.0).astype(np.uint8)
     np.savez_compressed(run_dir / "lidar" / f"{name}.npz", counts=counts)
     if profile.raw_points:
-        np.savez_compressed(run_dir / "points" / f"{name}.npz", points=sensors["lidar_points"].astype(np.float32))
+        np.savez_compressed(
+            run_dir / "points" / f"{name}.npz", points=sensors["lidar_points"].astype(np.float32)
+        )
     privileged = info["privileged"]
     ego = privileged["ego"]
     decision = expert.last_decision
@@ -254,7 +276,9 @@ def collect(profile_name: str, root: Path, workers: int = 2, log=print) -> dict[
     start = time.perf_counter()
     frames = 0
     try:
-        for done, (job, summary) in enumerate(executor.map_unordered(collect_route, pending), start=1):
+        for done, (job, summary) in enumerate(
+            executor.map_unordered(collect_route, pending), start=1
+        ):
             frames += summary.get("frames", 0)
             rate = frames / max(time.perf_counter() - start, 1e-9)
             log(f"[{done}/{len(pending)}] {job.key.folder}: {summary.get('frames', 0)} frames, "
@@ -264,7 +288,9 @@ def collect(profile_name: str, root: Path, workers: int = 2, log=print) -> dict[
         executor.close()
         _close_worker_env()
     manifest = write_manifest(root, profile_name)
-    log(f"collect {profile_name}: {manifest['frames']} frames in {len(manifest['runs'])} runs at {root}")
+    log(
+        f"collect {profile_name}: {manifest['frames']} frames in {len(manifest['runs'])} runs at {root}"
+    )
     return manifest
 
 

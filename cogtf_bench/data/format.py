@@ -126,9 +126,13 @@ def read_run(run_dir: Path) -> dict[str, Any]:
     try:
         payload = json.loads(path.read_text(encoding="utf-8"))
     except FileNotFoundError:
-        raise DatasetError(f"{path} is missing: the run is incomplete; rerun `cogtf-bench collect`") from None
+        raise DatasetError(
+            f"{path} is missing: the run is incomplete; rerun `cogtf-bench collect`"
+        ) from None
     except (OSError, json.JSONDecodeError) as error:
-        raise DatasetError(f"{path} is unreadable ({error}); delete the folder and rerun collect") from None
+        raise DatasetError(
+            f"{path} is unreadable ({error}); delete the folder and rerun collect"
+        ) from None
     if payload.get("format") != FORMAT_VERSION:
         raise DatasetError(f"{path}: format {payload.get('format')!r}, expected {FORMAT_VERSION!r}")
     return payload
@@ -169,11 +173,17 @@ def read_manifest(root: Path) -> dict[str, Any]:
     try:
         manifest = json.loads(path.read_text(encoding="utf-8"))
     except FileNotFoundError:
-        raise DatasetError(f"{path} does not exist: collect data first (`cogtf-bench collect --out {root}`)") from None
+        raise DatasetError(
+            f"{path} does not exist: collect data first (`cogtf-bench collect --out {root}`)"
+        ) from None
     except (OSError, json.JSONDecodeError) as error:
-        raise DatasetError(f"{path} is unreadable ({error}); rebuild it with `cogtf-bench collect --out {root}`") from None
+        raise DatasetError(
+            f"{path} is unreadable ({error}); rebuild it with `cogtf-bench collect --out {root}`"
+        ) from None
     if manifest.get("format") != FORMAT_VERSION:
-        raise DatasetError(f"{path}: format {manifest.get('format')!r}, expected {FORMAT_VERSION!r}")
+        raise DatasetError(
+            f"{path}: format {manifest.get('format')!r}, expected {FORMAT_VERSION!r}"
+        )
     return manifest
 
 
@@ -190,13 +200,17 @@ def verify_dataset(root: Path) -> list[str]:
             problems.append(str(error))
             continue
         if sha256_of(run_dir / RUN_FILE) != entry["run_sha256"]:
-            problems.append(f"{run_dir / RUN_FILE}: does not match the manifest (changed after collection)")
+            problems.append(
+                f"{run_dir / RUN_FILE}: does not match the manifest (changed after collection)"
+            )
         for relative, expected in run["files"].items():
             path = run_dir / relative
             if not path.is_file():
                 problems.append(f"{path}: missing")
             elif path.stat().st_size != expected["bytes"]:
-                problems.append(f"{path}: truncated or grown ({path.stat().st_size} bytes, expected {expected['bytes']})")
+                problems.append(
+                    f"{path}: truncated or grown ({path.stat().st_size} bytes, expected {expected['bytes']})"
+                )
             elif sha256_of(path) != expected["sha256"]:
                 problems.append(f"{path}: corrupted (checksum mismatch)")
     return problems

@@ -98,7 +98,7 @@ class ExpertConfig:
     pedestrian_margin: float = 0.6
     prediction_step: float = 0.5
     vehicle_horizon: float = 1.5
-    pedestrian_horizon: float = 2.0
+    pedestrian_horizon: float = 3.0
     deadlock_time: float = 20.0
     deadlock_margin: float = -0.2
     creep_speed: float = 2.0

@@ -51,7 +51,9 @@ class AIM(nn.Module):
         self.register_buffer("mean", torch.tensor(IMAGENET_MEAN).view(1, 3, 1, 1) * 255.0)
         self.register_buffer("std", torch.tensor(IMAGENET_STD).view(1, 3, 1, 1) * 255.0)
         self.image_encoder = ResNet(config.image_backbone, 3, config.width_mult, num_classes=0)
-        self.decoder = WaypointDecoder(self.image_encoder.widths[-1], config.pred_len, config.gru_hidden)
+        self.decoder = WaypointDecoder(
+            self.image_encoder.widths[-1], config.pred_len, config.gru_hidden
+        )
         if config.imagenet_weights:
             self.weights_info["image_encoder"] = load_imagenet_weights(
                 self.image_encoder, config.imagenet_weights

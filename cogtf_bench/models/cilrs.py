@@ -124,6 +124,8 @@ class CILRS(nn.Module):
         """targets: ``control`` (B, 3) expert steer/throttle/brake, ``speed`` (B,) m/s."""
         w = self.config.loss_weights
         err = (outputs["control"] - targets["control"]).abs().mean(dim=0)
-        speed = F.l1_loss(outputs["pred_speed"], targets["speed"].reshape(-1)) / self.config.max_speed
+        speed = (
+            F.l1_loss(outputs["pred_speed"], targets["speed"].reshape(-1)) / self.config.max_speed
+        )
         control = w.steer * err[0] + w.throttle * err[1] + w.brake * err[2]
         return {"loss": control + w.speed * speed, "control": control, "speed": speed}

@@ -135,7 +135,9 @@ def load_model_config(path_or_name: str | Path, profile: str = "paper") -> Model
         raise ConfigError(f"{path}: 'profiles' must be a mapping")
     bad = sorted(str(k) for k in profiles if k not in PROFILES)
     if bad:
-        raise ConfigError(f"{path}: unknown profile(s) {', '.join(map(repr, bad))}; valid: {PROFILES}")
+        raise ConfigError(
+            f"{path}: unknown profile(s) {', '.join(map(repr, bad))}; valid: {PROFILES}"
+        )
     overrides = profiles.get(profile) or {}
     if not isinstance(overrides, Mapping):
         raise ConfigError(f"{path}: profiles.{profile} must be a mapping")

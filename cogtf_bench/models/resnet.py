@@ -154,7 +154,9 @@ def load_imagenet_weights(model: ResNet, path: str | Path) -> str:
     try:
         state = torch.load(path, map_location="cpu", weights_only=True)
     except Exception as error:  # noqa: BLE001 - any unreadable file gets the same clear message
-        raise ConfigError(f"ImageNet weights file {path} is not a torch state dict: {error}") from None
+        raise ConfigError(
+            f"ImageNet weights file {path} is not a torch state dict: {error}"
+        ) from None
     for key in ("state_dict", "model"):
         if isinstance(state, dict) and isinstance(state.get(key), dict):
             state = state[key]

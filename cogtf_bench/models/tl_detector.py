@@ -77,7 +77,9 @@ class TLDetector(nn.Module):
         )
 
         def head(out: int) -> nn.Sequential:
-            return nn.Sequential(nn.Conv2d(n, n, 3, 1, 1), nn.ReLU(inplace=True), nn.Conv2d(n, out, 1))
+            return nn.Sequential(
+                nn.Conv2d(n, n, 3, 1, 1), nn.ReLU(inplace=True), nn.Conv2d(n, out, 1)
+            )
 
         self.heatmap = head(len(config.classes))
         self.size = head(2)
@@ -108,7 +110,10 @@ class TLDetector(nn.Module):
 
 
 def encode_targets(
-    boxes: list[torch.Tensor], labels: list[torch.Tensor], out_size: tuple[int, int], num_classes: int
+    boxes: list[torch.Tensor],
+    labels: list[torch.Tensor],
+    out_size: tuple[int, int],
+    num_classes: int,
 ) -> dict[str, torch.Tensor]:
     """CenterNet targets for a batch.
 
@@ -152,7 +157,9 @@ def detection_loss(
     mask = targets["mask"].to(pred)[:, None]
     m = mask.sum().clamp(min=1.0)
     size_l1 = (F.l1_loss(outputs["size"], targets["size"].to(pred), reduction="none") * mask).sum()
-    off_l1 = (F.l1_loss(outputs["offset"], targets["offset"].to(pred), reduction="none") * mask).sum()
+    off_l1 = (
+        F.l1_loss(outputs["offset"], targets["offset"].to(pred), reduction="none") * mask
+    ).sum()
     return focal + (size_weight * size_l1 + off_l1) / m
 
 
@@ -248,7 +255,10 @@ def mean_average_precision(
     """
     aps = []
     for cls in range(num_classes):
-        gts = {i: np.asarray(g["boxes"])[np.asarray(g["labels"]) == cls] for i, g in enumerate(ground_truth)}
+        gts = {
+            i: np.asarray(g["boxes"])[np.asarray(g["labels"]) == cls]
+            for i, g in enumerate(ground_truth)
+        }
         n_gt = sum(len(v) for v in gts.values())
         dets = [
             (float(s), i, np.asarray(b, dtype=float))

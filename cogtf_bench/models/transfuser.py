@@ -150,15 +150,23 @@ class TransFuserConfig:
                 raise ConfigError(f"{name} must be in [0, 1), got {getattr(self, name)}")
         heads = self.heads
         if "tl" in heads and self.loss_weights.tl == 0:
-            raise ConfigError("aux_heads includes 'tl' but loss_weights.tl is 0 (the head would not train)")
+            raise ConfigError(
+                "aux_heads includes 'tl' but loss_weights.tl is 0 (the head would not train)"
+            )
         if "ss" in heads and self.loss_weights.ss == 0:
-            raise ConfigError("aux_heads includes 'ss' but loss_weights.ss is 0 (the head would not train)")
+            raise ConfigError(
+                "aux_heads includes 'ss' but loss_weights.ss is 0 (the head would not train)"
+            )
         if self.loss_weights.wp <= 0:
             raise ConfigError("loss_weights.wp must be > 0 (waypoints are the driving output)")
         if self.ss_net_weights and self.ss_fusion == "none":
-            raise ConfigError("ss_net_weights is set but ss_fusion is 'none' (no SS network is built)")
+            raise ConfigError(
+                "ss_net_weights is set but ss_fusion is 'none' (no SS network is built)"
+            )
         if self.tl_net_weights and self.tl_fusion == "none":
-            raise ConfigError("tl_net_weights is set but tl_fusion is 'none' (no TL detector is built)")
+            raise ConfigError(
+                "tl_net_weights is set but tl_fusion is 'none' (no TL detector is built)"
+            )
 
     @property
     def heads(self) -> tuple[str, ...]:
@@ -199,7 +207,9 @@ class SelfAttention(nn.Module):
 class Block(nn.Module):
     """Pre-LN transformer block: x + attn(ln(x)), then x + mlp(ln(x))."""
 
-    def __init__(self, n_embd: int, n_head: int, block_exp: int, attn_pdrop: float, resid_pdrop: float):
+    def __init__(
+        self, n_embd: int, n_head: int, block_exp: int, attn_pdrop: float, resid_pdrop: float
+    ):
         super().__init__()
         self.ln1 = nn.LayerNorm(n_embd)
         self.ln2 = nn.LayerNorm(n_embd)
@@ -237,7 +247,9 @@ class FusionTransformer(nn.Module):
         self.drop = nn.Dropout(config.embd_pdrop)
         self.blocks = nn.Sequential(
             *[
-                Block(n_embd, config.n_head, config.block_exp, config.attn_pdrop, config.resid_pdrop)
+                Block(
+                    n_embd, config.n_head, config.block_exp, config.attn_pdrop, config.resid_pdrop
+                )
                 for _ in range(config.n_layer)
             ]
         )
@@ -380,7 +392,9 @@ def load_aux_weights(net: nn.Module, path: str, what: str) -> str:
     try:
         net.load_state_dict(state, strict=True)
     except RuntimeError as error:
-        raise ConfigError(f"{what} weights file {path} does not match the network: {error}") from None
+        raise ConfigError(
+            f"{what} weights file {path} does not match the network: {error}"
+        ) from None
     return f"{what} weights from {path}"
 
 
@@ -480,7 +494,9 @@ class TransFuser(nn.Module):
         y = self.lidar_encoder.stem(lidar)
         image_stages = []
         for i, (img_stage, lid_stage, transformer) in enumerate(
-            zip(self.image_encoder.stages, self.lidar_encoder.stages, self.transformers, strict=True)
+            zip(
+                self.image_encoder.stages, self.lidar_encoder.stages, self.transformers, strict=True
+            )
         ):
             x, y = img_stage(x), lid_stage(y)
             aux = []

@@ -1,0 +1,141 @@
+"""The torch Dataset over collected route runs (format: cogtf_bench/data/format.py).
+
+One sample per recorded frame that has four future frames in its run. A sample is a dict:
+
+- ``rgb`` (3, H, W) uint8 — the camera image (resized to ``image_size`` if given; models
+  normalise it themselves, (x / 255 − mean) / std);
+- ``lidar`` (2, S, S) float32 — the BEV histogram (counts / 5; resized for smaller ``lidar_size``);
+- ``speed`` (1,) m/s, ``target_point`` (2,) m and ``command`` () int64 — the observation;
+- ``waypoints`` (4, 2) float32 — ego positions 0.5, 1.0, 1.5, 2.0 s ahead in the current ego
+  frame (the next four 2 Hz frames), metres;
+- ``tl_state`` () int64 — 0 stop, 1 proceed (``models.transfuser.TL_STATES``; the privileged
+  light state at that frame);
+- ``semantics`` (H, W) int64 Cityscapes train ids (255 ignore), resized with nearest neighbour;
+- ``control`` (3,) float32 — the expert's steer, throttle, brake (for CILRS).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import cv2
+import numpy as np
+import torch
+from torch.utils.data import Dataset
+
+from cogtf_bench.data.collection import frame_targets, read_measurements
+from cogtf_bench.data.format import DatasetError, read_manifest
+from cogtf_bench.models.transfuser import TL_STATES
+
+HORIZON = 4
+
+
+@dataclass(frozen=True)
+class _Sample:
+    run: int
+    frame: int
+
+
+class DrivingDataset(Dataset):
+    """Frames of a collected dataset.
+
+    Args:
+        root: the dataset folder (with manifest.json).
+        split: ``"train"`` (training towns) or ``"val"`` (Town05).
+        image_size: resize rgb/semantic to this square size (None: as recorded, 256).
+        lidar_size: resize the BEV to this square size (None: 256).
+        with_semantic: load semantic labels (only auxiliary SS heads need them).
+    """
+
+    def __init__(
+        self,
+        root: str | Path,
+        split: str = "train",
+        image_size: int | None = None,
+        lidar_size: int | None = None,
+        with_semantic: bool = True,
+    ) -> None:
+        self.root = Path(root)
+        manifest = read_manifest(self.root)
+        self.split = split
+        self.image_size = image_size
+        self.lidar_size = lidar_size
+        self.with_semantic = with_semantic
+        self.runs: list[Path] = []
+        self.measurements: list[list[dict[str, Any]]] = []
+        self.samples: list[_Sample] = []
+        for entry in manifest["runs"]:
+            run_dir = self.root / entry["folder"]
+            run_split = "val" if entry["town"] == "Town05" else "train"
+            if run_split != split:
+                continue
+            records = read_measurements(run_dir)
+            index = len(self.runs)
+            self.runs.append(run_dir)
+            self.measurements.append(records)
+            self.samples.extend(_Sample(index, i) for i in range(len(records) - HORIZON))
+        if not self.samples:
+            raise DatasetError(
+                f"{self.root} has no {split} frames with {HORIZON} future frames; collect more data"
+            )
+
+    def __len__(self) -> int:
+        return len(self.samples)
+
+    def _image(self, path: Path, flags: int) -> np.ndarray:
+        image = cv2.imread(str(path), flags)
+        if image is None:
+            raise DatasetError(
+                f"{path} is missing or not a readable PNG; run `cogtf-bench verify-data {self.root}`"
+            )
+        return image
+
+    def __getitem__(self, item: int) -> dict[str, torch.Tensor]:
+        sample = self.samples[item]
+        run_dir = self.runs[sample.run]
+        records = self.measurements[sample.run]
+        frame = records[sample.frame]
+        name = f"{sample.frame:04d}"
+        rgb = cv2.cvtColor(
+            self._image(run_dir / "rgb" / f"{name}.png", cv2.IMREAD_COLOR), cv2.COLOR_BGR2RGB
+        )
+        if self.image_size is not None and rgb.shape[0] != self.image_size:
+            rgb = cv2.resize(rgb, (self.image_size, self.image_size), interpolation=cv2.INTER_AREA)
+        try:
+            with np.load(run_dir / "lidar" / f"{name}.npz") as archive:
+                lidar = archive["counts"].astype(np.float32) / 5.0
+        except (OSError, ValueError, KeyError) as error:
+            raise DatasetError(
+                f"{run_dir / 'lidar' / (name + '.npz')} is unreadable ({error})"
+            ) from None
+        if self.lidar_size is not None and lidar.shape[1] != self.lidar_size:
+            lidar = np.stack(
+                [
+                    cv2.resize(c, (self.lidar_size, self.lidar_size), interpolation=cv2.INTER_AREA)
+                    for c in lidar
+                ]
+            )
+        out = {
+            "rgb": torch.from_numpy(np.ascontiguousarray(rgb.transpose(2, 0, 1))),
+            "lidar": torch.from_numpy(np.ascontiguousarray(lidar)),
+            "speed": torch.tensor([frame["speed"]], dtype=torch.float32),
+            "target_point": torch.tensor(frame["target_point"], dtype=torch.float32),
+            "command": torch.tensor(frame["command"], dtype=torch.int64),
+            "waypoints": torch.from_numpy(frame_targets(records, sample.frame, HORIZON)),
+            "tl_label": torch.tensor(
+                1 if frame["traffic_light_state"] == "stop" else 0, dtype=torch.int64
+            ),
+            "control": torch.tensor(
+                [frame["steer"], frame["throttle"], frame["brake"]], dtype=torch.float32
+            ),
+        }
+        if self.with_semantic:
+            semantic = self._image(run_dir / "semantic" / f"{name}.png", cv2.IMREAD_UNCHANGED)
+            if self.image_size is not None and semantic.shape[0] != self.image_size:
+                semantic = cv2.resize(
+                    semantic, (self.image_size, self.image_size), interpolation=cv2.INTER_NEAREST
+                )
+            out["semantics"] = torch.from_numpy(semantic.astype(np.int64))
+        return out

@@ -1,0 +1,1 @@
+"""Closed-loop evaluation: the leaderboard runner, learned driving agents, results files."""

@@ -1,0 +1,232 @@
+"""`cogtf-bench evaluate`: an agent over a route set × repetitions, as the CARLA leaderboard 1.0.
+
+Each (route, repetition) is an independent job dispatched by an executor (a local process pool by
+default; one SUMO per worker). Repetition r uses traffic seed ``seed + r``. After every finished
+route the results file (the leaderboard 1.0 checkpoint JSON, cogtf_bench/scoring.py) is
+rewritten atomically, so a rerun resumes from it, skipping what is recorded. A route whose
+simulation crashes is recorded as "Failed - Simulation crashed", one whose agent raises as
+"Failed - Agent crashed", and the run goes on.
+
+Records carry extra fields beside the leaderboard's: ``repetition``, ``seed``, ``weather``,
+``agent``, ``inference_ms`` (mean wall time of the agent's ``run_step``), ``red_lights_per_km``.
+"""
+
+from __future__ import annotations
+
+import time
+import traceback
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from cogtf_bench import scoring
+from cogtf_bench.agent_api import OBSERVATION_KEYS, validate_sensors
+from cogtf_bench.agent_config import AgentSpec, build_agent, load_agent_spec
+from cogtf_bench.executor import make_executor
+from cogtf_bench.planning.route_files import load_route_set
+
+SENSOR_OBSERVATIONS = ("rgb", "lidar")  # what the env renders per step when an agent reads it
+
+
+@dataclass(frozen=True)
+class EvaluationJob:
+    """One route run of an evaluation."""
+
+    agent: str  # agent config path
+    checkpoint: str | None
+    profile: str
+    env_id: str
+    route_set: str
+    route_id: str
+    index: int  # the record's leaderboard index: repetition * routes + route position
+    repetition: int
+    seed: int
+    weather: str
+    env_overrides: tuple[tuple[str, Any], ...] = ()
+
+
+_WORKER: dict[str, Any] = {}
+
+
+def _worker_env_and_agent(job: EvaluationJob):
+    """The worker's environment and agent, rebuilt only when the job needs different ones."""
+    from cogtf_bench.env import CogTFEnv
+
+    spec = load_agent_spec(job.agent)
+    key = (job.agent, job.checkpoint, job.profile, job.env_id, job.route_set, job.env_overrides)
+    if _WORKER.get("key") != key:
+        close_worker()
+        agent = build_agent(spec, checkpoint=job.checkpoint, profile=job.profile)
+        sensors = [k for k in validate_sensors(agent) if k in SENSOR_OBSERVATIONS]
+        preset = job.env_id.removeprefix("CogTF-").removesuffix("-v0")
+        overrides = {
+            "route_set": job.route_set,
+            "sensors": {"observations": sensors},
+            **dict(job.env_overrides),
+        }
+        _WORKER.update(key=key, env=CogTFEnv(preset, config=overrides), agent=agent, spec=spec)
+    return _WORKER["env"], _WORKER["agent"], _WORKER["spec"]
+
+
+def close_worker() -> None:
+    """Release the worker's environment (its SUMO) and agent."""
+    env = _WORKER.pop("env", None)
+    _WORKER.clear()
+    if env is not None:
+        env.close()
+
+
+def evaluate_route(job: EvaluationJob) -> dict[str, Any]:
+    """Run one job; always returns a record (crashes are recorded, not raised)."""
+    try:
+        env, agent, spec = _worker_env_and_agent(job)
+    except Exception as error:  # the agent or env could not even be built: an agent crash
+        return _failed_record(job, scoring.STATUS_AGENT_CRASHED, f"{type(error).__name__}: {error}")
+    keys = tuple(agent.sensors)
+    wall = time.perf_counter()
+    try:
+        observation, info = env.reset(
+            seed=job.seed, options={"route": job.route_id, "weather": job.weather}
+        )
+    except Exception as error:
+        close_worker()
+        return _failed_record(
+            job, scoring.STATUS_SIMULATION_CRASHED, f"{type(error).__name__}: {error}"
+        )
+    agent_time = 0.0
+    steps = 0
+    status_override = None
+    error_text = None
+    try:
+        agent.setup(env.route)
+        while True:
+            seen = {k: observation[k] for k in keys if k in OBSERVATION_KEYS}
+            start = time.perf_counter()
+            action = agent.run_step(seen, info["privileged"] if agent.privileged else None)
+            agent_time += time.perf_counter() - start
+            observation, _, terminated, truncated, info = env.step(
+                np.asarray(action, dtype=np.float64)
+            )
+            steps += 1
+            if terminated or truncated:
+                record = dict(info["route_record"])
+                error_text = info.get("error")
+                break
+    except Exception:
+        status_override = scoring.STATUS_AGENT_CRASHED
+        error_text = traceback.format_exc(limit=5)
+        record = env.current_record(status_override=status_override)
+        close_worker()  # a crashed agent may have left the env mid-episode: start clean
+    finally:
+        if _WORKER.get("agent") is agent:
+            agent.destroy()
+    record.update(_extras(job, spec.name if spec else job.agent))
+    record["index"] = job.index
+    record["inference_ms"] = 1000.0 * agent_time / max(steps, 1)
+    record["meta"]["duration_system"] = time.perf_counter() - wall
+    km = scoring.record_distance_km(record)
+    record["red_lights_per_km"] = len(record["infractions"]["red_light"]) / km if km > 0 else 0.0
+    if error_text:
+        record["error"] = error_text
+    return record
+
+
+def _extras(job: EvaluationJob, agent_name: str) -> dict[str, Any]:
+    return {"repetition": job.repetition, "seed": job.seed, "weather": job.weather, "agent": agent_name,
+            "route_set": job.route_set}  # fmt: skip
+
+
+def _failed_record(job: EvaluationJob, status: str, message: str) -> dict[str, Any]:
+    route = next(r for r in load_route_set(job.route_set) if r.id == job.route_id)
+    points = np.asarray([k[:2] for k in route.keypoints])
+    length = float(np.hypot(*np.diff(points, axis=0).T).sum()) if len(points) > 1 else 0.0
+    record = scoring.crashed_record(
+        route_id=job.route_id, index=job.index, route_length=length, status=status
+    )
+    record.update(_extras(job, job.agent))
+    record["inference_ms"] = 0.0
+    record["red_lights_per_km"] = 0.0
+    record["error"] = message
+    return record
+
+
+def plan_evaluation(
+    spec: AgentSpec,
+    env_id: str,
+    route_set: str,
+    repetitions: int,
+    seed: int,
+    weather: str,
+    checkpoint: str | None,
+    profile: str,
+    routes: list[str] | None = None,
+    env_overrides: dict[str, Any] | None = None,
+) -> list[EvaluationJob]:
+    """The jobs of an evaluation (routes in file order, then repetitions)."""
+    all_ids = [route.id for route in load_route_set(route_set)]
+    if routes is not None:
+        unknown = [r for r in routes if r not in all_ids]
+        if unknown:
+            raise ValueError(
+                f"routes {unknown} are not in {route_set}; valid ids: {', '.join(all_ids)}"
+            )
+    chosen = [r for r in all_ids if routes is None or r in routes]
+    overrides = tuple(sorted((env_overrides or {}).items()))
+    return [
+        EvaluationJob(str(spec.path), checkpoint, profile, env_id, route_set, route_id,
+                      repetition * len(chosen) + position, repetition, seed + repetition, weather, overrides)
+        for repetition in range(repetitions)
+        for position, route_id in enumerate(chosen)
+    ]  # fmt: skip
+
+
+def evaluate(
+    agent: str | Path,
+    out: Path,
+    env_id: str = "CogTF-Town05Short-v0",
+    route_set: str | None = None,
+    repetitions: int = 1,
+    seed: int = 0,
+    weather: str = "ClearNoon",
+    checkpoint: str | None = None,
+    profile: str = "quick",
+    workers: int = 1,
+    routes: list[str] | None = None,
+    env_overrides: dict[str, Any] | None = None,
+    log=print,
+) -> dict[str, Any]:
+    """Evaluate ``agent`` and write/resume the results file ``out``; returns the results."""
+    from cogtf_bench.env_config import make_env_config
+
+    spec = load_agent_spec(agent)
+    preset = env_id.removeprefix("CogTF-").removesuffix("-v0")
+    route_set = route_set or make_env_config(preset).route_set
+    jobs = plan_evaluation(spec, env_id, route_set, repetitions, seed, weather, checkpoint, profile, routes,
+                           env_overrides)  # fmt: skip
+    out = Path(out)
+    results = scoring.load_results(out) if out.is_file() else scoring.empty_results(len(jobs))
+    results["_checkpoint"]["progress"][1] = len(jobs)
+    done = {(r["route_id"], r.get("repetition", 0)) for r in results["_checkpoint"]["records"]}
+    pending = [job for job in jobs if (job.route_id, job.repetition) not in done]
+    log(
+        f"evaluate {spec.name} on {route_set}: {len(jobs)} route runs, {len(jobs) - len(pending)} already in {out}"
+    )
+    executor = make_executor(min(workers, max(len(pending), 1)))
+    try:
+        for job, record in executor.map_unordered(evaluate_route, pending):
+            scoring.merge_record(results, record)
+            scoring.save_results(out, results)
+            s = record["scores"]
+            log(f"  route {job.route_id} rep {job.repetition}: {record['status']:40s} DS {s['score_composed']:6.2f} "
+                f"RC {s['score_route']:6.2f} IP {s['score_penalty']:.3f}")  # fmt: skip
+    finally:
+        executor.close()
+        close_worker()
+    if len(results["_checkpoint"]["records"]) >= len(jobs):
+        results = scoring.build_results(
+            results["_checkpoint"]["records"], len(jobs), results.get("sensors", [])
+        )
+        scoring.save_results(out, results)
+    return results
