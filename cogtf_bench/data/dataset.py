@@ -124,8 +124,8 @@ class DrivingDataset(Dataset):
             "target_point": torch.tensor(frame["target_point"], dtype=torch.float32),
             "command": torch.tensor(frame["command"], dtype=torch.int64),
             "waypoints": torch.from_numpy(frame_targets(records, sample.frame, HORIZON)),
-            "tl_label": torch.tensor(
-                1 if frame["traffic_light_state"] == "stop" else 0, dtype=torch.int64
+            "tl_state": torch.tensor(
+                TL_STATES.index(frame["traffic_light_state"]), dtype=torch.int64
             ),
             "control": torch.tensor(
                 [frame["steer"], frame["throttle"], frame["brake"]], dtype=torch.float32

@@ -1,0 +1,146 @@
+"""The driving agent around a trained model (TransFuser, the Cognitive TransFuser variants, AIM,
+CILRS): the same preprocessing as training, the model every step, and TransFuser's PID controller
+for the waypoint models (CILRS predicts the control itself).
+
+It sees only the observation it declares — never ``info["privileged"]`` — and loads everything it
+needs from the checkpoint (model config included), so any checkpoint written by
+``cogtf-bench train`` drives the environment.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import cv2
+import numpy as np
+import torch
+
+from cogtf_bench.agent_api import Agent
+from cogtf_bench.configuration import ConfigError
+from cogtf_bench.control.waypoint_pid import WaypointController
+from cogtf_bench.planning.dense_route import DenseRoute
+
+WEIGHT_FILE_KEYS = ("imagenet_weights", "ss_net_weights", "tl_net_weights")
+SENSORS_BY_ARCHITECTURE = {
+    "transfuser": ("rgb", "lidar", "speed", "target_point", "command"),
+    "aim": ("rgb", "speed", "target_point", "command"),
+    "cilrs": ("rgb", "speed", "target_point", "command"),
+}
+
+
+def load_checkpoint(path: str | Path, device: str | torch.device = "cpu") -> dict[str, Any]:
+    """A checkpoint written by the trainer, with errors naming the file and the fix."""
+    path = Path(path)
+    if not path.is_file():
+        raise FileNotFoundError(
+            f"checkpoint {path} does not exist; train it with `cogtf-bench train`"
+        )
+    try:
+        checkpoint = torch.load(path, map_location=device, weights_only=False)
+    except Exception as error:
+        raise ConfigError(
+            f"checkpoint {path} is unreadable ({error}); retrain or pick another file"
+        ) from error
+    if (
+        not isinstance(checkpoint, dict)
+        or "model" not in checkpoint
+        or "model_config" not in checkpoint
+    ):
+        raise ConfigError(f"{path} is not a cogtf-bench checkpoint (no model / model_config)")
+    return checkpoint
+
+
+def preprocess(
+    observation: dict[str, Any], image_size: int, lidar_size: int | None
+) -> dict[str, torch.Tensor]:
+    """Observation → batch-of-one model inputs, exactly as the training dataset prepares them."""
+    rgb = observation["rgb"]
+    if rgb.shape[0] != image_size:
+        rgb = cv2.resize(rgb, (image_size, image_size), interpolation=cv2.INTER_AREA)
+    inputs = {
+        "image": torch.from_numpy(np.ascontiguousarray(rgb.transpose(2, 0, 1))).float()[None],
+        "speed": torch.tensor([[float(observation["speed"][0])]], dtype=torch.float32),
+        "target_point": torch.from_numpy(np.asarray(observation["target_point"], dtype=np.float32))[
+            None
+        ],
+        "command": torch.tensor([int(observation["command"])], dtype=torch.int64),
+    }
+    if lidar_size is not None and "lidar" in observation:
+        lidar = np.asarray(observation["lidar"], dtype=np.float32)
+        if lidar.shape[1] != lidar_size:
+            lidar = np.stack(
+                [
+                    cv2.resize(c, (lidar_size, lidar_size), interpolation=cv2.INTER_AREA)
+                    for c in lidar
+                ]
+            )
+        inputs["lidar"] = torch.from_numpy(np.ascontiguousarray(lidar))[None]
+    return inputs
+
+
+class ModelAgent(Agent):
+    """A trained model driving through :class:`WaypointController` (or its own control).
+
+    Args:
+        checkpoint: path of a trainer checkpoint (required).
+        device: ``cpu``, ``cuda`` or ``auto``.
+        threads: torch CPU threads (None: torch's default).
+    """
+
+    privileged = False
+
+    def __init__(
+        self,
+        checkpoint: str | Path | None = None,
+        device: str = "cpu",
+        threads: int | None = None,
+        **_: Any,
+    ) -> None:
+        from cogtf_bench.models.registry import build_model, model_config_from_mapping
+
+        if checkpoint is None:
+            raise ConfigError(
+                "a learned agent needs a checkpoint: pass --checkpoint (train one with `cogtf-bench train`)"
+            )
+        if device == "auto":
+            device = "cuda" if torch.cuda.is_available() else "cpu"
+        if threads is not None:
+            torch.set_num_threads(threads)
+        self.device = torch.device(device)
+        state = load_checkpoint(checkpoint, self.device)
+        # Every weight (ImageNet backbone, frozen auxiliary networks) is in the state dict: the
+        # files named at training time need not exist here.
+        mapping = {k: v for k, v in state["model_config"].items() if k not in WEIGHT_FILE_KEYS}
+        self.model_config = model_config_from_mapping(mapping, where=str(checkpoint))
+        self.model = build_model(self.model_config).to(self.device)
+        self.model.load_state_dict(state["model"])
+        self.model.eval()
+        self.architecture = self.model_config.architecture
+        self.sensors = SENSORS_BY_ARCHITECTURE[self.architecture]
+        self.controller = WaypointController()
+        self.last_waypoints: np.ndarray | None = None
+
+    def setup(self, route: DenseRoute) -> None:
+        self.controller.reset()
+
+    @torch.no_grad()
+    def run_step(
+        self, observation: dict[str, Any], privileged: dict[str, Any] | None = None
+    ) -> np.ndarray:
+        cfg = self.model_config
+        lidar_size = getattr(cfg, "lidar_size", None) if "lidar" in self.sensors else None
+        inputs = {
+            k: v.to(self.device)
+            for k, v in preprocess(observation, cfg.image_size, lidar_size).items()
+        }
+        outputs = self.model(**inputs)
+        if "control" in outputs:  # CILRS
+            steer, throttle, brake = outputs["control"][0].float().cpu().numpy().tolist()
+            return np.array(
+                [np.clip(steer, -1, 1), np.clip(throttle, 0, 1), 1.0 if brake > 0.5 else 0.0]
+            )
+        waypoints = outputs["waypoints"][0].float().cpu().numpy()
+        self.last_waypoints = waypoints
+        speed = float(observation["speed"][0])
+        return np.array(self.controller.step(waypoints, speed))
