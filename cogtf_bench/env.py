@@ -4,10 +4,13 @@
 of the preset's route set, with seeded background traffic and the route's scenarios, scored by
 the CARLA leaderboard 1.0 criteria (:mod:`cogtf_bench.criteria`).
 
-Observation (what a learned agent may see, DESIGN.md §3): ``speed`` (1,) m/s, ``target_point``
-(2,) m in the ego frame (x forward, y left, origin at the ego's box centre), ``command`` the road
-option of that target point (:class:`~cogtf_bench.planning.road_option.RoadOption`, 0..5). The
-sensors add ``rgb`` and ``lidar``.
+Observation (what a learned agent may see, DESIGN.md §3): ``rgb`` (256, 256, 3) uint8 front
+camera, ``lidar`` (2, 256, 256) float32 BEV histogram, ``speed`` (1,) m/s, ``target_point`` (2,)
+m in the ego frame (x forward, y left, origin at the ego's box centre), ``command`` the road
+option of that target point (:class:`~cogtf_bench.planning.road_option.RoadOption`, 0..5).
+``config={"sensors": {"observations": []}}`` drops the sensor observations (see
+:mod:`cogtf_bench.sensors.suite`); :meth:`CogTFEnv.render_sensors` renders any sensor output on
+demand.
 
 ``info`` at every step: ``events`` (the leaderboard events of this step, as dicts), ``time`` (s),
 ``route_id``, ``route_completion`` (%), and ``privileged`` — ground truth that the expert, data
@@ -30,6 +33,7 @@ import math
 import time
 from typing import Any
 
+import cv2
 import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
@@ -41,6 +45,7 @@ from cogtf_bench.planning.dense_route import DenseRoute, plan_route
 from cogtf_bench.planning.road_option import RoadOption
 from cogtf_bench.planning.route_files import RouteDefinition, load_route_set
 from cogtf_bench.sensors.scene import StaticScene
+from cogtf_bench.sensors.suite import SensorSuite, choose_weather
 from cogtf_bench.world.ego import EgoState, KinematicBicycle
 from cogtf_bench.world.layout import StaticLayout
 from cogtf_bench.world.road_network import JUNCTION, OFF_ROAD, RoadNetwork
@@ -113,13 +118,23 @@ class CogTFEnv(gym.Env):
             high=np.array([1.0, 1.0, 1.0], dtype=np.float32),
             dtype=np.float32,
         )
-        self.observation_space = spaces.Dict(
-            {
-                "speed": spaces.Box(0.0, 100.0, shape=(1,), dtype=np.float32),
-                "target_point": spaces.Box(-1000.0, 1000.0, shape=(2,), dtype=np.float32),
-                "command": spaces.Discrete(len(RoadOption)),
-            }
+        sensors = cfg.sensors
+        observation = {}
+        if "rgb" in sensors.observations:
+            observation["rgb"] = spaces.Box(0, 255, shape=(*sensors.camera.size, 3), dtype=np.uint8)
+        if "lidar" in sensors.observations:
+            observation["lidar"] = spaces.Box(
+                0.0, 1.0, shape=sensors.lidar.bev_shape, dtype=np.float32
+            )
+        observation.update(
+            speed=spaces.Box(0.0, 100.0, shape=(1,), dtype=np.float32),
+            target_point=spaces.Box(-1000.0, 1000.0, shape=(2,), dtype=np.float32),
+            command=spaces.Discrete(len(RoadOption)),
         )
+        self.observation_space = spaces.Dict(observation)
+        self._suite: SensorSuite | None = None
+        self._step_count = 0
+        self.weather = cfg.sensors.weather
         self._episode_active = False
         self._scene: StaticScene | None = None
         self.ego: EgoState | None = None
@@ -179,6 +194,10 @@ class CogTFEnv(gym.Env):
         sumo_seed = int(self.np_random.integers(0, 2**31 - 1))
         world_rng = np.random.default_rng(sumo_seed)
         cfg = self.config
+        self.weather = choose_weather(cfg.sensors, self.np_random, (options or {}).get("weather"))
+        if self._suite is not None:
+            self._suite.start_episode(self.weather)
+        self._step_count = 0
 
         start_x, start_y = float(route.points[0, 0]), float(route.points[0, 1])
         start_yaw = float(route.yaw[0])
@@ -217,6 +236,7 @@ class CogTFEnv(gym.Env):
                 "the episode has ended (or never started): call reset() before step()"
             )
         steer, throttle, brake = self._validate_action(action)
+        self._step_count += 1
         cfg = self.config
         ego = self.ego
         steer += self.scenarios.steer_noise()
@@ -281,7 +301,8 @@ class CogTFEnv(gym.Env):
         info = self._info([], crit.STATUS_SIMULATION_CRASHED)
         info["error"] = message
         info["route_record"] = self._record(status_override=crit.STATUS_SIMULATION_CRASHED)
-        return self._observation(), 0.0, False, True, info
+        # SUMO is gone: the last observation stands (nothing new can be rendered).
+        return self._last_observation, 0.0, False, True, info
 
     def _record(self, status_override: str | None = None) -> dict[str, Any]:
         record = self.criteria.record(
@@ -403,22 +424,33 @@ class CogTFEnv(gym.Env):
 
     def _observation(self) -> dict[str, Any]:
         point_index, tx, ty = self._target()
-        return {
-            "speed": np.array([self.ego.speed], dtype=np.float32),
-            "target_point": np.array([tx, ty], dtype=np.float32),
-            "command": int(self.route.command_at(point_index)),
-        }
+        observation = (
+            self.render_sensors(self.config.sensors.observations)
+            if self.config.sensors.observations
+            else {}
+        )
+        observation.update(
+            speed=np.array([self.ego.speed], dtype=np.float32),
+            target_point=np.array([tx, ty], dtype=np.float32),
+            command=int(self.route.command_at(point_index)),
+        )
+        self._last_observation = observation
+        return observation
 
     def _info(self, events: list[crit.CriteriaEvent], status: str) -> dict[str, Any]:
         ego = self.ego
         actors = self._actors
-        return {
+        sensors = self.config.sensors
+        labels = self.render_sensors(sensors.labels) if sensors.labels and self.sim.running else {}
+        info = {
             "events": [event.to_dict() for event in events],
             "time": self.sim.time - getattr(self, "_time_offset", 0.0),
             "route_id": self.route_id,
             "route_completion": self.criteria.route_completion,
             "status": status,
+            "weather": self.weather,
             "privileged": {
+                **labels,
                 "ego": {"x": ego.x, "y": ego.y, "yaw": ego.yaw, "speed": ego.speed,
                         "steer_angle": ego.steer_angle, "acceleration": ego.acceleration},
                 "traffic_light": self._traffic_light_ahead(),
@@ -428,6 +460,9 @@ class CogTFEnv(gym.Env):
                           "length_m": float(self.route.length)},
             },
         }  # fmt: skip
+        if sensors.lidar_points and self.sim.running:
+            info["lidar_points"] = self.render_sensors(("lidar_points",))["lidar_points"]
+        return info
 
     @property
     def scene(self) -> StaticScene:
@@ -436,10 +471,41 @@ class CogTFEnv(gym.Env):
             self._scene = StaticScene.for_town(self.config.net_path, self.config.layout_path)
         return self._scene
 
+    @property
+    def sensors(self) -> SensorSuite:
+        """The camera and LiDAR of this environment (built on first use)."""
+        if self._suite is None:
+            self._suite = SensorSuite(self.config.sensors, self.scene)
+            self._suite.start_episode(self.weather)
+        return self._suite
+
+    def render_sensors(self, which) -> dict[str, Any]:
+        """Sensor outputs for the current step, rendered now (each at most once per step).
+
+        ``which``: names from :data:`cogtf_bench.sensors.suite.SENSOR_OUTPUTS` — ``rgb``,
+        ``lidar``, ``semantic``, ``depth``, ``traffic_light_boxes``, ``lidar_points``.
+        """
+        if self.ego is None:
+            raise RuntimeError("call reset() before render_sensors()")
+        return self.sensors.render(
+            tuple(which), self._step_count, self.ego, self._actors, self.sim.traffic_light_state
+        )
+
     def render(self):
+        """``rgb_array``: camera | LiDAR BEV | top-down map, side by side (256 px high)."""
         if self.render_mode != "rgb_array" or self.ego is None:
             return None
-        return render_top_down(self.scene, self.route, self.ego, self._actors, self.config.ego)
+        outputs = self.render_sensors(("rgb", "lidar"))
+        camera = outputs["rgb"]
+        if camera.shape[0] != 256:
+            camera = cv2.resize(camera, (int(round(camera.shape[1] * 256 / camera.shape[0])), 256))
+        lidar = outputs["lidar"]
+        bev = np.zeros((*lidar.shape[1:], 3), dtype=np.uint8)
+        bev[..., 1] = (255 * lidar[0]).astype(np.uint8)  # ground returns green
+        bev[..., 0] = (255 * lidar[1]).astype(np.uint8)  # above 0.5 m red
+        bev = cv2.resize(bev, (256, 256), interpolation=cv2.INTER_NEAREST)
+        top = render_top_down(self.scene, self.route, self.ego, self._actors, self.config.ego)
+        return np.concatenate([camera, bev, top], axis=1)
 
     def close(self) -> None:
         self.sim.close()

@@ -14,6 +14,7 @@ from typing import Any, Literal
 from cogtf_bench.configuration import ConfigError, from_mapping, load_yaml, to_mapping
 from cogtf_bench.criteria import CriteriaConfig
 from cogtf_bench.resources import envs_dir
+from cogtf_bench.sensors.suite import SensorsConfig
 from cogtf_bench.world.ego import EgoVehicleConfig
 from cogtf_bench.world.traffic import TrafficConfig
 
@@ -30,6 +31,7 @@ class EnvConfig:
     traffic: background vehicles and pedestrians (counts default to the town spec's).
     ego: the ego's physical parameters.
     criteria: leaderboard criteria thresholds (defaults: leaderboard 1.0 / TransFuser values).
+    sensors: which sensors render into the observation and info, their parameters, the weather.
     backend: ``libsumo`` (fast, one simulation per process) or ``traci`` (several per process).
     step_length: simulation step, s; the leaderboard's 0.05 s (20 Hz). Changing it is unsupported
         for benchmark numbers.
@@ -46,6 +48,7 @@ class EnvConfig:
     traffic: TrafficConfig = field(default_factory=TrafficConfig)
     ego: EgoVehicleConfig = field(default_factory=EgoVehicleConfig)
     criteria: CriteriaConfig = field(default_factory=CriteriaConfig)
+    sensors: SensorsConfig = field(default_factory=SensorsConfig)
     backend: Literal["libsumo", "traci"] = "libsumo"
     step_length: float = 0.05
     warmup: float = 2.0

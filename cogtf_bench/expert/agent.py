@@ -71,7 +71,8 @@ class ExpertConfig:
     to ``vehicle_horizon`` / ``pedestrian_horizon`` s.
 
     Deadlock: after ``deadlock_time`` s standing for a stationary vehicle, re-check with
-    ``deadlock_margin`` (tighter) and no prediction; creep at ``creep_speed`` if clear.
+    ``deadlock_margin`` (tighter) and no prediction; creep at ``creep_speed`` if clear, for the
+    next ``creep_distance`` m of route.
     """
 
     target_speed: float = 7.0
@@ -97,11 +98,12 @@ class ExpertConfig:
     vehicle_margin: float = 0.3
     pedestrian_margin: float = 0.6
     prediction_step: float = 0.5
-    vehicle_horizon: float = 1.5
+    vehicle_horizon: float = 2.0
     pedestrian_horizon: float = 3.0
     deadlock_time: float = 20.0
     deadlock_margin: float = -0.2
     creep_speed: float = 2.0
+    creep_distance: float = 10.0
 
     def validate(self) -> None:
         for name in ("target_speed", "turn_speed", "aim_distance", "comfort_deceleration",
@@ -179,7 +181,8 @@ class ExpertAgent(Agent):
         self._speed_pid = PID(cfg.speed_pid, cfg.pid_window)
         self._time = 0.0
         self._history: dict[str, deque[tuple[float, float, float, float]]] = {}
-        self._stopped_for_vehicle = 0.0
+        self._stopped_for_vehicle = 0.0  # s standing for a stationary vehicle
+        self._creep_until = -math.inf  # route station (m) where creeping ends
         self._committed_light = ""  # tls id we decided to pass on yellow
         self._braking = False  # following a stop profile (hysteresis of _speed_control)
         self.last_decision = {}
@@ -211,7 +214,12 @@ class ExpertAgent(Agent):
             )
             light_info["distance"] = stop_station - self._station(x, y)
         light = self._light_hazard(light_info, speed, half_length)
-        creeping = self._stopped_for_vehicle > cfg.deadlock_time
+        station = self._station(x, y)
+        if self._stopped_for_vehicle > cfg.deadlock_time:
+            # Deadlocked: creep past the stationary blocker's stretch with the tight corridor.
+            self._stopped_for_vehicle = 0.0
+            self._creep_until = station + cfg.creep_distance
+        creeping = station < self._creep_until
         vehicle = self._actor_hazard(actors, velocities, x, y, hazard_range, pedestrians=False,
                                      relaxed=creeping)  # fmt: skip
         pedestrian = self._actor_hazard(actors, velocities, x, y,
@@ -232,11 +240,9 @@ class ExpertAgent(Agent):
         blocked_by_vehicle = (
             vehicle is not None and light is None and pedestrian is None and speed < 0.1
         )
-        if blocked_by_vehicle and vehicle.actor_speed < 0.1:
+        if blocked_by_vehicle and vehicle.actor_speed < 0.1 and not creeping:
             self._stopped_for_vehicle += DT
-        elif vehicle is None and not creeping:
-            self._stopped_for_vehicle = 0.0
-        elif speed > cfg.creep_speed + 1.0 or light is not None:
+        elif not blocked_by_vehicle:
             self._stopped_for_vehicle = 0.0
 
         steer, aim = self._steer(x, y, yaw)

@@ -44,10 +44,9 @@ class Weather:
     def daylight(self) -> float:
         """0 (night) … 1 (sun high): the global light level before clouds."""
         altitude = self.sun_altitude_angle
-        if altitude <= -10.0:
-            return 0.0
-        return float(np.clip(0.18 + 0.82 * math.sin(math.radians(max(altitude, 0.0))) ** 0.5,
-                             0.0, 1.0)) if altitude > 0 else 0.18 * (altitude + 10.0) / 10.0  # fmt: skip
+        if altitude >= 0.0:
+            return 0.25 + 0.75 * math.sin(math.radians(altitude)) ** 0.5
+        return max(0.0, 0.25 * (altitude + 10.0) / 10.0)
 
     @property
     def is_night(self) -> bool:

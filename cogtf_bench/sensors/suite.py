@@ -1,0 +1,160 @@
+"""The sensor suite of an environment: which sensors render, and rendering them once per step.
+
+``SensorsConfig.observations`` are rendered every step into the observation (``rgb``,
+``lidar``); ``labels`` go into ``info["privileged"]`` every step (``semantic``, ``depth``,
+``traffic_light_boxes``); ``lidar_points`` puts the raw sweep into ``info["lidar_points"]``.
+Anything else is rendered only on request (:meth:`SensorSuite.render`, which data collection
+calls on recorded ticks only), so sensors nobody reads cost nothing.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any, Literal
+
+import numpy as np
+
+from cogtf_bench.configuration import ConfigError
+from cogtf_bench.sensors.camera import Camera, CameraConfig
+from cogtf_bench.sensors.lidar import Lidar, LidarConfig
+from cogtf_bench.sensors.scene import StaticScene, dynamic_boxes
+from cogtf_bench.sensors.weather import (
+    EVALUATION_WEATHER,
+    WEATHER_PRESETS,
+    Weather,
+    random_training_weather,
+    weather_preset,
+)
+from cogtf_bench.world.ego import EgoState
+from cogtf_bench.world.simulation import ActorSnapshot
+
+SENSOR_OUTPUTS = ("rgb", "lidar", "semantic", "depth", "traffic_light_boxes", "lidar_points")
+RANDOM_WEATHER = "random"
+
+
+@dataclass(frozen=True)
+class SensorsConfig:
+    """What the environment renders.
+
+    observations: sensor observations emitted every step (``rgb`` (256, 256, 3) uint8 with the
+        default crop, ``lidar`` (2, 256, 256) float32 BEV histogram).
+    labels: privileged ground truth rendered every step into ``info["privileged"]``:
+        ``semantic`` (Cityscapes train ids aligned with rgb), ``depth`` (m), and
+        ``traffic_light_boxes`` (heads visible in the camera with their state).
+    lidar_points: also return the raw sweep, (N, 4) ego-frame x, y, z and semantic id, in
+        ``info["lidar_points"]``.
+    weather: a preset name (cogtf_bench/sensors/weather.py; ``ClearNoon`` is the evaluation
+        weather) or ``random`` (a training preset per episode, drawn with the env's seed);
+        ``reset(options={"weather": name})`` overrides it for one episode.
+    camera, lidar: the sensors' own parameters (mounts, resolution, crop, ray pattern).
+    """
+
+    observations: list[Literal["rgb", "lidar"]] = field(default_factory=lambda: ["rgb", "lidar"])
+    labels: list[Literal["semantic", "depth", "traffic_light_boxes"]] = field(default_factory=list)
+    lidar_points: bool = False
+    weather: str = EVALUATION_WEATHER
+    camera: CameraConfig = field(default_factory=CameraConfig)
+    lidar: LidarConfig = field(default_factory=LidarConfig)
+
+    def validate(self) -> None:
+        if self.weather != RANDOM_WEATHER and self.weather not in WEATHER_PRESETS:
+            raise ConfigError(
+                f"sensors.weather {self.weather!r} is unknown; use 'random' or one of {', '.join(WEATHER_PRESETS)}"
+            )
+        if len(set(self.observations)) != len(self.observations):
+            raise ConfigError(f"sensors.observations lists a sensor twice: {self.observations}")
+
+    @property
+    def per_step(self) -> tuple[str, ...]:
+        """Outputs rendered every step."""
+        return (
+            tuple(self.observations)
+            + tuple(self.labels)
+            + (("lidar_points",) if self.lidar_points else ())
+        )
+
+
+class SensorSuite:
+    """Camera and LiDAR over a town's scene; renders each output at most once per step."""
+
+    def __init__(self, config: SensorsConfig, scene: StaticScene) -> None:
+        self.config = config
+        self.scene = scene
+        self._camera: Camera | None = None
+        self._lidar: Lidar | None = None
+        self.tls_ids = sorted({head.tls_id for head in scene.heads})
+        self.weather_name = config.weather
+        self.weather: Weather = weather_preset(EVALUATION_WEATHER)
+        self._cache: dict[str, Any] = {}
+        self._cache_step = -1
+
+    @property
+    def camera(self) -> Camera:
+        if self._camera is None:
+            self._camera = Camera(self.config.camera, self.scene)
+        return self._camera
+
+    @property
+    def lidar(self) -> Lidar:
+        if self._lidar is None:
+            self._lidar = Lidar(self.config.lidar, self.scene)
+        return self._lidar
+
+    def start_episode(self, weather_name: str) -> None:
+        """Use preset ``weather_name`` for the episode and forget the last step's renderings."""
+        self.weather = weather_preset(weather_name)
+        self.weather_name = weather_name
+        self._cache = {}
+        self._cache_step = -1
+
+    def render(
+        self, which: tuple[str, ...], step: int, ego: EgoState, actors: ActorSnapshot, tls_state
+    ) -> dict[str, Any]:
+        """The outputs named in ``which`` for the world at ``step`` (cached within the step).
+
+        ``tls_state``: a function tls id -> SUMO signal string (for the lamps the camera draws).
+        """
+        unknown = [name for name in which if name not in SENSOR_OUTPUTS]
+        if unknown:
+            raise ValueError(
+                f"unknown sensor output(s) {unknown}; valid: {', '.join(SENSOR_OUTPUTS)}"
+            )
+        if step != self._cache_step:
+            self._cache = {}
+            self._cache_step = step
+        cache = self._cache
+        missing = [name for name in which if name not in cache]
+        if not missing:
+            return {name: cache[name] for name in which}
+        if "dynamic" not in cache:
+            cache["dynamic"] = dynamic_boxes(actors)
+        dynamic = cache["dynamic"]
+        camera_outputs = {"rgb", "semantic", "depth", "traffic_light_boxes"}
+        if camera_outputs & set(missing):
+            lamps = self.scene.head_lamps({tls: tls_state(tls) for tls in self.tls_ids})
+            frame = self.camera.render(
+                ego.x, ego.y, ego.yaw, dynamic, lamps, self.weather,
+                semantic=True, depth="depth" in missing or "depth" in cache,
+            )  # fmt: skip
+            cache.update(
+                rgb=frame.rgb, semantic=frame.semantic, traffic_light_boxes=frame.traffic_lights
+            )
+            if frame.depth is not None:
+                cache["depth"] = frame.depth
+        if "lidar_points" in missing:
+            cache["lidar_points"] = self.lidar.sweep(ego.x, ego.y, ego.yaw, dynamic, full=True)
+        if "lidar" in missing:
+            cache["lidar"] = self.lidar.histogram(ego.x, ego.y, ego.yaw, dynamic)
+        return {name: cache[name] for name in which}
+
+
+def choose_weather(
+    config: SensorsConfig, rng: np.random.Generator, requested: str | None = None
+) -> str:
+    """The episode's weather name: ``requested``, else the config's; ``random`` draws a training
+    preset with ``rng``. Unknown names raise ValueError listing the presets."""
+    name = requested or config.weather
+    if name == RANDOM_WEATHER:
+        return random_training_weather(rng)[0]
+    weather_preset(name)
+    return name

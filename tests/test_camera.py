@@ -1,0 +1,157 @@
+"""Geometry tests of the front camera on the real Town05 scene (DESIGN.md §3)."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from cogtf_bench.sensors.camera import Camera, CameraConfig
+from cogtf_bench.sensors.scene import (
+    BUILDING,
+    CAR,
+    LAMP_RED,
+    SKY,
+    TERRAIN,
+    TRAFFIC_LIGHT,
+    TRAIN,
+    SceneBoxes,
+    StaticScene,
+)
+from cogtf_bench.sensors.weather import TRAINING_WEATHERS, weather_preset
+
+TOWN = str(Path(__file__).resolve().parents[1] / "envs" / "Town05")
+
+
+@pytest.fixture(scope="module")
+def scene() -> StaticScene:
+    return StaticScene.for_town(f"{TOWN}/Town05.net.xml", f"{TOWN}/layout.json")
+
+
+@pytest.fixture(scope="module")
+def full(scene) -> Camera:
+    return Camera(CameraConfig(crop=None), scene)
+
+
+def open_pose(scene) -> tuple[float, float, float]:
+    """A pose in the terrain margin outside the town, looking away from it: nothing in view."""
+    g = scene.ground
+    return g.x0 + 20.0, g.y0 + 20.0, math.radians(-135.0)
+
+
+def ahead(pose, distance, lateral=0.0):
+    x, y, yaw = pose
+    c, s = math.cos(yaw), math.sin(yaw)
+    return x + c * distance - s * lateral, y + s * distance + c * lateral
+
+
+def box(x, y, yaw, hl, hw, z0, z1, semantic, colour=(200, 30, 30)) -> SceneBoxes:
+    return SceneBoxes.from_rows([(x, y, yaw, hl, hw, z0, z1, semantic, *colour, -1)])
+
+
+def test_intrinsics_and_horizon(scene, full):
+    k = full.config.intrinsics()
+    assert k[0, 0] == pytest.approx(200.0 / math.tan(math.radians(50.0)))
+    assert full.horizon_row == 150  # pitch 0: the first row below the image centre (149.5)
+    assert Camera(CameraConfig(), scene).horizon_row == 128  # 256 crop starts at row 22
+    frame = full.render(*open_pose(scene))
+    assert (frame.semantic[:150] == SKY).all()
+    assert (frame.semantic[150:] == TERRAIN).all()
+
+
+@pytest.mark.parametrize("distance", [10.0, 20.0])
+def test_vehicle_lands_where_the_pinhole_model_puts_it(scene, full, distance):
+    pose = open_pose(scene)
+    hl, hw, z0, z1 = 2.25, 0.95, 0.2, 1.5
+    cx, cy = ahead(pose, distance)  # box centre `distance` m ahead of the ego's centre
+    frame = full.render(*pose, box(cx, cy, pose[2], hl, hw, z0, z1, CAR))
+    rows, cols = np.nonzero(frame.semantic == CAR)
+    # Expected: the hull of the 8 projected corners (camera 1.3 m ahead, 2.3 m up).
+    k = full.config.intrinsics()
+    f, u0, v0 = k[0, 0], k[0, 2], k[1, 2]
+    corners = [(distance + sx * hl - 1.3, sy * hw, z - 2.3)
+               for sx in (-1, 1) for sy in (-1, 1) for z in (z0, z1)]  # fmt: skip
+    u = [u0 - f * y / x for x, y, _ in corners]
+    v = [v0 - f * z / x for x, _, z in corners]
+    assert cols.min() == pytest.approx(min(u), abs=1.5)
+    assert cols.max() == pytest.approx(max(u), abs=1.5)
+    assert rows.min() == pytest.approx(min(v), abs=1.5)
+    assert rows.max() == pytest.approx(max(v), abs=1.5)
+    # Its pixels carry its (shaded) red body colour or the dark glass: never road/terrain colours.
+    rgb = frame.rgb[rows, cols].astype(int)
+    body = (rgb[:, 0] > rgb[:, 1] + 60) | (rgb.max(1) < 110)
+    assert body.mean() > 0.98
+
+
+def test_something_behind_a_building_is_not_drawn(scene, full):
+    g = scene.boxes.geometry
+    sel = np.flatnonzero((scene.boxes.semantic == BUILDING) & (g[:, 6] > 8) & (g[:, 4] > 5))
+    b = g[sel[0]]
+    # The ego 40 m out along the building's local -y axis, facing it; a 3 m tall "train" box
+    # 3 m beyond the building's far side, and a control copy in front of it.
+    yaw_in = b[2] + math.pi / 2
+    d_out = b[4] + 40.0
+    ex, ey = b[0] - math.cos(yaw_in) * d_out, b[1] - math.sin(yaw_in) * d_out
+    pose = (ex, ey, yaw_in)
+    bx, by = ahead(pose, d_out + b[4] + 3.0)
+    hidden = full.render(*pose, box(bx, by, yaw_in, 1.0, 2.0, 0.0, 3.0, TRAIN))
+    assert not (hidden.semantic == TRAIN).any()
+    px, py = full.project(*pose, np.array([[b[0], b[1], 4.0]]))[0][0]
+    assert hidden.semantic[int(round(py)), int(round(px))] == BUILDING
+    fx, fy = ahead(pose, d_out - b[4] - 3.0)
+    shown = full.render(*pose, box(fx, fy, yaw_in, 1.0, 2.0, 0.0, 3.0, TRAIN))
+    assert (shown.semantic == TRAIN).sum() > 100
+
+
+def test_ground_labels_follow_the_material_map(scene, full):
+    head = scene.heads[0]
+    pose = (head.x + 25 * math.cos(head.yaw), head.y + 25 * math.sin(head.yaw), head.yaw + math.pi)
+    frame = full.render(*pose, depth=True)
+    hz = full.horizon_row
+    # Ground pixels not covered by a face: their label is the material's at the ray's hit point.
+    x, y, yaw = pose
+    c, s = math.cos(yaw), math.sin(yaw)
+    res = scene.ground.resolution
+    gx, gy = full._gx * res, full._gy * res
+    wx, wy = x + c * gx - s * gy, y + s * gx + c * gy
+    from cogtf_bench.sensors.scene import MATERIAL_SEMANTIC
+
+    expected = MATERIAL_SEMANTIC[scene.ground.lookup(wx, wy)]
+    free = np.isclose(frame.depth[hz:], full.ground_depth[:, None])
+    assert free.mean() > 0.5
+    assert (frame.semantic[hz:][free] == expected[free]).mean() > 0.999
+
+
+def test_red_light_ahead_is_reported_and_visible(scene, full):
+    head = scene.heads[0]
+    pose = (head.x + 25 * math.cos(head.yaw), head.y + 25 * math.sin(head.yaw), head.yaw + math.pi)
+    lamps = np.full(len(scene.heads), LAMP_RED, np.uint8)
+    frame = full.render(*pose, lamps=lamps)
+    report = [t for t in frame.traffic_lights if t["index"] == head.index]
+    assert report and report[0]["state"] == "red"
+    x0, y0, x1, y1 = report[0]["box"]
+    patch = frame.rgb[y0 : y1 + 1, x0 : x1 + 1].astype(int)
+    red = (patch[..., 0] > 200) & (patch[..., 1] < 90)
+    assert red.any()
+    assert (frame.semantic[y0 : y1 + 1, x0 : x1 + 1] == TRAFFIC_LIGHT).mean() > 0.3
+    # Seen from behind, the same head is not reported.
+    back = (head.x - 25 * math.cos(head.yaw), head.y - 25 * math.sin(head.yaw), head.yaw)
+    assert all(t["index"] != head.index for t in full.render(*back, lamps=lamps).traffic_lights)
+
+
+def test_crop_is_the_centre_of_the_full_frame(scene, full):
+    head = scene.heads[3]
+    pose = (head.x + 30 * math.cos(head.yaw), head.y + 30 * math.sin(head.yaw), head.yaw + math.pi)
+    big = full.render(*pose).rgb
+    small = Camera(CameraConfig(), scene).render(*pose).rgb
+    assert small.shape == (256, 256, 3)
+    assert (small == big[22:278, 72:328]).all(axis=-1).mean() > 0.995
+
+
+def test_weather_presets():
+    assert len(TRAINING_WEATHERS) == 14 and "ClearNoon" in TRAINING_WEATHERS
+    assert weather_preset("ClearSunset").sun_altitude_angle == 15.0
+    with pytest.raises(ValueError):
+        weather_preset("Nope")

@@ -1,0 +1,131 @@
+"""The expert in the real world (SUMO, the real env): it completes a route in traffic, stops for
+a red light before the stop line and goes on green, and stops for a car and a pedestrian."""
+
+import math
+
+import numpy as np
+import pytest
+
+from cogtf_bench.configuration import ConfigError
+from cogtf_bench.env import CogTFEnv
+from cogtf_bench.episode import run_episode
+from cogtf_bench.expert import ExpertAgent, ExpertConfig
+from cogtf_bench.expert.agent import load_expert_config
+from cogtf_bench.planning.route_files import RouteDefinition, write_routes
+from cogtf_bench.resources import agents_dir
+
+# A straight eastbound route across Town05's signalised junction g2_2 (as test_world_criteria):
+# the inner lane of g1_2_g2_2 at y = 214.75, stop line at x = 229.
+LANE_Y = 214.75
+STOP_LINE_X = 229.0
+NO_TRAFFIC = {"traffic": {"vehicles": 0, "pedestrians": 0}, "scenarios": False, "warmup": 0.0}
+
+
+@pytest.fixture
+def straight_env(tmp_path):
+    route_file = tmp_path / "straight.xml"
+    write_routes(
+        route_file,
+        [RouteDefinition("east", "Town05", [(150.0, LANE_Y, 0.0), (300.0, LANE_Y, 0.0)])],
+    )
+    env = CogTFEnv("Town05Short", config={**NO_TRAFFIC, "route_set": str(route_file)})
+    yield env
+    env.close()
+
+
+def start(env):
+    observation, info = env.reset(seed=0)
+    agent = ExpertAgent(ego=env.config.ego)
+    agent.setup(env.route)
+    return agent, observation, info
+
+
+def drive(env, agent, observation, info, steps, before_step=None):
+    """Step the expert; returns the last (observation, info) and whether the episode ended."""
+    for _ in range(steps):
+        if before_step is not None:
+            before_step()
+        action = agent.run_step(observation, info["privileged"])
+        observation, _, terminated, truncated, info = env.step(action)
+        if terminated or truncated:
+            return observation, info, True
+    return observation, info, False
+
+
+def front_x(env):
+    return env.ego.x + 0.5 * env.config.ego.length * math.cos(env.ego.yaw)
+
+
+def test_config_loads_from_the_agent_file_and_rejects_typos():
+    config = load_expert_config(agents_dir() / "expert.yaml")
+    assert config.target_speed == 7.0 and config.turn_speed == 4.0
+    with pytest.raises(ConfigError, match="target_sped"):
+        ExpertAgent(target_sped=3.0)
+    assert ExpertAgent(ExpertConfig(target_speed=5.0)).config.target_speed == 5.0
+
+
+def test_completes_a_town05_short_route_in_traffic():
+    env = CogTFEnv("Town05Short")  # background traffic and scenarios on (the defaults)
+    try:
+        result = run_episode(env, ExpertAgent(ego=env.config.ego), "0", seed=0)
+    finally:
+        env.close()
+    record = result.record
+    assert record["scores"]["score_composed"] >= 90.0, record["infractions"]
+    assert record["scores"]["score_route"] == 100.0
+
+
+def test_stops_before_a_red_light_and_goes_on_green(straight_env):
+    env = straight_env
+    agent, observation, info = start(env)
+    api = env.sim.api
+    n = len(api.trafficlight.getRedYellowGreenState("g2_2"))
+    api.trafficlight.setRedYellowGreenState("g2_2", "r" * n)
+    observation, info, ended = drive(env, agent, observation, info, 400)  # 20 s
+    assert not ended
+    assert env.ego.speed < 0.05
+    assert STOP_LINE_X - 4.0 < front_x(env) < STOP_LINE_X, front_x(env)
+    assert agent.last_decision["is_red_light_present"]
+    assert agent.last_decision["target_speed"] == 0.0
+    api.trafficlight.setRedYellowGreenState("g2_2", "G" * n)
+    observation, info, ended = drive(env, agent, observation, info, 600)
+    record = info["route_record"] if ended else env.current_record()
+    assert ended and record["scores"]["score_route"] == 100.0
+    assert record["infractions"]["red_light"] == []
+
+
+def test_stops_behind_a_stationary_vehicle(straight_env):
+    env = straight_env
+    agent, observation, info = start(env)
+    api = env.sim.api
+    api.route.add("blocker_route", ["g1_2_g2_2"])
+    # Centre 40 m ahead of the ego's start (x = 150); the edge starts at x = 131.
+    api.vehicle.add("blocker", "blocker_route", typeID="car_sedan", departLane="1",
+                    departPos=str(190.0 + 2.35 - 131.0), departSpeed="0")  # fmt: skip
+    api.vehicle.setSpeed("blocker", 0.0)
+    observation, info, _ = drive(env, agent, observation, info, 300)  # 15 s
+    assert env.ego.speed < 0.05
+    assert agent.last_decision["is_vehicle_present"]
+    gap = (190.0 - 2.35) - front_x(env)
+    assert 0.5 < gap < 6.0, gap
+    assert env.current_record()["infractions"]["collisions_vehicle"] == []
+
+
+def test_stops_for_a_pedestrian_on_its_lane(straight_env):
+    env = straight_env
+    agent, observation, info = start(env)
+    api = env.sim.api
+    api.person.add("walker", "g1_2_g2_2", 20.0)
+    api.person.appendWaitingStage("walker", 1000.0)
+
+    def hold_walker():  # stands on the ego's lane 40 m ahead, held like a scenario actor
+        env.sim.place_person("walker", 190.0, LANE_Y, math.pi / 2)
+
+    observation, info, _ = drive(env, agent, observation, info, 300, hold_walker)
+    assert env.ego.speed < 0.05
+    assert agent.last_decision["is_pedestrian_present"]
+    assert 0.5 < 190.0 - front_x(env) < 8.0
+    assert env.current_record()["infractions"]["collisions_pedestrian"] == []
+    actions = agent.last_decision
+    assert actions["brake"] > 0 and actions["throttle"] == 0
+    assert np.isfinite(actions["hazard_distance"])
