@@ -85,6 +85,16 @@ def _cmd_drive(args: argparse.Namespace) -> int:
 
 
 def _cmd_bench(args: argparse.Namespace) -> int:
+    if args.what == "sensors":
+        from cogtf_bench.benchmarks.sensor_bench import run_sensor_bench
+
+        result = run_sensor_bench(args.preset, args.routes, args.steps, args.seed)
+        print(
+            f"cogtf-bench bench sensors --preset {args.preset} --routes {args.routes} --steps {args.steps}"
+        )
+        for line in result.lines():
+            print(line)
+        return 0
     if args.what == "env":
         from cogtf_bench.benchmarks.env_bench import run_env_bench
 
@@ -96,6 +106,39 @@ def _cmd_bench(args: argparse.Namespace) -> int:
             print(line)
         return 0
     raise SystemExit(f"unknown benchmark {args.what!r}")
+
+
+def _cmd_video(args: argparse.Namespace) -> int:
+    from cogtf_bench.video import record_video
+
+    route = int(args.route) if args.route.isdigit() else args.route
+    record = record_video(Path(args.out), args.preset, route, args.agent, args.seed, args.weather,
+                          args.checkpoint, args.max_seconds, args.every)  # fmt: skip
+    print(
+        f"wrote {args.out}: route {record['route_id']} {record['status']}, DS {record['scores']['score_composed']:.2f}"
+    )
+    return 0
+
+
+def _cmd_collect(args: argparse.Namespace) -> int:
+    from cogtf_bench.data.collection import collect
+
+    collect(args.profile, Path(args.out), workers=args.workers)
+    return 0
+
+
+def _cmd_verify_data(args: argparse.Namespace) -> int:
+    from cogtf_bench.data.format import verify_dataset
+
+    problems = verify_dataset(Path(args.root))
+    for problem in problems:
+        print(problem)
+    print(
+        f"{len(problems)} problem(s) in {args.root}"
+        if problems
+        else f"{args.root}: every file matches its checksum"
+    )
+    return 1 if problems else 0
 
 
 def _cmd_benchmark(args: argparse.Namespace) -> int:
@@ -135,12 +178,36 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=_cmd_drive)
 
     p = sub.add_parser("bench", help="speed benchmarks")
-    p.add_argument("what", choices=["env"])
+    p.add_argument("what", choices=["env", "sensors"])
     p.add_argument("--preset", default="Town05Short")
     p.add_argument("--routes", type=int, default=4)
     p.add_argument("--steps", type=int, default=600)
     p.add_argument("--seed", type=int, default=0)
     p.set_defaults(func=_cmd_bench)
+
+    p = sub.add_parser("collect", help="record imitation data with the expert (resumes)")
+    p.add_argument(
+        "--profile", default="quick", help="a profile of envs/collection.yaml (quick, paper)"
+    )
+    p.add_argument("--out", default="data/quick", help="dataset folder")
+    p.add_argument("--workers", type=int, default=2, help="worker processes (one SUMO each)")
+    p.set_defaults(func=_cmd_collect)
+
+    p = sub.add_parser("verify-data", help="check every file of a dataset against its checksum")
+    p.add_argument("root")
+    p.set_defaults(func=_cmd_verify_data)
+
+    p = sub.add_parser("video", help="write an MP4 of one episode (camera | LiDAR | map)")
+    p.add_argument("--out", default="episode.mp4")
+    p.add_argument("--preset", default="Town05Short")
+    p.add_argument("--route", default="0", help="route id or index")
+    p.add_argument("--agent", default="expert", help="agent config in agents/ (or a path)")
+    p.add_argument("--checkpoint", help="model checkpoint, for learned agents")
+    p.add_argument("--weather", help="weather preset (default: the preset's)")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--max-seconds", type=float, help="stop after this much simulated time")
+    p.add_argument("--every", type=int, default=1, help="keep every n-th frame")
+    p.set_defaults(func=_cmd_video)
 
     p = sub.add_parser("benchmark", help="run the study end to end")
     p.add_argument("--profile", choices=["quick", "paper"], default="quick")

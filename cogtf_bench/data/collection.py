@@ -159,7 +159,7 @@ def _worker_env(town: str, route_set: str, profile: CollectionProfile):
 
 def collect_route(job: CollectionJob) -> dict[str, Any]:
     """Drive one route run with the expert and write its folder; returns its summary."""
-    from cogtf_bench.expert.agent import ExpertAgent
+    from cogtf_bench.agent_config import build_agent, load_agent_spec
 
     key, profile, root = job.key, job.profile, Path(job.root)
     if is_complete(root, key):
@@ -170,7 +170,7 @@ def collect_route(job: CollectionJob) -> dict[str, Any]:
     observation, info = env.reset(
         seed=key.seed, options={"route": key.route_id, "weather": key.weather}
     )
-    expert = ExpertAgent(ego=env.config.ego)
+    expert = build_agent(load_agent_spec("expert"), ego=env.config.ego)
     expert.setup(env.route)
     rng = np.random.default_rng(key.seed)
     every = max(1, int(round(1.0 / (profile.record_hz * env.config.step_length))))
@@ -262,9 +262,14 @@ def _record_frame(
     }
 
 
-def collect(profile_name: str, root: Path, workers: int = 2, log=print) -> dict[str, Any]:
-    """Collect a whole profile into ``root`` (resuming); returns the manifest."""
-    profile = load_collection_profile(profile_name)
+def collect(
+    profile: str | CollectionProfile, root: Path, workers: int = 2, log=print
+) -> dict[str, Any]:
+    """Collect a whole profile (a name in envs/collection.yaml, or a profile) into ``root``,
+    resuming what an earlier run left; returns the manifest."""
+    profile_name = profile if isinstance(profile, str) else "custom"
+    if isinstance(profile, str):
+        profile = load_collection_profile(profile)
     root.mkdir(parents=True, exist_ok=True)
     for path in remove_leftovers(root):
         log(f"removed the interrupted run {path}")

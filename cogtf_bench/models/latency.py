@@ -186,10 +186,19 @@ if __name__ == "__main__":
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--profile", default="paper", choices=("quick", "paper"))
     parser.add_argument("--threads", type=int, default=0, help="torch threads (0 = default)")
+    parser.add_argument("--warmup", type=int, default=2)
     parser.add_argument("--iters", type=int, default=5)
+    parser.add_argument("--train-batch", type=int, default=4)
     parser.add_argument("--train-iters", type=int, default=2)
     parser.add_argument("--device", default="cpu")
     args = parser.parse_args()
     if args.threads:
         torch.set_num_threads(args.threads)
-    bench_models(args.profile, iters=args.iters, train_iters=args.train_iters, device=args.device)
+    bench_models(
+        args.profile,
+        warmup=args.warmup,
+        iters=args.iters,
+        train_batch=args.train_batch,
+        train_iters=args.train_iters,
+        device=args.device,
+    )

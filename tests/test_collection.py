@@ -1,0 +1,122 @@
+"""Data collection end to end with real SUMO, the expert and every sensor, at a tiny size:
+the on-disk format, resuming after an interruption, corruption detection, the torch dataset."""
+
+import json
+import shutil
+
+import numpy as np
+import pytest
+
+from cogtf_bench.data.collection import CollectionProfile, RouteSetSelection, collect, plan_jobs
+from cogtf_bench.data.dataset import DrivingDataset
+from cogtf_bench.data.format import DatasetError, read_manifest, verify_dataset
+from cogtf_bench.geometry import point_to_ego
+
+PROFILE = CollectionProfile(
+    route_sets=[
+        RouteSetSelection(town="Town01", route_set="Town01_tiny", routes=2),
+        RouteSetSelection(town="Town05", route_set="town05_short", routes=1, split="val"),
+    ],
+    weathers=["ClearNoon", "WetSunset"],
+    traffic={"vehicles": 10, "pedestrians": 5},
+)
+
+
+@pytest.fixture(scope="module")
+def dataset_root(tmp_path_factory):
+    root = tmp_path_factory.mktemp("data")
+    collect(PROFILE, root, workers=1, log=lambda *_: None)
+    return root
+
+
+def test_collection_writes_complete_runs_and_a_manifest(dataset_root):
+    manifest = read_manifest(dataset_root)
+    assert len(manifest["runs"]) == 3
+    assert manifest["towns"] == ["Town01", "Town05"]
+    assert set(manifest["weathers"]) == {"ClearNoon", "WetSunset"}
+    for entry in manifest["runs"]:
+        run_dir = dataset_root / entry["folder"]
+        frames = entry["frames"]
+        assert frames > 4
+        for folder, suffix in (("rgb", "png"), ("semantic", "png"), ("lidar", "npz")):
+            assert len(list((run_dir / folder).glob(f"*.{suffix}"))) == frames
+        measurements = json.loads((run_dir / "measurements.json").read_text())
+        assert len(measurements) == frames
+        first = measurements[0]
+        for key in ("x", "y", "theta", "speed", "target_speed", "target_point", "command", "steer",
+                    "throttle", "brake", "weather", "is_red_light_present", "is_vehicle_present",
+                    "is_pedestrian_present"):  # fmt: skip
+            assert key in first
+        times = [m["time"] for m in measurements]
+        assert np.allclose(np.diff(times), 0.5, atol=1e-6)  # 2 Hz
+    assert verify_dataset(dataset_root) == []
+
+
+def test_dataset_targets_are_the_recorded_future_poses(dataset_root):
+    dataset = DrivingDataset(dataset_root, "train", image_size=128, lidar_size=128)
+    sample = dataset[3]
+    assert sample["rgb"].shape == (3, 128, 128) and sample["lidar"].shape == (2, 128, 128)
+    assert sample["semantics"].shape == (128, 128) and sample["waypoints"].shape == (4, 2)
+    run = dataset.measurements[dataset.samples[3].run]
+    here = run[dataset.samples[3].frame]
+    for k in range(4):
+        future = run[dataset.samples[3].frame + k + 1]
+        expected = point_to_ego(future["x"], future["y"], here["x"], here["y"], here["theta"])
+        assert np.allclose(sample["waypoints"][k].numpy(), expected, atol=1e-4)
+    # Moving forward at speed v for 0.5 s lands about v/2 metres ahead.
+    moving = [i for i in range(len(dataset)) if dataset[i]["speed"].item() > 3.0]
+    assert moving
+    s = dataset[moving[0]]
+    assert s["waypoints"][0, 0].item() == pytest.approx(0.5 * s["speed"].item(), abs=1.5)
+    val = DrivingDataset(dataset_root, "val", with_semantic=False)
+    assert len(val) > 0 and "semantics" not in val[0]
+
+
+def test_interrupted_collection_resumes(dataset_root, tmp_path):
+    root = tmp_path / "copy"
+    shutil.copytree(dataset_root, root)
+    manifest = read_manifest(root)
+    removed = root / manifest["runs"][0]["folder"]
+    shutil.rmtree(removed)
+    leftover = removed.with_name(removed.name + ".tmp-99999")
+    (leftover / "rgb").mkdir(parents=True)  # what a killed worker leaves behind
+    untouched = root / manifest["runs"][1]["folder"] / "run.json"
+    before = untouched.stat().st_mtime_ns
+    logs = []
+    collect(PROFILE, root, workers=1, log=logs.append)
+    assert not leftover.exists()
+    assert (removed / "run.json").is_file()
+    assert untouched.stat().st_mtime_ns == before
+    assert any("2 already complete, 1 to go" in line for line in logs)
+    assert verify_dataset(root) == []
+
+
+def test_corrupted_and_missing_files_are_named(dataset_root, tmp_path):
+    root = tmp_path / "copy"
+    shutil.copytree(dataset_root, root)
+    run_dir = root / read_manifest(root)["runs"][0]["folder"]
+    png = run_dir / "rgb" / "0002.png"
+    png.write_bytes(png.read_bytes()[:100])
+    npz = run_dir / "lidar" / "0001.npz"
+    data = bytearray(npz.read_bytes())
+    data[-10] ^= 0xFF
+    npz.write_bytes(bytes(data))
+    (run_dir / "semantic" / "0003.png").unlink()
+    problems = "\n".join(verify_dataset(root))
+    assert "0002.png: truncated" in problems
+    assert "0001.npz: corrupted" in problems
+    assert "0003.png: missing" in problems
+
+
+def test_missing_manifest_says_how_to_fix(tmp_path):
+    with pytest.raises(DatasetError, match="collect"):
+        DrivingDataset(tmp_path)
+
+
+def test_plan_rotates_weathers_and_rejects_town05_training():
+    jobs = plan_jobs(PROFILE, root=None)
+    assert [j.key.weather for j in jobs[:2]] == ["ClearNoon", "WetSunset"]
+    with pytest.raises(ValueError, match="Town05"):
+        CollectionProfile(
+            route_sets=[RouteSetSelection("Town05", "town05_short")], weathers=["ClearNoon"]
+        ).validate()
