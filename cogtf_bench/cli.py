@@ -95,6 +95,14 @@ def _cmd_bench(args: argparse.Namespace) -> int:
         for line in result.lines():
             print(line)
         return 0
+    if args.what == "collect":
+        from cogtf_bench.benchmarks.collect_bench import run_collect_bench
+
+        result = run_collect_bench(args.routes, workers=2)
+        print(f"cogtf-bench bench collect --routes {args.routes}")
+        for line in result.lines():
+            print(line)
+        return 0
     if args.what == "env":
         from cogtf_bench.benchmarks.env_bench import run_env_bench
 
@@ -178,7 +186,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=_cmd_drive)
 
     p = sub.add_parser("bench", help="speed benchmarks")
-    p.add_argument("what", choices=["env", "sensors"])
+    p.add_argument("what", choices=["env", "sensors", "collect"])
     p.add_argument("--preset", default="Town05Short")
     p.add_argument("--routes", type=int, default=4)
     p.add_argument("--steps", type=int, default=600)

@@ -312,6 +312,8 @@ class CogTFEnv(gym.Env):
             duration_system=time.perf_counter() - self._wall_start,
             status_override=status_override,
         )
+        if self.scenarios.failed:
+            record["scenario_failures"] = list(self.scenarios.failed)
         self._last_record = record
         return record
 

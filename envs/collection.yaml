@@ -40,7 +40,7 @@ paper:  # ≈150k frames over 7 training towns x 14 weathers (TransFuser's datas
   weathers: [ClearNoon, CloudyNoon, WetNoon, WetCloudyNoon, MidRainyNoon, HardRainNoon, SoftRainNoon,
              ClearSunset, CloudySunset, WetSunset, WetCloudySunset, MidRainSunset, HardRainSunset,
              SoftRainSunset]
-  weathers_per_route: 6
+  weathers_per_route: 2  # ≈125k frames measured by `cogtf-bench bench collect` (paper: ≈150k)
   seeds: [0]
   steer_noise_std: 0.1
   noise_period: 12.0

@@ -386,7 +386,9 @@ def _approach_vehicle(
                 continue
             for conn in network.connections_from(lane.id):
                 rank = preference.get(conn.direction)
-                if rank is None:
+                target = network.lane(conn.to_lane_id)
+                # Pedestrian connections (to walking areas) are in the graph too: not a way out.
+                if rank is None or target.function != "" or not target.allows_passenger:
                     continue
                 key = (rank, error)
                 if best is None or key < best[0]:

@@ -125,6 +125,7 @@ class ScenarioPlayer:
         self.rng = rng
         self.active: list[str] = []
         self.started: list[ScenarioDefinition] = []
+        self.failed: list[str] = []  # scenarios SUMO could not set up, with its reason
         self._scripted: list[_ScriptedActor] = []
         self._parked: list[tuple[str, float, float, float]] = []
         self._steer_noise_until = -1.0
@@ -143,7 +144,15 @@ class ScenarioPlayer:
         started = []
         while self.pending and self.pending[0].trigger_index <= progress_index:
             definition = self.pending.pop(0)
-            self._start(definition)
+            try:
+                self._start(definition)
+            except Exception as error:  # SUMO refused an actor (e.g. no room): skip, keep driving
+                if not self.sim.running:
+                    raise
+                self.failed.append(
+                    f"{definition.type} at index {definition.trigger_index}: {error}"
+                )
+                continue
             started.append(definition)
             self.started.append(definition)
         if self._scripted or self._parked:
