@@ -220,7 +220,9 @@ class CogTFEnv(gym.Env):
             raise
         self._time_offset = self.sim.time
         self.criteria = crit.RouteCriteria(route.points, route.cumulative, config=cfg.criteria)
-        self.scenarios = ScenarioPlayer(self.sim, self._scenarios.get(route_id, []), world_rng)
+        self.scenarios = ScenarioPlayer(
+            self.sim, self._scenarios.get(route_id, []), world_rng, self.network
+        )
         self._route_link = {lane_id: link for _, _, link, lane_id in route.stop_lines}
         self._front = self._front_of(self.ego)
         self._actors = self.sim.nearby_actors()
@@ -246,7 +248,7 @@ class CogTFEnv(gym.Env):
         try:
             self.sim.move_ego(ego.x, ego.y, ego.yaw)
             self.sim.step()
-            actors = self.sim.nearby_actors()
+            actors = self.sim.nearby_actors().extended(self.scenarios.props())
             self._actors = actors
             crossings = self._stop_line_crossings()
             self.scenarios.step(self.criteria.route_index)

@@ -22,7 +22,8 @@ from typing import Any
 import numpy as np
 
 from cogtf_bench.planning.route_files import load_scenarios
-from cogtf_bench.world.simulation import SumoSimulation
+from cogtf_bench.world.road_network import RoadNetwork
+from cogtf_bench.world.simulation import HIDDEN_PREFIX, KIND_VEHICLE, ActorSnapshot, SumoSimulation
 
 # SUMO speed mode 7: keep safe gaps and physical limits but ignore right of way and red lights.
 SPEED_MODE_IGNORE_SIGNALS = 7
@@ -118,16 +119,19 @@ class ScenarioPlayer:
         sim: SumoSimulation,
         definitions: list[ScenarioDefinition],
         rng: np.random.Generator,
+        network: RoadNetwork | None = None,
         sidewalk_edge: str | None = None,
     ) -> None:
         self.sim = sim
+        self.network = network
         self.pending = list(definitions)
         self.rng = rng
         self.active: list[str] = []
         self.started: list[ScenarioDefinition] = []
         self.failed: list[str] = []  # scenarios SUMO could not set up, with its reason
         self._scripted: list[_ScriptedActor] = []
-        self._parked: list[tuple[str, float, float, float]] = []
+        # Parked scenario cars are props (not SUMO vehicles): rows of an ActorSnapshot.
+        self._props: list[tuple[str, tuple[float, ...]]] = []
         self._steer_noise_until = -1.0
         self._steer_noise_std = 0.0
         self._count = 0
@@ -155,7 +159,7 @@ class ScenarioPlayer:
                 continue
             started.append(definition)
             self.started.append(definition)
-        if self._scripted or self._parked:
+        if self._scripted:
             self._move_scripted()
         return started
 
@@ -172,7 +176,7 @@ class ScenarioPlayer:
             self._steer_noise_std = float(params.get("steer_noise_std", 0.15))
         elif kind == "S3":
             parked = params["parked_vehicle"]
-            self._add_parked(float(parked["x"]), float(parked["y"]), float(parked["yaw"]))
+            self._add_parked(parked)
             self._add_scripted(True, params["walker_path"], float(params.get("walker_speed", 1.8)),
                                float(params.get("start_delay_s", 0.0)))  # fmt: skip
         elif kind == "S4":
@@ -196,15 +200,46 @@ class ScenarioPlayer:
             api.vehicle.setSpeed(vid, float(vehicle.get("speed", 8.0)))
         self.active.append(vid)
 
-    def _add_parked(self, x: float, y: float, yaw: float) -> None:
+    def _add_parked(self, parked: dict[str, Any]) -> None:
+        """A parked car as a static prop. SUMO does not get a moved vehicle for it: a
+        remote-controlled vehicle on the same lane as the (remote-controlled) ego corrupts
+        SUMO's vehicle order on that lane, and followers then stop seeing the ego. Where the car
+        stands on a lane, a SUMO vehicle halted at that spot keeps traffic from driving through
+        it; that one is hidden from the sensors and criteria (the prop stands for it)."""
+        x, y, yaw = float(parked["x"]), float(parked["y"]), float(parked["yaw"])
+        length, width = float(parked.get("length", 4.6)), float(parked.get("width", 1.9))
+        prop_id = self._new_id("parked")
+        row = (x, y, yaw, 0.5 * length, 0.5 * width, 0.0, 1.5, KIND_VEHICLE)
+        self._props.append((prop_id, row))
+        self.active.append(prop_id)
+        if self.network is None:
+            return
+        lane_index = self.network.lane_at(x, y)
+        if lane_index < 0:
+            return  # on the verge: traffic passes it anyway
+        lane = self.network.lanes[lane_index]
         api = self.sim.api
-        vid = self._new_id("parked")
-        edge = api.simulation.convertRoad(x, y, False, "passenger")[0]
-        api.route.add(f"route_{vid}", [edge])
-        api.vehicle.add(vid, f"route_{vid}", typeID="car_sedan", departSpeed="0")
-        api.vehicle.setSpeedMode(vid, 0)
-        self._parked.append((vid, x, y, yaw))
-        self.active.append(vid)
+        _, position, _ = self.network.nearest_lane(x, y, yaw)
+        stop_pos = min(max(position + 0.5 * length, length), lane.length - 0.1)
+        blocker = f"{HIDDEN_PREFIX}{prop_id}"
+        api.route.add(f"route_{blocker}", [lane.edge_id])
+        api.vehicle.add(blocker, f"route_{blocker}", typeID="car_sedan", departLane=str(lane.lane_index),
+                        departPos=str(stop_pos - 0.1), departSpeed="0")  # fmt: skip
+        api.vehicle.setStop(blocker, lane.edge_id, stop_pos, lane.lane_index, duration=1.0e6)
+
+    def props(self) -> ActorSnapshot:
+        """The scenario's static props (parked cars) as actors, world frame."""
+        if not self._props:
+            return ActorSnapshot.empty()
+        table = np.asarray([row for _, row in self._props], dtype=np.float64)
+        return ActorSnapshot(
+            ids=[prop_id for prop_id, _ in self._props],
+            types=["car_sedan"] * len(self._props),
+            kinds=table[:, 7].astype(np.int8),
+            boxes=table[:, :5],
+            speeds=np.zeros(len(table)),
+            heights=table[:, 6],
+        )
 
     def _add_scripted(self, is_person: bool, path: list, speed: float, delay: float) -> None:
         api = self.sim.api
@@ -226,10 +261,6 @@ class ScenarioPlayer:
         self.active.append(actor_id)
 
     def _move_scripted(self) -> None:
-        api = self.sim.api
-        for vid, x, y, yaw in self._parked:
-            self.sim.place_vehicle(vid, x, y, yaw)
-            api.vehicle.setSpeed(vid, 0.0)
         remaining = []
         for actor in self._scripted:
             pose = actor.pose(self.sim.time)

@@ -39,6 +39,9 @@ _CMD_GET_VEHICLE_VARIABLE = tc.CMD_GET_VEHICLE_VARIABLE
 _CMD_GET_PERSON_VARIABLE = tc.CMD_GET_PERSON_VARIABLE
 
 EGO_ID = "ego"
+# SUMO vehicles standing in for scenario props: the props themselves are what sensors and
+# criteria see (cogtf_bench/world/scenarios.py).
+HIDDEN_PREFIX = "hidden_"
 EGO_TYPE = "ego_type"
 
 
@@ -122,6 +125,21 @@ class ActorSnapshot:
 
     def __len__(self) -> int:
         return len(self.ids)
+
+    def extended(self, other: ActorSnapshot) -> ActorSnapshot:
+        """This snapshot followed by ``other``'s actors."""
+        if not len(other):
+            return self
+        if not len(self):
+            return other
+        return ActorSnapshot(
+            self.ids + other.ids,
+            self.types + other.types,
+            np.concatenate([self.kinds, other.kinds]),
+            np.concatenate([self.boxes, other.boxes]),
+            np.concatenate([self.speeds, other.speeds]),
+            np.concatenate([self.heights, other.heights]),
+        )
 
 
 class SumoSimulation:
@@ -354,7 +372,7 @@ class SumoSimulation:
         types: list[str] = []
         rows: list[tuple[float, ...]] = []
         for actor_id, values in results.items():
-            if actor_id == EGO_ID:
+            if actor_id == EGO_ID or actor_id.startswith(HIDDEN_PREFIX):
                 continue
             type_id = values.get(_VAR_TYPE)
             is_person = type_id is None
