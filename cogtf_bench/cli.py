@@ -95,6 +95,18 @@ def _cmd_bench(args: argparse.Namespace) -> int:
         for line in result.lines():
             print(line)
         return 0
+    if args.what == "models":
+        import torch
+
+        from cogtf_bench.models.latency import bench_models
+
+        if args.threads:
+            torch.set_num_threads(args.threads)
+        print(
+            f"cogtf-bench bench models --profile {args.profile} --threads {args.threads} --device {args.device}"
+        )
+        bench_models(args.profile, warmup=args.warmup, iters=args.iters, device=args.device)
+        return 0
     if args.what == "collect":
         from cogtf_bench.benchmarks.collect_bench import run_collect_bench
 
@@ -125,6 +137,24 @@ def _cmd_video(args: argparse.Namespace) -> int:
     print(
         f"wrote {args.out}: route {record['route_id']} {record['status']}, DS {record['scores']['score_composed']:.2f}"
     )
+    return 0
+
+
+def _cmd_evaluate(args: argparse.Namespace) -> int:
+    from cogtf_bench.evaluation.runner import evaluate
+    from cogtf_bench.scoring import STATUS_COMPLETED
+
+    overrides = json.loads(args.config) if args.config else None
+    routes = args.routes.split(",") if args.routes else None
+    results = evaluate(args.agent, Path(args.out), args.env, args.route_set, args.repetitions, args.seed,
+                       args.weather, args.checkpoint, args.profile, args.workers, routes, overrides)  # fmt: skip
+    g = results["_checkpoint"]["global_record"]
+    if g:
+        s, sd = g["scores"], g["scores_std_dev"]
+        print(f"DS {s['score_composed']:.2f} ± {sd['score_composed']:.2f}  RC {s['score_route']:.2f} ± "
+              f"{sd['score_route']:.2f}  IP {s['score_penalty']:.3f}  over {g['meta']['num_records']} runs; "
+              f"{sum(r['status'] == STATUS_COMPLETED for r in results['_checkpoint']['records'])} completed")  # fmt: skip
+    print(f"results: {args.out}")
     return 0
 
 
@@ -186,12 +216,34 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=_cmd_drive)
 
     p = sub.add_parser("bench", help="speed benchmarks")
-    p.add_argument("what", choices=["env", "sensors", "collect"])
+    p.add_argument("what", choices=["env", "sensors", "collect", "models"])
     p.add_argument("--preset", default="Town05Short")
     p.add_argument("--routes", type=int, default=4)
     p.add_argument("--steps", type=int, default=600)
     p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--profile", default="paper", choices=["quick", "paper"], help="models: size")
+    p.add_argument("--threads", type=int, default=2, help="models: torch CPU threads (0: default)")
+    p.add_argument("--device", default="cpu", help="models: cpu or cuda")
+    p.add_argument("--warmup", type=int, default=2, help="models: untimed passes")
+    p.add_argument("--iters", type=int, default=5, help="models: timed passes (median)")
     p.set_defaults(func=_cmd_bench)
+
+    p = sub.add_parser("evaluate", help="leaderboard evaluation of an agent (resumes from --out)")
+    p.add_argument("--agent", default="expert", help="agent config in agents/ or a path")
+    p.add_argument("--checkpoint", help="model checkpoint (learned agents)")
+    p.add_argument("--profile", default="quick", choices=["quick", "paper"])
+    p.add_argument("--env", default="CogTF-Town05Short-v0", help="environment id")
+    p.add_argument("--route-set", help="route set (default: the environment's)")
+    p.add_argument("--routes", help="comma-separated route ids (default: all)")
+    p.add_argument("--repetitions", type=int, default=1)
+    p.add_argument(
+        "--seed", type=int, default=0, help="traffic seed of repetition 0 (r uses seed + r)"
+    )
+    p.add_argument("--weather", default="ClearNoon")
+    p.add_argument("--workers", type=int, default=1, help="worker processes (one SUMO each)")
+    p.add_argument("--config", help="EnvConfig overrides as JSON")
+    p.add_argument("--out", required=True, help="results file (leaderboard 1.0 JSON)")
+    p.set_defaults(func=_cmd_evaluate)
 
     p = sub.add_parser("collect", help="record imitation data with the expert (resumes)")
     p.add_argument(

@@ -1,0 +1,140 @@
+"""The leaderboard runner with real SUMO: results files, resume, crashes, what agents see."""
+
+import json
+import sys
+import textwrap
+
+import pytest
+
+from cogtf_bench import scoring
+from cogtf_bench.evaluation import runner
+
+QUIET = {"traffic": {"vehicles": 10, "pedestrians": 5}}
+
+AGENTS = '''
+import numpy as np
+from cogtf_bench.agent_api import Agent
+
+
+class PeekingAgent(Agent):
+    """Drives straight on and records what it was given."""
+
+    sensors = ("speed", "target_point")
+    seen = []
+
+    def run_step(self, observation, privileged=None):
+        PeekingAgent.seen.append((sorted(observation), privileged))
+        return np.array([0.0, 0.3, 0.0])
+
+
+class CrashingAgent(Agent):
+    sensors = ("speed",)
+
+    def __init__(self, crash_after=5):
+        self.crash_after = crash_after
+        self.steps = 0
+
+    def run_step(self, observation, privileged=None):
+        self.steps += 1
+        if self.steps > self.crash_after:
+            raise RuntimeError("agent bug")
+        return np.array([0.0, 0.5, 0.0])
+'''
+
+
+@pytest.fixture
+def user_agents(tmp_path, monkeypatch):
+    (tmp_path / "user_agents.py").write_text(textwrap.dedent(AGENTS))
+    monkeypatch.syspath_prepend(str(tmp_path))
+    peek = tmp_path / "peek.yaml"
+    peek.write_text("name: Peeking agent\nclass: user_agents:PeekingAgent\n")
+    crash = tmp_path / "crash.yaml"
+    crash.write_text(
+        "name: Crashing agent\nclass: user_agents:CrashingAgent\nparams: {crash_after: 20}\n"
+    )
+    yield peek, crash
+    sys.modules.pop("user_agents", None)
+
+
+def test_results_file_is_leaderboard_format_and_resumes(tmp_path, monkeypatch):
+    out = tmp_path / "pp.json"
+    runner.evaluate(
+        "pure_pursuit", out, routes=["0", "1"], env_overrides=QUIET, log=lambda *_: None
+    )
+    results = json.loads(out.read_text())
+    assert results["entry_status"] == "Finished" and results["_checkpoint"]["progress"] == [2, 2]
+    records = results["_checkpoint"]["records"]
+    assert [r["route_id"] for r in records] == ["0", "1"]
+    for record in records:
+        assert set(record["infractions"]) == set(scoring.INFRACTION_KEYS)
+        assert set(record["scores"]) == {"score_route", "score_penalty", "score_composed"}
+        assert {"route_length", "duration_game", "duration_system"} <= set(record["meta"])
+        assert (
+            record["inference_ms"] >= 0 and record["seed"] == 0 and record["weather"] == "ClearNoon"
+        )
+    g = results["_checkpoint"]["global_record"]
+    assert g["scores"]["score_composed"] == pytest.approx(
+        sum(r["scores"]["score_composed"] for r in records) / 2
+    )
+    assert len(results["values"]) == len(results["labels"])
+
+    def must_not_run(job):
+        raise AssertionError(f"{job.route_id} was already recorded")
+
+    monkeypatch.setattr(runner, "evaluate_route", must_not_run)
+    again = runner.evaluate(
+        "pure_pursuit", out, routes=["0", "1"], env_overrides=QUIET, log=lambda *_: None
+    )
+    assert again["_checkpoint"]["records"] == records
+
+
+def test_an_interrupted_run_continues_where_it_stopped(tmp_path):
+    out = tmp_path / "pp.json"
+    runner.evaluate("pure_pursuit", out, routes=["0"], env_overrides=QUIET, log=lambda *_: None)
+    partial = scoring.load_results(out)
+    assert partial["_checkpoint"]["progress"] == [1, 1]
+    results = runner.evaluate("pure_pursuit", out, routes=["0", "1"], repetitions=2, env_overrides=QUIET,
+                              log=lambda *_: None)  # fmt: skip
+    records = results["_checkpoint"]["records"]
+    assert sorted((r["route_id"], r["repetition"]) for r in records) == [
+        ("0", 0),
+        ("0", 1),
+        ("1", 0),
+        ("1", 1),
+    ]
+    assert sorted(r["index"] for r in records) == [0, 1, 2, 3]
+    assert {r["seed"] for r in records if r["repetition"] == 1} == {1}
+    assert records[0] == partial["_checkpoint"]["records"][0]  # kept, not rerun
+
+
+def test_agent_crash_is_recorded_and_the_run_goes_on(tmp_path, user_agents):
+    _, crash = user_agents
+    out = tmp_path / "crash.json"
+    results = runner.evaluate(
+        crash, out, routes=["0", "1"], env_overrides=QUIET, log=lambda *_: None
+    )
+    records = results["_checkpoint"]["records"]
+    assert [r["status"] for r in records] == ["Failed - Agent crashed"] * 2
+    assert all("agent bug" in r["error"] for r in records)
+    assert all(r["scores"]["score_composed"] == 0.0 for r in records)
+
+
+def test_a_learned_agent_sees_only_what_it_declared(tmp_path, user_agents):
+    peek, _ = user_agents
+    runner.evaluate(
+        peek, tmp_path / "peek.json", routes=["0"], env_overrides=QUIET, log=lambda *_: None
+    )
+    from user_agents import PeekingAgent
+
+    assert PeekingAgent.seen
+    assert all(
+        keys == ["speed", "target_point"] and privileged is None
+        for keys, privileged in PeekingAgent.seen
+    )
+
+
+def test_unknown_routes_and_agents_are_named(tmp_path):
+    with pytest.raises(ValueError, match="valid ids"):
+        runner.evaluate("pure_pursuit", tmp_path / "x.json", routes=["nope"], log=lambda *_: None)
+    with pytest.raises(Exception, match="available in agents/"):
+        runner.evaluate("no_such_agent", tmp_path / "x.json", log=lambda *_: None)
