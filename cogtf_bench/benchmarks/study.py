@@ -1,141 +1,169 @@
-"""`make benchmark` / `cogtf-bench benchmark`: the study end to end, stage by stage.
+"""`make benchmark` / `cogtf-bench benchmark`: the whole study, stage by stage.
 
-Stages that exist run for real and skip themselves when their outputs are complete; stages not
-built yet are listed as such, never faked. Today: towns and routes (checked, rebuilt if missing),
-the world check (Town05 Short and Long routes driven by the privileged pure-pursuit follower in
-traffic, scored by the leaderboard criteria) and the environment speed benchmark. The expert,
-data collection, training and the leaderboard table follow (issues 4-6).
+Stages (each skips what is complete in its output folder and resumes what was interrupted):
+
+1. towns and route sets — checked, rebuilt if missing;
+2. data — the expert drives the collection profile (``cogtf-bench collect``);
+3. auxiliary networks — the segmentation net and the traffic-light detector are pre-trained on
+   that data (``cogtf-bench train-aux``);
+4. agents — every model row is trained (``cogtf-bench train``);
+5. evaluation — every agent (the expert included) on Town05 Short and Long
+   (``cogtf-bench evaluate``), plus the transfer sets;
+6. report — the paper's table with mean ± std, as Markdown, CSV, LaTeX and HTML
+   (``cogtf-bench report``).
+
+Profiles live in envs/benchmark.yaml: ``quick`` (a 2-core laptop in under an hour, every agent on
+a documented subset of the routes) and ``paper`` (all routes, 3 repetitions).
 """
 
 from __future__ import annotations
 
+import platform
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
+from datetime import date
 from pathlib import Path
 
-from cogtf_bench import scoring
+from cogtf_bench.configuration import ConfigError, from_mapping, load_yaml
 from cogtf_bench.resources import envs_dir, routes_dir
+
+BENCHMARK_FILE = "benchmark.yaml"
+
+
+@dataclass(frozen=True)
+class EvaluationSpec:
+    """One route set the agents are evaluated on; ``routes`` None means all of them."""
+
+    route_set: str
+    env: str
+    routes: list[str] | None = None
+    repetitions: int = 1
 
 
 @dataclass(frozen=True)
 class StudyProfile:
-    """How much of each route set the world check drives, and how long the speed bench runs."""
+    """What ``make benchmark`` runs (envs/benchmark.yaml).
 
-    name: str
-    short_routes: int | None  # None: all
-    long_routes: int | None
-    repetitions: int
-    bench_routes: int
-    bench_steps: int
+    collection: data-collection profile (envs/collection.yaml). model_profile: model and training
+    sizes (``quick`` or ``paper``). data, runs, results: output folders (relative to the
+    working directory). workers: parallel processes for collection and evaluation. agents: rows
+    (agents/ file stems; model rows are trained, others only evaluated). evaluations: route
+    sets on Town05; transfer: route sets of other simulators (their own table).
+    """
 
+    collection: str
+    model_profile: str
+    data: str
+    runs: str
+    results: str
+    workers: int = 2
+    agents: list[str] = field(default_factory=list)
+    evaluations: list[EvaluationSpec] = field(default_factory=list)
+    transfer: list[EvaluationSpec] = field(default_factory=list)
 
-PROFILES = {
-    "quick": StudyProfile(
-        "quick", short_routes=4, long_routes=1, repetitions=1, bench_routes=2, bench_steps=400
-    ),
-    "paper": StudyProfile(
-        "paper",
-        short_routes=None,
-        long_routes=None,
-        repetitions=3,
-        bench_routes=8,
-        bench_steps=1000,
-    ),
-}
-
-NOT_YET_BUILT = (
-    "expert agent and data collection (issue 4)",
-    "auxiliary networks, TransFuser and Cognitive TransFuser training (issue 5)",
-    "leaderboard evaluation of learned agents and the paper's table (issue 6)",
-)
+    def validate(self) -> None:
+        if self.model_profile not in ("quick", "paper"):
+            raise ConfigError(f"model_profile must be quick or paper, got {self.model_profile!r}")
+        if self.workers < 1:
+            raise ConfigError("workers must be >= 1")
 
 
-def _stage(name: str) -> float:
-    print(f"\n== {name}", flush=True)
-    return time.perf_counter()
+def load_study_profile(name: str) -> StudyProfile:
+    path = envs_dir() / BENCHMARK_FILE
+    data = load_yaml(path) or {}
+    if name not in data:
+        raise ConfigError(f"{path}: no benchmark profile {name!r}; available: {', '.join(sorted(data))}")
+    return from_mapping(StudyProfile, data[name], where=f"{path}:{name}")
 
 
-def _world_check(preset: str, count: int | None, repetitions: int, out_dir: Path) -> dict:
-    from cogtf_bench.env import CogTFEnv
-    from cogtf_bench.episode import drive_route
+class _Stage:
+    """Prints a stage header and its duration."""
 
-    env = CogTFEnv(preset)
-    route_ids = env.route_ids if count is None else env.route_ids[:count]
-    path = out_dir / f"world_check_{preset}.json"
-    total = len(route_ids) * repetitions
-    results = scoring.load_results(path) if path.is_file() else scoring.empty_results(total)
-    done = {(r["route_id"], r.get("repetition", 0)) for r in results["_checkpoint"]["records"]}
-    try:
-        for repetition in range(repetitions):
-            for route_id in route_ids:
-                if (route_id, repetition) in done:
-                    continue
-                result = drive_route(env, route_id, seed=repetition)
-                record = dict(result.record)
-                record["index"] = repetition * len(route_ids) + env.route_ids.index(route_id)
-                record["repetition"] = repetition
-                record["seed"] = repetition
-                results["_checkpoint"]["progress"][1] = total
-                scoring.merge_record(results, record)
-                scoring.save_results(path, results)
-                s = record["scores"]
-                print(f"  {preset} route {route_id} rep {repetition}: {record['status']:40s} "
-                      f"DS {s['score_composed']:6.2f} RC {s['score_route']:6.2f}", flush=True)  # fmt: skip
-    finally:
-        env.close()
-    return results
+    def __init__(self, number: int, total: int, title: str) -> None:
+        self.title = title
+        print(f"\n== [{number}/{total}] {title}", flush=True)
+        self.start = time.perf_counter()
+
+    def done(self, note: str = "") -> None:
+        print(f"   {self.title}: done in {time.perf_counter() - self.start:.0f} s {note}".rstrip(), flush=True)
 
 
 def run_study(profile_name: str) -> int:
-    """Run every built stage of the study at ``profile_name`` ("quick" or "paper")."""
-    profile = PROFILES[profile_name]
-    out_dir = Path("results") / profile.name
-    out_dir.mkdir(parents=True, exist_ok=True)
-    print(f"cogtf-bench benchmark, profile {profile.name}; results in {out_dir}")
+    """Run the study at ``profile_name``; returns a process exit code."""
+    from cogtf_bench.agent_config import load_agent_spec
 
-    start = _stage("towns")
-    missing = [p for p in sorted(envs_dir().iterdir()) if (p / "town.yaml").is_file()
+    profile = load_study_profile(profile_name)
+    data, runs, results = Path(profile.data), Path(profile.runs), Path(profile.results)
+    started = time.perf_counter()
+    print(f"cogtf-bench benchmark --profile {profile_name}: data {data}, runs {runs}, results {results}")
+    specs = {name: load_agent_spec(name) for name in profile.agents}
+    model_rows = [name for name, spec in specs.items() if spec.is_model]
+    total = 6
+
+    stage = _Stage(1, total, "towns and route sets")
+    missing = [p.name for p in sorted(envs_dir().iterdir()) if (p / "town.yaml").is_file()
                and not (p / f"{p.name}.net.xml").is_file()]  # fmt: skip
     if missing:
         from cogtf_bench.world.network_builder import build_towns_command
 
-        build_towns_command([p.name for p in missing], None)
-    print(f"  towns complete ({time.perf_counter() - start:.1f} s)")
-
-    start = _stage("routes")
+        build_towns_command(missing, None)
     if not (routes_dir() / "town05_short.xml").is_file():
         from cogtf_bench.planning.route_generation import build_routes
 
         build_routes(envs_dir(), routes_dir())
-    print(f"  route sets complete ({time.perf_counter() - start:.1f} s)")
+    stage.done()
 
-    start = _stage("world check: privileged pure-pursuit follower in traffic (no learned agent)")
-    summaries = []
-    for preset, count in (
-        ("Town05Short", profile.short_routes),
-        ("Town05Long", profile.long_routes),
-    ):
-        results = _world_check(preset, count, profile.repetitions, out_dir)
-        g = results["_checkpoint"]["global_record"]
-        summaries.append(
-            f"  {preset}: DS {g['scores']['score_composed']:.2f} ± {g['scores_std_dev']['score_composed']:.2f}, "
-            f"RC {g['scores']['score_route']:.2f}, IP {g['scores']['score_penalty']:.3f} over "
-            f"{g['meta']['num_records']} runs"
-        )
-    print("\n".join(summaries))
-    print(
-        f"  ({time.perf_counter() - start:.1f} s; the follower ignores lights and traffic, so "
-        "infractions are expected: this checks the world and the scoring, not a policy)"
-    )
+    stage = _Stage(2, total, f"data: expert collection, profile {profile.collection}")
+    from cogtf_bench.data.collection import collect
 
-    start = _stage("speed: cogtf-bench bench env")
-    from cogtf_bench.benchmarks.env_bench import run_env_bench
+    manifest = collect(profile.collection, data, workers=profile.workers)
+    stage.done(f"({manifest['frames']} frames)")
 
-    for line in run_env_bench("Town05Short", profile.bench_routes, profile.bench_steps).lines():
-        print(f"  {line}")
-    print(f"  ({time.perf_counter() - start:.1f} s)")
+    stage = _Stage(3, total, "auxiliary networks: segmentation and traffic-light detector")
+    from cogtf_bench.training.aux_training import train_aux
 
-    print("\n== not built yet (skipped, nothing faked):")
-    for stage in NOT_YET_BUILT:
-        print(f"  - {stage}")
+    aux_dir = runs / "aux"
+    for kind in ("ss", "tl"):
+        train_aux(kind, data, aux_dir / kind, profile=profile.model_profile)
+    stage.done()
+
+    stage = _Stage(4, total, f"agents: training {len(model_rows)} model rows")
+    from cogtf_bench.training.trainer import train
+
+    checkpoints = {}
+    for number, name in enumerate(model_rows, start=1):
+        print(f"   ({number}/{len(model_rows)}) {specs[name].name}", flush=True)
+        result = train(name, data, runs / name, profile=profile.model_profile, aux_dir=aux_dir)
+        checkpoints[name] = str(result.best_checkpoint)
+    stage.done()
+
+    stage = _Stage(5, total, "evaluation: every agent on the leaderboard route sets")
+    from cogtf_bench.evaluation.runner import evaluate
+
+    for evaluation in [*profile.evaluations, *profile.transfer]:
+        for name in profile.agents:
+            out = results / f"{name}__{evaluation.route_set}.json"
+            print(f"   {specs[name].name} on {evaluation.route_set}", flush=True)
+            evaluate(name, out, evaluation.env, evaluation.route_set, evaluation.repetitions,
+                     checkpoint=checkpoints.get(name), profile=profile.model_profile,
+                     workers=profile.workers, routes=evaluation.routes, log=lambda line: print(f"     {line}"))  # fmt: skip
+    stage.done()
+
+    stage = _Stage(6, total, "report")
+    from cogtf_bench.report import build_report, format_console_table
+
+    machine = f"{platform.machine()} {platform.processor() or ''} ({_cpu_count()} cores), {platform.system()}".strip()
+    paths = build_report(results, results / "report", title=f"cogtf-bench, {profile_name} profile",
+                         machine=machine, date=date.today().isoformat())  # fmt: skip
+    print(format_console_table(results))
+    for path in paths:
+        print(f"   wrote {path}")
+    stage.done()
+    print(f"\nbenchmark {profile_name} finished in {(time.perf_counter() - started) / 60:.1f} min")
     return 0
+
+
+def _cpu_count() -> int:
+    import os
+
+    return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count() or 1

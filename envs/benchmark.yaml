@@ -1,0 +1,31 @@
+# `make benchmark` / `cogtf-bench benchmark --profile <name>`: what the study runs, per profile.
+# Fields are documented in cogtf_bench/benchmarks/study.py (StudyProfile). Every stage skips
+# what is already complete in its output folder and resumes what was interrupted.
+
+quick:  # a laptop CPU in under an hour: every agent, a documented subset of the routes
+  collection: quick          # envs/collection.yaml profile
+  model_profile: quick       # model/training sizes (agents/*.yaml profiles, agents/training.yaml)
+  data: data/quick
+  runs: runs/quick
+  results: results/quick
+  workers: 2
+  agents: [expert, cilrs, aim, transfuser, early_fusion_tl, late_fusion_tl, early_fusion_ss,
+           all_fusion_ss, aux_head_tl, aux_head_ss, aux_head_tl_ss, cogtf]
+  evaluations:
+    - {route_set: town05_short, env: CogTF-Town05Short-v0, routes: ["0", "5", "10", "15", "20", "25"], repetitions: 1}
+    - {route_set: town05_long, env: CogTF-Town05Long-v0, routes: ["3"], repetitions: 1}
+  transfer: []
+
+paper:  # the full study: all routes, 3 repetitions (a GPU box for training)
+  collection: paper
+  model_profile: paper
+  data: data/paper
+  runs: runs/paper
+  results: results/paper
+  workers: 8
+  agents: [expert, cilrs, aim, transfuser, early_fusion_tl, late_fusion_tl, early_fusion_ss,
+           all_fusion_ss, aux_head_tl, aux_head_ss, aux_head_tl_ss, cogtf]
+  evaluations:
+    - {route_set: town05_short, env: CogTF-Town05Short-v0, repetitions: 3}
+    - {route_set: town05_long, env: CogTF-Town05Long-v0, repetitions: 3}
+  transfer: []
