@@ -3,7 +3,8 @@
 For each route: reset the environment with a seed and time ``steps`` bare ``simulationStep()``
 calls on its simulation (the same towns, traffic and ego, nothing read); reset again with the same
 seed and time ``steps`` environment steps driven by the pure-pursuit follower (ego dynamics,
-mirroring, actor reads, every leaderboard criterion, observation and info). The ratio is
+mirroring, actor reads, every leaderboard criterion, observation and info; no sensors, see
+`bench sensors`). Resets at route ends are not timed. The ratio is
 environment step time over bare SUMO step time (target: at most 2).
 """
 
@@ -47,7 +48,7 @@ def run_env_bench(
     preset: str = "Town05Short", routes: int = 4, steps: int = 600, seed: int = 0
 ) -> EnvBenchResult:
     """Measure; libsumo allows one simulation per process, so both phases share one env."""
-    env = CogTFEnv(preset)
+    env = CogTFEnv(preset, config={"sensors": {"observations": []}})
     sumo_time = env_time = 0.0
     vehicles = pedestrians = 0.0
     try:

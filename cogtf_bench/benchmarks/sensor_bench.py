@@ -43,18 +43,21 @@ class SensorBenchResult:
         return lines
 
 
-def _drive(env: CogTFEnv, route: str, seed: int, steps: int, per_step) -> int:
-    """Drive ``steps`` steps (resetting at route ends), calling ``per_step()`` after each."""
-    _, info = env.reset(seed=seed, options={"route": route})
+def _drive(env: CogTFEnv, route: str, seed: int, steps: int, per_step) -> float:
+    """Seconds spent in ``steps`` steps, each followed by ``per_step()`` (resets not timed)."""
+    env.reset(seed=seed, options={"route": route})
     follower = PurePursuitFollower(env.route, env.config.ego)
+    elapsed = 0.0
     for done in range(steps):
         ego = env.ego
-        _, _, terminated, truncated, info = env.step(follower.act(ego.x, ego.y, ego.yaw, ego.speed))
+        start = time.perf_counter()
+        _, _, terminated, truncated, _ = env.step(follower.act(ego.x, ego.y, ego.yaw, ego.speed))
         per_step()
+        elapsed += time.perf_counter() - start
         if terminated or truncated:
             env.reset(seed=seed + done + 1, options={"route": route})
             follower = PurePursuitFollower(env.route, env.config.ego)
-    return steps
+    return elapsed
 
 
 def run_sensor_bench(
@@ -76,9 +79,7 @@ def run_sensor_bench(
                 env.sim.step()
             totals["sumo"] += time.perf_counter() - start
 
-            start = time.perf_counter()
-            _drive(env, route, seed, steps, lambda: None)
-            totals["env"] += time.perf_counter() - start
+            totals["env"] += _drive(env, route, seed, steps, lambda: None)
 
             def sensors() -> None:
                 t0 = time.perf_counter()
@@ -97,9 +98,7 @@ def run_sensor_bench(
                 parts["camera rgb + semantic + TL boxes"] += t2 - t1
                 parts["lidar BEV histogram"] += t3 - t2
 
-            start = time.perf_counter()
-            _drive(env, route, seed, steps, sensors)
-            totals["sensor_env"] += time.perf_counter() - start
+            totals["sensor_env"] += _drive(env, route, seed, steps, sensors)
     finally:
         env.close()
     count = len(route_ids) * steps

@@ -72,7 +72,9 @@ def load_study_profile(name: str) -> StudyProfile:
     path = envs_dir() / BENCHMARK_FILE
     data = load_yaml(path) or {}
     if name not in data:
-        raise ConfigError(f"{path}: no benchmark profile {name!r}; available: {', '.join(sorted(data))}")
+        raise ConfigError(
+            f"{path}: no benchmark profile {name!r}; available: {', '.join(sorted(data))}"
+        )
     return from_mapping(StudyProfile, data[name], where=f"{path}:{name}")
 
 
@@ -85,7 +87,10 @@ class _Stage:
         self.start = time.perf_counter()
 
     def done(self, note: str = "") -> None:
-        print(f"   {self.title}: done in {time.perf_counter() - self.start:.0f} s {note}".rstrip(), flush=True)
+        print(
+            f"   {self.title}: done in {time.perf_counter() - self.start:.0f} s {note}".rstrip(),
+            flush=True,
+        )
 
 
 def run_study(profile_name: str) -> int:
@@ -95,7 +100,9 @@ def run_study(profile_name: str) -> int:
     profile = load_study_profile(profile_name)
     data, runs, results = Path(profile.data), Path(profile.runs), Path(profile.results)
     started = time.perf_counter()
-    print(f"cogtf-bench benchmark --profile {profile_name}: data {data}, runs {runs}, results {results}")
+    print(
+        f"cogtf-bench benchmark --profile {profile_name}: data {data}, runs {runs}, results {results}"
+    )
     specs = {name: load_agent_spec(name) for name in profile.agents}
     model_rows = [name for name, spec in specs.items() if spec.is_model]
     total = 6

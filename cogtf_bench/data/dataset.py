@@ -11,7 +11,11 @@ One sample per recorded frame that has four future frames in its run. A sample i
 - ``tl_state`` () int64 — 0 stop, 1 proceed (``models.transfuser.TL_STATES``; the privileged
   light state at that frame);
 - ``semantics`` (H, W) int64 Cityscapes train ids (255 ignore), resized with nearest neighbour;
-- ``control`` (3,) float32 — the expert's steer, throttle, brake (for CILRS).
+- ``control`` (3,) float32 — the expert's steer, throttle, brake (for CILRS);
+- with ``with_tl_boxes``: ``tl_boxes`` (N, 4) float32 x1, y1, x2, y2 in the (resized) image's
+  pixels and ``tl_labels`` (N,) int64 indices into ``tl_classes`` — the recorded traffic-light
+  boxes whose state is one of the classes (``off`` lights are dropped). N varies per frame, so
+  batch such samples with :func:`collate`.
 """
 
 from __future__ import annotations
@@ -23,7 +27,7 @@ from typing import Any
 import cv2
 import numpy as np
 import torch
-from torch.utils.data import Dataset
+from torch.utils.data import Dataset, default_collate
 
 from cogtf_bench.data.collection import frame_targets, read_measurements
 from cogtf_bench.data.format import DatasetError, read_manifest
@@ -47,6 +51,9 @@ class DrivingDataset(Dataset):
         image_size: resize rgb/semantic to this square size (None: as recorded, 256).
         lidar_size: resize the BEV to this square size (None: 256).
         with_semantic: load semantic labels (only auxiliary SS heads need them).
+        with_lidar: load the BEV (image-only networks skip it: it is a third of the load time).
+        with_tl_boxes: add ``tl_boxes`` / ``tl_labels`` (the TL detector's targets).
+        tl_classes: detector class names, matched against the recorded light states.
     """
 
     def __init__(
@@ -56,6 +63,9 @@ class DrivingDataset(Dataset):
         image_size: int | None = None,
         lidar_size: int | None = None,
         with_semantic: bool = True,
+        with_lidar: bool = True,
+        with_tl_boxes: bool = False,
+        tl_classes: tuple[str, ...] = ("red", "yellow", "green"),
     ) -> None:
         self.root = Path(root)
         manifest = read_manifest(self.root)
@@ -63,6 +73,9 @@ class DrivingDataset(Dataset):
         self.image_size = image_size
         self.lidar_size = lidar_size
         self.with_semantic = with_semantic
+        self.with_lidar = with_lidar
+        self.with_tl_boxes = with_tl_boxes
+        self.tl_classes = tuple(tl_classes)
         self.runs: list[Path] = []
         self.measurements: list[list[dict[str, Any]]] = []
         self.samples: list[_Sample] = []
@@ -101,25 +114,26 @@ class DrivingDataset(Dataset):
         rgb = cv2.cvtColor(
             self._image(run_dir / "rgb" / f"{name}.png", cv2.IMREAD_COLOR), cv2.COLOR_BGR2RGB
         )
+        if self.with_lidar:
+            try:
+                with np.load(run_dir / "lidar" / f"{name}.npz") as archive:
+                    lidar = archive["counts"].astype(np.float32) / 5.0
+            except (OSError, ValueError, KeyError) as error:
+                raise DatasetError(
+                    f"{run_dir / 'lidar' / (name + '.npz')} is unreadable ({error})"
+                ) from None
+            if self.lidar_size is not None and lidar.shape[1] != self.lidar_size:
+                lidar = np.stack(
+                    [
+                        cv2.resize(c, (self.lidar_size, self.lidar_size), interpolation=cv2.INTER_AREA)
+                        for c in lidar
+                    ]
+                )
+        recorded_size = rgb.shape[0]
         if self.image_size is not None and rgb.shape[0] != self.image_size:
             rgb = cv2.resize(rgb, (self.image_size, self.image_size), interpolation=cv2.INTER_AREA)
-        try:
-            with np.load(run_dir / "lidar" / f"{name}.npz") as archive:
-                lidar = archive["counts"].astype(np.float32) / 5.0
-        except (OSError, ValueError, KeyError) as error:
-            raise DatasetError(
-                f"{run_dir / 'lidar' / (name + '.npz')} is unreadable ({error})"
-            ) from None
-        if self.lidar_size is not None and lidar.shape[1] != self.lidar_size:
-            lidar = np.stack(
-                [
-                    cv2.resize(c, (self.lidar_size, self.lidar_size), interpolation=cv2.INTER_AREA)
-                    for c in lidar
-                ]
-            )
         out = {
             "rgb": torch.from_numpy(np.ascontiguousarray(rgb.transpose(2, 0, 1))),
-            "lidar": torch.from_numpy(np.ascontiguousarray(lidar)),
             "speed": torch.tensor([frame["speed"]], dtype=torch.float32),
             "target_point": torch.tensor(frame["target_point"], dtype=torch.float32),
             "command": torch.tensor(frame["command"], dtype=torch.int64),
@@ -131,6 +145,17 @@ class DrivingDataset(Dataset):
                 [frame["steer"], frame["throttle"], frame["brake"]], dtype=torch.float32
             ),
         }
+        if self.with_lidar:
+            out["lidar"] = torch.from_numpy(np.ascontiguousarray(lidar))
+        if self.with_tl_boxes:
+            scale = rgb.shape[0] / recorded_size
+            boxes, labels = [], []
+            for light in frame.get("traffic_light_boxes") or []:
+                if light["state"] in self.tl_classes:
+                    boxes.append([float(v) * scale for v in light["box"]])
+                    labels.append(self.tl_classes.index(light["state"]))
+            out["tl_boxes"] = torch.tensor(boxes, dtype=torch.float32).reshape(-1, 4)
+            out["tl_labels"] = torch.tensor(labels, dtype=torch.int64)
         if self.with_semantic:
             semantic = self._image(run_dir / "semantic" / f"{name}.png", cv2.IMREAD_UNCHANGED)
             if self.image_size is not None and semantic.shape[0] != self.image_size:
@@ -139,3 +164,17 @@ class DrivingDataset(Dataset):
                 )
             out["semantics"] = torch.from_numpy(semantic.astype(np.int64))
         return out
+
+
+# Per-sample keys whose length varies (kept as lists of tensors by :func:`collate`).
+VARIABLE_LENGTH_KEYS = ("tl_boxes", "tl_labels")
+
+
+def collate(samples: list[dict[str, torch.Tensor]]) -> dict[str, Any]:
+    """``default_collate`` for the fixed-size keys; ``tl_boxes`` / ``tl_labels`` stay lists."""
+    fixed = [{k: v for k, v in s.items() if k not in VARIABLE_LENGTH_KEYS} for s in samples]
+    batch = default_collate(fixed)
+    for key in VARIABLE_LENGTH_KEYS:
+        if key in samples[0]:
+            batch[key] = [s[key] for s in samples]
+    return batch
