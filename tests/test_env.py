@@ -216,3 +216,49 @@ def test_cli_lists_environments():
                             text=True, timeout=120)  # fmt: skip
     assert result.returncode == 0, result.stderr
     assert "CogTF-Town05Short-v0" in result.stdout and "town05_short" in result.stdout
+
+
+def test_sensor_observations_labels_and_weather(make_env):
+    env = make_env(config={"traffic": {"vehicles": 20, "pedestrians": 10},
+                           "sensors": {"labels": ["semantic", "traffic_light_boxes"], "weather": "random"}})  # fmt: skip
+    obs, info = env.reset(seed=5)
+    assert obs["rgb"].shape == (256, 256, 3) and obs["rgb"].dtype == np.uint8
+    assert obs["lidar"].shape == (2, 256, 256) and obs["lidar"].dtype == np.float32
+    assert obs["lidar"].min() >= 0.0 and obs["lidar"].max() <= 1.0
+    assert info["privileged"]["semantic"].shape == (256, 256)
+    assert isinstance(info["privileged"]["traffic_light_boxes"], list)
+    from cogtf_bench.sensors.weather import TRAINING_WEATHERS
+
+    assert info["weather"] in TRAINING_WEATHERS
+    _, info = env.reset(seed=5, options={"weather": "ClearNoon"})
+    assert info["weather"] == "ClearNoon"
+    # Road below the horizon, sky above (Cityscapes ids 0 and 10).
+    semantic = info["privileged"]["semantic"]
+    assert (semantic[-20:, 100:156] == 0).mean() > 0.8 and (semantic[:10] == 10).mean() > 0.5
+    again = env.render_sensors(("rgb",))["rgb"]
+    assert np.array_equal(again, env._last_observation["rgb"])  # cached within the step
+
+
+def test_rgb_array_render_is_a_composite(make_env):
+    env = CogTFEnv("Town05Short", config=QUIET_TRAFFIC, render_mode="rgb_array")
+    try:
+        env.reset(seed=0)
+        frame = env.render()
+        assert frame.shape == (256, 768, 3) and frame.dtype == np.uint8
+    finally:
+        env.close()
+
+
+def test_video_command_writes_an_mp4(tmp_path):
+    out = tmp_path / "episode.mp4"
+    result = subprocess.run(
+        [sys.executable, "-m", "cogtf_bench.cli", "video", "--out", str(out), "--route", "3",
+         "--max-seconds", "2", "--agent", "pure_pursuit"],
+        capture_output=True, text=True, timeout=300,
+    )  # fmt: skip
+    assert result.returncode == 0, result.stderr[-2000:]
+    assert out.is_file() and out.stat().st_size > 10_000
+    import cv2
+
+    capture = cv2.VideoCapture(str(out))
+    assert int(capture.get(cv2.CAP_PROP_FRAME_COUNT)) >= 30

@@ -160,9 +160,7 @@ def render_html(
     transfer = tables.transfer_rows(data)
     if transfer:
         parts.append("<h2>Transfer route sets</h2>")
-        parts.append(
-            _table(tables.TRANSFER_HEADER, _plain_rows([t.cells() for t in transfer]))
-        )
+        parts.append(_table(tables.TRANSFER_HEADER, _plain_rows([t.cells() for t in transfer])))
         parts.append(
             '<p class="note">Red lights: n/a (the paper\'s column is a Town05 Short figure).</p>'
         )

@@ -157,12 +157,12 @@ def footnote(bold: str = "**bold**", underline: str = "<u>underlined</u>") -> st
 # --------------------------------------------------------------------------------------------
 
 
-def _md_escape(text: str) -> str:
+def md_escape(text: str) -> str:
     return text.replace("|", "\\|")
 
 
 def _md_cell(cell: Cell) -> str:
-    text = _md_escape(cell.text)
+    text = md_escape(cell.text)
     if cell.mark == BEST:
         return f"**{text}**"
     if cell.mark == SECOND:
@@ -170,8 +170,8 @@ def _md_cell(cell: Cell) -> str:
     return text
 
 
-def _md_table(header: Sequence[str], body: Sequence[Sequence[str]]) -> str:
-    lines = ["| " + " | ".join(_md_escape(h) for h in header) + " |"]
+def md_table(header: Sequence[str], body: Sequence[Sequence[str]]) -> str:
+    lines = ["| " + " | ".join(md_escape(h) for h in header) + " |"]
     lines.append("|" + "|".join("---" for _ in header) + "|")
     lines += ["| " + " | ".join(row) + " |" for row in body]
     return "\n".join(lines)
@@ -179,10 +179,8 @@ def _md_table(header: Sequence[str], body: Sequence[Sequence[str]]) -> str:
 
 def leaderboard_markdown(rows: Sequence[Row]) -> str:
     header = ["Agent"] + [c.header for c in COLUMNS]
-    body = [
-        [_md_escape(r.agent.label)] + [_md_cell(r.cells[c.id]) for c in COLUMNS] for r in rows
-    ]
-    return _md_table(header, body)
+    body = [[md_escape(r.agent.label)] + [_md_cell(r.cells[c.id]) for c in COLUMNS] for r in rows]
+    return md_table(header, body)
 
 
 CSV_FIELDS = (
@@ -243,7 +241,10 @@ def latex_escape(text: str) -> str:
     """Escape LaTeX specials; ± and Δ become math, – an en dash (ASCII-safe output)."""
     out = "".join(_LATEX_SPECIAL.get(ch, ch) for ch in text)
     return (
-        out.replace("±", r"$\pm$").replace("Δ", r"$\Delta$").replace("–", "--").replace("×", r"$\times$")
+        out.replace("±", r"$\pm$")
+        .replace("Δ", r"$\Delta$")
+        .replace("–", "--")
+        .replace("×", r"$\times$")
     )
 
 
@@ -256,7 +257,7 @@ def _latex_cell(cell: Cell) -> str:
     return text
 
 
-def _latex_tabular(
+def latex_tabular(
     header: Sequence[str], body: Sequence[Sequence[str]], caption: str, label: str
 ) -> str:
     lines = [
@@ -278,10 +279,9 @@ def _latex_tabular(
 def leaderboard_latex(rows: Sequence[Row], caption: str) -> str:
     header = ["Agent"] + [latex_escape(c.header) for c in COLUMNS]
     body = [
-        [latex_escape(r.agent.label)] + [_latex_cell(r.cells[c.id]) for c in COLUMNS]
-        for r in rows
+        [latex_escape(r.agent.label)] + [_latex_cell(r.cells[c.id]) for c in COLUMNS] for r in rows
     ]
-    return _latex_tabular(header, body, latex_escape(caption), "tab:cogtf-bench-leaderboard")
+    return latex_tabular(header, body, latex_escape(caption), "tab:cogtf-bench-leaderboard")
 
 
 # --------------------------------------------------------------------------------------------

@@ -1,0 +1,116 @@
+"""Training settings: ``agents/training.yaml``, one section per profile and job.
+
+Schema::
+
+    quick:                 # profile (quick | paper), the same names as the model profiles
+      model: {...}         # `cogtf-bench train`: every driving model row (TransFuser, variants, AIM, CILRS)
+      ss: {...}            # `cogtf-bench train-aux ss`: the STDC-style segmentation network
+      tl: {...}            # `cogtf-bench train-aux tl`: the traffic-light detector
+    paper: {...}
+
+Each job section holds fields of :class:`TrainingConfig`; unknown keys raise
+:class:`~cogtf_bench.configuration.ConfigError` naming the file and key.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Literal
+
+from cogtf_bench.configuration import ConfigError, from_mapping, load_yaml
+
+TRAINING_FILE = "training.yaml"
+PROFILES = ("quick", "paper")
+JOBS = ("model", "ss", "tl")
+
+
+@dataclass(frozen=True)
+class TrainingConfig:
+    """One training job.
+
+    epochs: passes over the training split (a resumed run continues up to this many).
+    batch_size: samples per optimiser step, per process under torchrun (paper: 10).
+    optimizer: ``adam`` (the paper) or ``adamw``; lr: learning rate (paper: 1e-4);
+        weight_decay: Adam's L2 term, AdamW's decoupled decay.
+    scheduler: ``none``, ``cosine`` (to 0 over ``epochs``) or ``step`` (lr × ``step_gamma``
+        every ``step_epochs``); stepped once per epoch.
+    grad_clip: max global gradient norm (0: off).
+    workers: DataLoader worker processes (0: load in the main process).
+    threads: torch CPU threads (0: torch's default).
+    amp: mixed precision (float16 autocast + GradScaler) when on CUDA; ignored on CPU.
+    max_steps_per_epoch, max_val_batches: caps for smoke tests (0: the whole split).
+    log_every: a progress line every this many optimiser steps.
+    image_size: auxiliary networks only: input side, px (None: the recorded 256). Train it at
+        the ``image_size`` of the models that fuse it (quick: 128).
+    detail_weight: SS only: weight of STDC's boundary (detail) loss.
+    """
+
+    epochs: int = 1
+    batch_size: int = 10
+    optimizer: Literal["adam", "adamw"] = "adam"
+    lr: float = 1e-4
+    weight_decay: float = 0.0
+    scheduler: Literal["none", "cosine", "step"] = "none"
+    step_epochs: int = 10
+    step_gamma: float = 0.5
+    grad_clip: float = 0.0
+    workers: int = 0
+    threads: int = 0
+    amp: bool = True
+    max_steps_per_epoch: int = 0
+    max_val_batches: int = 0
+    log_every: int = 20
+    image_size: int | None = None
+    detail_weight: float = 1.0
+
+    def validate(self) -> None:
+        for name in ("epochs", "batch_size", "log_every", "step_epochs"):
+            if getattr(self, name) < 1:
+                raise ConfigError(f"{name} must be >= 1, got {getattr(self, name)}")
+        for name in ("workers", "threads", "max_steps_per_epoch", "max_val_batches"):
+            if getattr(self, name) < 0:
+                raise ConfigError(f"{name} must be >= 0, got {getattr(self, name)}")
+        if self.lr <= 0:
+            raise ConfigError(f"lr must be > 0, got {self.lr}")
+        if self.weight_decay < 0 or self.grad_clip < 0 or self.detail_weight < 0:
+            raise ConfigError("weight_decay, grad_clip and detail_weight must be >= 0")
+        if not 0 < self.step_gamma <= 1:
+            raise ConfigError(f"step_gamma must be in (0, 1], got {self.step_gamma}")
+        if self.image_size is not None and (self.image_size < 32 or self.image_size % 32):
+            raise ConfigError(f"image_size must be a multiple of 32, got {self.image_size}")
+
+
+def training_config_path() -> Path:
+    from cogtf_bench.resources import agents_dir
+
+    return agents_dir() / TRAINING_FILE
+
+
+def load_training_config(
+    profile: str, job: str = "model", path: str | Path | None = None, **overrides: object
+) -> TrainingConfig:
+    """The ``job`` section (model | ss | tl) of ``profile`` in agents/training.yaml.
+
+    ``overrides`` replace single fields (e.g. ``epochs=3`` from the command line).
+    """
+    if profile not in PROFILES:
+        raise ConfigError(f"unknown profile {profile!r}; choose one of {', '.join(PROFILES)}")
+    if job not in JOBS:
+        raise ConfigError(f"unknown training job {job!r}; choose one of {', '.join(JOBS)}")
+    path = Path(path) if path is not None else training_config_path()
+    data = load_yaml(path) or {}
+    if not isinstance(data, dict):
+        raise ConfigError(f"{path}: expected a mapping of profiles at the top level")
+    unknown = sorted(str(k) for k in data if k not in PROFILES)
+    if unknown:
+        raise ConfigError(f"{path}: unknown profile(s) {unknown}; valid: {', '.join(PROFILES)}")
+    section = data.get(profile) or {}
+    if not isinstance(section, dict):
+        raise ConfigError(f"{path}: {profile} must be a mapping")
+    bad = sorted(str(k) for k in section if k not in JOBS)
+    if bad:
+        raise ConfigError(f"{path}: {profile}: unknown job(s) {bad}; valid: {', '.join(JOBS)}")
+    values = dict(section.get(job) or {})
+    values.update({k: v for k, v in overrides.items() if v is not None})
+    return from_mapping(TrainingConfig, values, where=f"{path}:{profile}.{job}")
