@@ -138,3 +138,43 @@ def polyline_resample(points: np.ndarray, spacing: float) -> np.ndarray:
     x = np.interp(stations, cumulative, points[:, 0])
     y = np.interp(stations, cumulative, points[:, 1])
     return np.stack([x, y], axis=1)
+
+
+def polyline_normals(points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The polyline without repeated points (M, 2) and its mitred left normals per vertex (M, 2).
+
+    Interior normals have length 1/cos(half the turn angle), capped at 2, so offsetting by ``d``
+    keeps both segments ``d`` away without hairpins spiking across the map.
+    """
+    points = np.asarray(points, dtype=np.float64)
+    keep = np.ones(len(points), dtype=bool)
+    keep[1:] = np.hypot(*np.diff(points, axis=0).T) > 1e-6
+    points = points[keep]
+    if len(points) < 2:
+        return points, np.zeros_like(points)
+    d = np.diff(points, axis=0)
+    d /= np.maximum(np.hypot(d[:, 0], d[:, 1]), 1e-9)[:, None]
+    segment_normals = np.stack([-d[:, 1], d[:, 0]], axis=1)
+    normals = np.empty_like(points)
+    normals[0], normals[-1] = segment_normals[0], segment_normals[-1]
+    if len(points) > 2:
+        mean = segment_normals[:-1] + segment_normals[1:]
+        mean /= np.maximum(np.hypot(mean[:, 0], mean[:, 1]), 1e-9)[:, None]
+        cos_half = np.clip(np.sum(mean * segment_normals[1:], axis=1), 0.5, 1.0)
+        normals[1:-1] = mean / cos_half[:, None]
+    return points, normals
+
+
+def offset_polyline(points: np.ndarray, distance: float) -> np.ndarray:
+    """The polyline shifted ``distance`` metres to its left (negative: to its right)."""
+    points, normals = polyline_normals(points)
+    return points + normals * distance
+
+
+def buffer_polyline(points: np.ndarray, half_width: float) -> np.ndarray:
+    """The polygon (K, 2) covering ``half_width`` metres either side of a polyline (a lane's
+    area from its centre line), or an empty (0, 2) array for a degenerate line."""
+    points, normals = polyline_normals(points)
+    if len(points) < 2:
+        return np.zeros((0, 2))
+    return np.concatenate([points + normals * half_width, (points - normals * half_width)[::-1]])

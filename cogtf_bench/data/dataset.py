@@ -125,7 +125,9 @@ class DrivingDataset(Dataset):
             if self.lidar_size is not None and lidar.shape[1] != self.lidar_size:
                 lidar = np.stack(
                     [
-                        cv2.resize(c, (self.lidar_size, self.lidar_size), interpolation=cv2.INTER_AREA)
+                        cv2.resize(
+                            c, (self.lidar_size, self.lidar_size), interpolation=cv2.INTER_AREA
+                        )
                         for c in lidar
                     ]
                 )

@@ -36,6 +36,7 @@ import numpy as np
 
 from cogtf_bench.agent_api import Agent
 from cogtf_bench.configuration import ConfigError, from_mapping, load_yaml
+from cogtf_bench.control.waypoint_pid import WindowPID
 from cogtf_bench.planning.dense_route import DenseRoute
 from cogtf_bench.planning.road_option import RoadOption
 from cogtf_bench.world.ego import EgoVehicleConfig
@@ -120,21 +121,6 @@ def load_expert_config(path: str | Path) -> ExpertConfig:
     return from_mapping(ExpertConfig, data.get("params", {}) or {}, where=f"{path}.params")
 
 
-class PID:
-    """PID over a sliding window (integral = window mean, derivative = last difference), as in
-    TransFuser's controller; ``step`` takes the error and returns the raw output."""
-
-    def __init__(self, gains: tuple[float, float, float], window: int) -> None:
-        self.kp, self.ki, self.kd = gains
-        self.errors: deque[float] = deque([0.0] * window, maxlen=window)
-
-    def step(self, error: float) -> float:
-        self.errors.append(error)
-        integral = sum(self.errors) / len(self.errors)
-        derivative = self.errors[-1] - self.errors[-2]
-        return self.kp * error + self.ki * integral + self.kd * derivative
-
-
 @dataclass
 class _Hazard:
     """The nearest hazard of one kind: free distance (m, front bumper to where to stop) and who."""
@@ -177,8 +163,8 @@ class ExpertAgent(Agent):
         cfg = self.config
         self.route = route
         self._index = 0
-        self._turn_pid = PID(cfg.steer_pid, cfg.pid_window)
-        self._speed_pid = PID(cfg.speed_pid, cfg.pid_window)
+        self._turn_pid = WindowPID(cfg.steer_pid, cfg.pid_window)
+        self._speed_pid = WindowPID(cfg.speed_pid, cfg.pid_window)
         self._time = 0.0
         self._history: dict[str, deque[tuple[float, float, float, float]]] = {}
         self._stopped_for_vehicle = 0.0  # s standing for a stationary vehicle

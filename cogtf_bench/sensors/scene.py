@@ -22,6 +22,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 
+from cogtf_bench.geometry import buffer_polyline, offset_polyline
 from cogtf_bench.world.layout import StaticLayout
 from cogtf_bench.world.road_network import RoadNetwork
 from cogtf_bench.world.simulation import (
@@ -370,14 +371,14 @@ def build_ground_map(network: RoadNetwork, resolution: float = GROUND_RESOLUTION
     lanes = network.lanes
     for lane in lanes:
         if lane.is_sidewalk:
-            fill(_buffer(lane.shape, lane.width / 2), SIDEWALK_MATERIAL)
+            fill(buffer_polyline(lane.shape, lane.width / 2), SIDEWALK_MATERIAL)
         elif lane.function == "walkingarea" and len(lane.shape) >= 3:
             fill(lane.shape, SIDEWALK_MATERIAL)
     for junction in network.junctions:
         fill(junction.shape, ROAD_MATERIAL)
     for lane in lanes:
         if lane.allows_passenger and lane.function in ("", "internal"):
-            fill(_buffer(lane.shape, lane.width / 2), ROAD_MATERIAL)
+            fill(buffer_polyline(lane.shape, lane.width / 2), ROAD_MATERIAL)
     for lane in lanes:
         if lane.function == "crossing":
             _draw_crosswalk(lane.shape, lane.width, fill)
@@ -388,14 +389,14 @@ def build_ground_map(network: RoadNetwork, resolution: float = GROUND_RESOLUTION
         if not drive:
             continue
         for right in drive[:-1]:  # borders between same-direction lanes: dashed white
-            border = _offset(right.shape, right.width / 2)
+            border = offset_polyline(right.shape, right.width / 2)
             for dash in _dashes(border, 3.0, 6.0):
                 line(dash, MARKING_WHITE, 0.15)
         outer = drive[-1]
-        centre = _offset(outer.shape, outer.width / 2 - 0.12)
+        centre = offset_polyline(outer.shape, outer.width / 2 - 0.12)
         line(centre, MARKING_YELLOW if edge_id in reverse_of else MARKING_WHITE, 0.15)
         if len(drive) > 1 or edge_id not in reverse_of:
-            line(_offset(drive[0].shape, -drive[0].width / 2 + 0.25), MARKING_WHITE, 0.15)
+            line(offset_polyline(drive[0].shape, -drive[0].width / 2 + 0.25), MARKING_WHITE, 0.15)
     for stop in network.stop_lines:
         line(_offset_along(stop, -0.3), STOP_LINE, 0.4)
     return GroundMap(material, x0, y0, resolution)
@@ -419,38 +420,6 @@ def _reverse_edges(network: RoadNetwork) -> set[str]:
 def _offset_along(stop, distance: float) -> np.ndarray:
     dx, dy = math.cos(stop.yaw) * distance, math.sin(stop.yaw) * distance
     return np.array([[stop.p0[0] + dx, stop.p0[1] + dy], [stop.p1[0] + dx, stop.p1[1] + dy]])
-
-
-def _normals(shape: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    shape = np.asarray(shape, dtype=np.float64)
-    keep = np.concatenate([[True], np.hypot(*np.diff(shape, axis=0).T) > 1e-6])
-    shape = shape[keep]
-    if len(shape) < 2:
-        return shape, np.zeros_like(shape)
-    d = np.diff(shape, axis=0)
-    d /= np.hypot(d[:, 0], d[:, 1])[:, None]
-    seg_normals = np.stack([-d[:, 1], d[:, 0]], axis=1)
-    normals = np.empty_like(shape)
-    normals[0], normals[-1] = seg_normals[0], seg_normals[-1]
-    if len(shape) > 2:
-        mean = seg_normals[:-1] + seg_normals[1:]
-        mean /= np.maximum(np.hypot(mean[:, 0], mean[:, 1]), 1e-9)[:, None]
-        cos_half = np.clip(np.sum(mean * seg_normals[1:], axis=1), 0.5, 1.0)
-        normals[1:-1] = mean / cos_half[:, None]
-    return shape, normals
-
-
-def _offset(shape: np.ndarray, distance: float) -> np.ndarray:
-    """The polyline shifted ``distance`` m to its left (negative: right)."""
-    shape, normals = _normals(shape)
-    return shape + normals * distance
-
-
-def _buffer(shape: np.ndarray, half_width: float) -> np.ndarray:
-    shape, normals = _normals(shape)
-    if len(shape) < 2:
-        return np.zeros((0, 2))
-    return np.concatenate([shape + normals * half_width, (shape - normals * half_width)[::-1]])
 
 
 def _dashes(polyline: np.ndarray, dash: float, gap: float) -> list[np.ndarray]:

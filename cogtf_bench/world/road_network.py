@@ -40,6 +40,8 @@ import cv2
 import numpy as np
 import sumolib
 
+from cogtf_bench.geometry import buffer_polyline
+
 OFF_ROAD = -1
 JUNCTION = -2
 
@@ -462,24 +464,7 @@ def _rasterise(
 
 def _lane_polygon(lane: Lane) -> np.ndarray:
     """The lane's area: its centre line buffered by width/2 with mitred joints (K, 2)."""
-    shape = _dedupe(lane.shape)
-    if len(shape) < 2:
-        return np.zeros((0, 2))
-    d = np.diff(shape, axis=0)
-    d /= np.maximum(np.hypot(d[:, 0], d[:, 1]), 1e-9)[:, None]
-    normals = np.stack([-d[:, 1], d[:, 0]], axis=1)  # left normals per segment
-    vertex_normals = np.empty_like(shape)
-    vertex_normals[0], vertex_normals[-1] = normals[0], normals[-1]
-    if len(shape) > 2:
-        mean = normals[:-1] + normals[1:]
-        mean /= np.maximum(np.hypot(mean[:, 0], mean[:, 1]), 1e-9)[:, None]
-        # Mitre length 1/cos(half angle), capped so hairpins do not spike across the map.
-        cos_half = np.clip(np.sum(mean * normals[1:], axis=1), 0.5, 1.0)
-        vertex_normals[1:-1] = mean / cos_half[:, None]
-    half = lane.width / 2
-    left = shape + vertex_normals * half
-    right = shape - vertex_normals * half
-    return np.concatenate([left, right[::-1]])
+    return buffer_polyline(lane.shape, lane.width / 2)
 
 
 def _walkingarea_polygon(lane: Lane) -> np.ndarray:
