@@ -158,6 +158,13 @@ def _cmd_evaluate(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_report(args: argparse.Namespace) -> int:
+    from cogtf_bench.report import report_command
+
+    return report_command(args.results, args.out, title=args.title, machine=args.machine, date=args.date,
+                          show_missing_rows=args.all_rows, embed_videos=args.embed_videos)  # fmt: skip
+
+
 def _cmd_collect(args: argparse.Namespace) -> int:
     from cogtf_bench.data.collection import collect
 
@@ -244,6 +251,18 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--config", help="EnvConfig overrides as JSON")
     p.add_argument("--out", required=True, help="results file (leaderboard 1.0 JSON)")
     p.set_defaults(func=_cmd_evaluate)
+
+    p = sub.add_parser("report", help="leaderboard tables and HTML report from a results folder")
+    p.add_argument("results", help="folder of <agent_key>__<route_set>.json results files")
+    p.add_argument("--out", help="output folder (default: <results>/report)")
+    p.add_argument("--title", default="cogtf-bench leaderboard")
+    p.add_argument("--machine", help="machine the evaluation ran on (default: this one)")
+    p.add_argument("--date", help="date shown (default: today)")
+    p.add_argument(
+        "--all-rows", action="store_true", help="list every paper row, even unevaluated ones"
+    )
+    p.add_argument("--embed-videos", action="store_true", help="inline the MP4s into the HTML")
+    p.set_defaults(func=_cmd_report)
 
     p = sub.add_parser("collect", help="record imitation data with the expert (resumes)")
     p.add_argument(

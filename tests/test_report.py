@@ -69,9 +69,7 @@ def results_dir(tmp_path: Path) -> Path:
     folder.mkdir()
     for (agent, route_set), runs in RUNS.items():
         records = [
-            make_record(
-                str(i), i, rc, 500.0, red, veh, ms
-            )
+            make_record(str(i), i, rc, 500.0, red, veh, ms)
             for i, (rc, red, veh, ms) in enumerate(runs)
         ]
         write(folder, agent, route_set, records)
@@ -128,8 +126,12 @@ def test_csv_numbers_equal_independent_recomputation(results_dir: Path, tmp_path
     # The missing combination is empty, not zero.
     assert rows["aux_head_tl_ss"]["long_ds_mean"] == ""
     # Inference: the mean of the records' inference_ms over both Town05 sets; delta vs TransFuser.
-    tf_ms = mean([r[3] for k, v in RUNS.items() if k[0] == "transfuser" and "town05" in k[1] for r in v])
-    ours_ms = mean([r[3] for k, v in RUNS.items() if k[0] == "cogtf" and "town05" in k[1] for r in v])
+    tf_ms = mean(
+        [r[3] for k, v in RUNS.items() if k[0] == "transfuser" and "town05" in k[1] for r in v]
+    )
+    ours_ms = mean(
+        [r[3] for k, v in RUNS.items() if k[0] == "cogtf" and "town05" in k[1] for r in v]
+    )
     assert float(rows["transfuser"]["inference_ms"]) == pytest.approx(tf_ms)
     assert float(rows["cogtf"]["inference_delta_ms"]) == pytest.approx(ours_ms - tf_ms)
     assert float(rows["cogtf"]["fps"]) == pytest.approx(1000.0 / ours_ms)
@@ -181,7 +183,9 @@ def test_html_is_self_contained(results_dir: Path, tmp_path: Path):
     assert "Driving score per route" in text and "Auxiliary networks" in text
     assert "highway_intersection" in text and "n/a" in text
     assert "Roach" in text and "80.67" in text  # the paper's table alongside
-    embedded = build_report(results_dir, tmp_path / "out2", machine="m", date="d", embed_videos=True)
+    embedded = build_report(
+        results_dir, tmp_path / "out2", machine="m", date="d", embed_videos=True
+    )
     assert "data:video/mp4;base64," in embedded["html"].read_text(encoding="utf-8")
 
 
@@ -229,3 +233,16 @@ def test_corrupt_aux_metrics_are_named(results_dir: Path, tmp_path: Path):
     bad.write_text(json.dumps({"kind": "tl", "map50": 91.9}))  # a percentage, not in [0, 1]
     with pytest.raises(ReportError, match=r"tl\.json: map50"):
         build_report(results_dir, tmp_path / "out")
+
+
+def test_report_command_exit_status(results_dir: Path, tmp_path: Path, capsys):
+    from cogtf_bench.report import report_command
+
+    lines: list[str] = []
+    assert (
+        report_command(results_dir, tmp_path / "out", machine="m", date="d", log=lines.append) == 0
+    )
+    assert any(line.startswith("wrote html") for line in lines)
+    (results_dir / "cogtf__town05_short.json").write_text("")
+    assert report_command(results_dir, tmp_path / "out", log=lines.append) == 2
+    assert "cogtf__town05_short.json" in capsys.readouterr().err

@@ -9,11 +9,13 @@ from __future__ import annotations
 import datetime
 import os
 import platform
+import sys
+from collections.abc import Callable
 from pathlib import Path
 
 from cogtf_bench.atomic_files import write_text_atomic
 from cogtf_bench.report import tables
-from cogtf_bench.report.data import ReportData, load_report_data
+from cogtf_bench.report.data import ReportData, ReportError, load_report_data
 from cogtf_bench.report.html import render_html
 from cogtf_bench.report.plots import all_plots
 
@@ -144,8 +146,51 @@ def build_report(
     }
 
 
-def format_console_table(source: ReportData | str | os.PathLike) -> str:
+def format_console_table(
+    source: ReportData | str | os.PathLike, show_missing_rows: bool = False
+) -> str:
     """The leaderboard as plain text, one line per agent (best marked *, second +)."""
-    data = source if isinstance(source, ReportData) else load_report_data(source)
+    if isinstance(source, ReportData):
+        data = source
+    else:
+        data = load_report_data(source, show_missing_rows=show_missing_rows)
     text = tables.console_table(tables.leaderboard_rows(data))
     return text + "\n* best, + second (learned agents only); mean ± std over routes × repetitions"
+
+
+def report_command(
+    results_dir: str | os.PathLike,
+    out_dir: str | os.PathLike | None = None,
+    title: str = DEFAULT_TITLE,
+    machine: str | None = None,
+    date: str | None = None,
+    show_missing_rows: bool = False,
+    embed_videos: bool = False,
+    log: Callable[[str], None] = print,
+) -> int:
+    """What `cogtf-bench report` runs: build the report, print the table and the paths.
+
+    ``out_dir`` defaults to ``<results_dir>/report``. Returns the exit status: 0, or 2 with the
+    error on stderr when a results file is corrupt (the message names it).
+    """
+    out = Path(out_dir) if out_dir is not None else Path(results_dir) / "report"
+    try:
+        data = load_report_data(results_dir, show_missing_rows=show_missing_rows)
+        paths = build_report(
+            results_dir,
+            out,
+            title,
+            machine,
+            date,
+            show_missing_rows=show_missing_rows,
+            embed_videos=embed_videos,
+        )
+    except ReportError as error:
+        print(f"cogtf-bench report: {error}", file=sys.stderr)
+        return 2
+    log(format_console_table(data))
+    for note in data.notes:
+        log(f"note: {note}")
+    for kind, path in paths.items():
+        log(f"wrote {kind:4s} {path}")
+    return 0

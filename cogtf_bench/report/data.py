@@ -290,6 +290,8 @@ def load_report_data(results_dir: str | os.PathLike, show_missing_rows: bool = F
                 f"(entry_status {summary.entry_status})"
             )
 
+    if not summaries:
+        notes.append(f"no results files (<agent_key>__<route_set>.json) in {results_dir}")
     keys = {agent_key for agent_key, _ in summaries}
     if show_missing_rows:
         keys |= set(PAPER_ORDER)

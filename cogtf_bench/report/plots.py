@@ -78,14 +78,17 @@ def scores_plot(data: ReportData) -> str | None:
                     means.append(pair[0])
                     stds.append(pair[1])
                     ys.append(y + offset)
+                elif offset < 0:  # once per missing agent: an empty slot would read as DS 0
+                    ax.text(1, y, "not evaluated", va="center", fontsize="x-small", color="#888")
             ax.barh(ys, means, height=bar, xerr=stds, color=colour, label=name, capsize=2)
         ax.set_title(SET_TITLES.get(route_set, route_set))
         ax.set_xlim(0, 110)
         ax.set_xlabel("score (mean ± std over routes × repetitions)")
         ax.grid(axis="x", alpha=0.3)
-        ax.legend(loc="lower right", fontsize="small")
     axes[0].set_yticks(positions, labels, fontsize="small")
     axes[0].invert_yaxis()  # paper order top to bottom
+    # One legend above the panels: inside a panel it would cover the bottom rows' bars.
+    figure.legend(*axes[0].get_legend_handles_labels(), loc="outside upper center", ncols=2)
     return _png_base64(figure)
 
 
@@ -107,12 +110,17 @@ def infractions_plot(data: ReportData) -> str | None:
                 values.append((summary.per_km(key) or 0.0) if summary else 0.0)
             ax.barh(range(len(labels)), values, left=left, color=colour, label=name)
             left = [a + b for a, b in zip(left, values, strict=True)]
+        for y, agent in enumerate(data.agents):
+            if data.get(agent.key, route_set) is None:  # else it would read as "no infractions"
+                ax.text(0, y, " not evaluated", va="center", fontsize="x-small", color="#888")
         ax.set_title(SET_TITLES.get(route_set, route_set))
         ax.set_xlabel("infractions per km driven")
         ax.grid(axis="x", alpha=0.3)
     axes[0].set_yticks(range(len(labels)), labels, fontsize="small")
     axes[0].invert_yaxis()
-    axes[-1].legend(loc="lower right", fontsize="x-small")
+    figure.legend(
+        *axes[0].get_legend_handles_labels(), loc="outside upper center", ncols=len(BREAKDOWN)
+    )
     return _png_base64(figure)
 
 

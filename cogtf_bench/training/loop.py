@@ -1,0 +1,458 @@
+"""The one training loop, shared by `cogtf-bench train` and `cogtf-bench train-aux`.
+
+:func:`fit` trains a :class:`Task` — a module, its datasets and its loss — with Adam/AdamW, an
+optional per-epoch scheduler, validation every epoch, a CSV log (and TensorBoard event files when
+the ``tensorboard`` package is importable), plain progress lines, and a checkpoint per epoch:
+
+- ``<out_dir>/last.pt`` after every epoch, ``<out_dir>/best.pt`` when the validation loss is the
+  lowest so far, both written atomically;
+- ``<out_dir>/metrics.csv``: one row per epoch (rewritten atomically from the checkpoint's history,
+  so a resumed run's CSV has no duplicate or missing rows).
+
+Checkpoint contents (a ``torch.save`` dict)::
+
+    format          "cogtf-checkpoint/1"
+    model           state dict (frozen auxiliary networks included)
+    optimizer, scheduler, scaler   their state dicts (scheduler None when ``scheduler: none``)
+    epoch           epochs completed; global_step: optimiser steps taken
+    best_val_loss, val_loss        lowest validation loss so far, and this epoch's
+    history         the metrics.csv rows
+    rng             python / numpy / torch / cuda generator states (checkpoint.rng_states)
+    seed, training_config          the data-order seed and the TrainingConfig mapping
+    metadata        weights used, data fingerprint, software, device (Task.metadata + environment)
+    ...             Task.identity: kind, agent/name, profile, model_config (see trainer/aux_training)
+
+Exact resume: the data order of epoch ``e`` comes from ``torch.Generator(seed + e)`` alone, and
+the checkpoint holds every RNG state as it was after the epoch's validation, so a run resumed
+from ``last.pt`` takes bit-for-bit the steps an uninterrupted one takes (on the CPU; cuDNN
+kernels may be nondeterministic). Under ``torchrun`` (WORLD_SIZE > 1) the model is wrapped in
+DistributedDataParallel, each process draws its shard from a DistributedSampler, validation runs
+on rank 0 only and only rank 0 writes files.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import math
+import os
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import torch
+import torch.distributed as dist
+import torch.nn as nn
+from torch.utils.data import DataLoader, Dataset, DistributedSampler
+
+from cogtf_bench.atomic_files import write_bytes_atomic, write_text_atomic
+from cogtf_bench.configuration import ConfigError, to_mapping
+from cogtf_bench.training.checkpoint import (
+    environment_info,
+    load_training_checkpoint,
+    rng_states,
+    set_rng_states,
+)
+from cogtf_bench.training.config import TrainingConfig
+
+CHECKPOINT_FORMAT = "cogtf-checkpoint/1"
+LAST, BEST, METRICS_CSV = "last.pt", "best.pt", "metrics.csv"
+
+
+class Meter:
+    """Accumulates validation outputs into extra metrics (mIoU, mAP); see aux_training."""
+
+    def update(self, outputs: dict[str, torch.Tensor], batch: dict[str, Any]) -> None:
+        raise NotImplementedError
+
+    def compute(self) -> dict[str, Any]:
+        raise NotImplementedError
+
+
+@dataclass
+class Task:
+    """What differs between training a driving model and an auxiliary network.
+
+    model: the module; its trainable parameters are those with ``requires_grad``.
+    train_set, val_set: sample datasets; collate: their batching function.
+    step: ``(net, batch) → (outputs, terms)``; ``net`` is the module to call (DDP-wrapped under
+        torchrun), ``batch`` is on the device; ``terms["loss"]`` is the scalar to minimise, the
+        other terms are logged.
+    meter: a fresh :class:`Meter` per validation (None: loss terms only).
+    check: an invariant asserted before training and after every epoch (frozen networks).
+    identity: stored in the checkpoint; a resumed run must match it (agent, profile, config).
+    metadata: stored under the checkpoint's ``metadata``.
+    """
+
+    name: str
+    model: nn.Module
+    train_set: Dataset
+    val_set: Dataset
+    step: Callable[[nn.Module, dict[str, Any]], tuple[dict[str, Any], dict[str, torch.Tensor]]]
+    collate: Callable | None = None
+    meter: Callable[[], Meter] | None = None
+    check: Callable[[nn.Module], None] | None = None
+    identity: dict[str, Any] = field(default_factory=dict)
+    metadata: dict[str, Any] = field(default_factory=dict)
+
+
+@dataclass
+class TrainResult:
+    """What :func:`fit` did. ``samples_per_second`` and ``epoch_seconds``: means over the epochs
+    this call trained (all processes together), NaN when it trained none."""
+
+    out_dir: Path
+    last: Path
+    best: Path
+    epochs: int
+    global_step: int
+    best_val_loss: float
+    history: list[dict[str, Any]]
+    samples_per_second: float
+    epoch_seconds: float
+    device: str
+
+
+def resolve_device(name: str, local_rank: int = 0) -> torch.device:
+    """``auto`` → CUDA when available, else CPU; ``cuda`` fails clearly without a GPU."""
+    if name == "auto":
+        name = "cuda" if torch.cuda.is_available() else "cpu"
+    if name == "cuda":
+        if not torch.cuda.is_available():
+            raise ConfigError(
+                f"device 'cuda' requested but torch {torch.__version__} sees no CUDA GPU; "
+                "use --device cpu or --device auto"
+            )
+        return torch.device("cuda", local_rank)
+    if name == "cpu":
+        return torch.device("cpu")
+    raise ConfigError(f"device {name!r} is not one of 'auto', 'cpu', 'cuda'")
+
+
+def setup_distributed() -> tuple[int, int, int]:
+    """(rank, world size, local rank); joins the process group when torchrun started us."""
+    world = int(os.environ.get("WORLD_SIZE", "1"))
+    if world == 1:
+        return 0, 1, 0
+    rank, local_rank = int(os.environ["RANK"]), int(os.environ.get("LOCAL_RANK", "0"))
+    if not dist.is_initialized():
+        if torch.cuda.is_available():
+            torch.cuda.set_device(local_rank)
+        dist.init_process_group("nccl" if torch.cuda.is_available() else "gloo")
+    return rank, world, local_rank
+
+
+def make_optimizer(config: TrainingConfig, params: list[nn.Parameter]) -> torch.optim.Optimizer:
+    cls = torch.optim.AdamW if config.optimizer == "adamw" else torch.optim.Adam
+    return cls(params, lr=config.lr, weight_decay=config.weight_decay)
+
+
+def make_scheduler(config: TrainingConfig, optimizer: torch.optim.Optimizer, epochs: int):
+    """Stepped once per epoch; None for ``scheduler: none``."""
+    if config.scheduler == "cosine":
+        return torch.optim.lr_scheduler.CosineAnnealingLR(optimizer, T_max=max(epochs, 1))
+    if config.scheduler == "step":
+        return torch.optim.lr_scheduler.StepLR(optimizer, config.step_epochs, config.step_gamma)
+    return None
+
+
+def make_loader(
+    dataset: Dataset,
+    config: TrainingConfig,
+    collate: Callable | None,
+    device: torch.device,
+    *,
+    shuffle: bool,
+    seed: int = 0,
+    epoch: int = 0,
+    world: int = 1,
+    rank: int = 0,
+) -> DataLoader:
+    """One epoch's loader. The order depends on (seed, epoch) only, never on the global RNG."""
+    # Training drops a ragged last batch: BatchNorm after global pooling fails on one sample.
+    drop_last = shuffle and len(dataset) > config.batch_size
+    sampler = None
+    if world > 1:
+        sampler = DistributedSampler(
+            dataset, world, rank, shuffle=shuffle, seed=seed, drop_last=drop_last
+        )
+        sampler.set_epoch(epoch)  # DistributedSampler shuffles with seed + epoch
+    return DataLoader(
+        dataset,
+        batch_size=config.batch_size,
+        shuffle=shuffle and sampler is None,
+        sampler=sampler,
+        num_workers=config.workers,
+        collate_fn=collate,
+        pin_memory=device.type == "cuda",
+        drop_last=drop_last,
+        generator=torch.Generator().manual_seed(seed + epoch),
+    )
+
+
+def to_device(batch: dict[str, Any], device: torch.device) -> dict[str, Any]:
+    """Tensors to ``device``; lists (variable-length boxes) stay on the CPU for target encoding."""
+    return {
+        k: v.to(device, non_blocking=True) if isinstance(v, torch.Tensor) else v
+        for k, v in batch.items()
+    }
+
+
+def batch_size_of(batch: dict[str, Any]) -> int:
+    return int(batch["rgb"].shape[0])
+
+
+_TENSORBOARD_SAID = False
+
+
+def open_tensorboard(out_dir: Path, step: int, log: Callable[..., None]):
+    """A SummaryWriter under ``out_dir/tensorboard``, or None (said once per process)."""
+    global _TENSORBOARD_SAID
+    try:
+        from torch.utils.tensorboard import SummaryWriter
+    except ImportError:
+        if not _TENSORBOARD_SAID:
+            log("tensorboard is not installed: logging to metrics.csv only "
+                "(pip install tensorboard for event files)")  # fmt: skip
+            _TENSORBOARD_SAID = True
+        return None
+    return SummaryWriter(str(out_dir / "tensorboard"), purge_step=step or None)
+
+
+def write_csv(path: Path, rows: list[dict[str, Any]]) -> None:
+    """Scalar columns of ``rows`` (union, first-seen order) as CSV, atomically."""
+    columns: list[str] = []
+    for row in rows:
+        columns += [k for k, v in row.items() if _scalar(v) and k not in columns]
+    buffer = io.StringIO()
+    writer = csv.DictWriter(buffer, columns, extrasaction="ignore", lineterminator="\n")
+    writer.writeheader()
+    writer.writerows(rows)
+    write_text_atomic(path, buffer.getvalue())
+
+
+def _scalar(value: Any) -> bool:
+    return isinstance(value, int | float | str) and not isinstance(value, bool)
+
+
+def _duration(seconds: float) -> str:
+    seconds = int(max(seconds, 0))
+    return f"{seconds // 60}m{seconds % 60:02d}s"
+
+
+@torch.no_grad()
+def validate(
+    task: Task, config: TrainingConfig, device: torch.device, use_amp: bool
+) -> dict[str, Any]:
+    """Mean loss terms over the validation split (eval mode) plus the task's meter metrics."""
+    model = task.model
+    model.eval()
+    loader = make_loader(task.val_set, config, task.collate, device, shuffle=False)
+    meter = task.meter() if task.meter else None
+    sums: dict[str, float] = {}
+    count = 0
+    for i, batch in enumerate(loader):
+        if config.max_val_batches and i >= config.max_val_batches:
+            break
+        batch = to_device(batch, device)
+        with torch.autocast(device.type, dtype=torch.float16, enabled=use_amp):
+            outputs, terms = task.step(model, batch)
+        n = batch_size_of(batch)
+        count += n
+        for key, value in terms.items():
+            sums[key] = sums.get(key, 0.0) + float(value) * n
+        if meter is not None:
+            meter.update(outputs, batch)
+    metrics: dict[str, Any] = {key: value / max(count, 1) for key, value in sums.items()}
+    if meter is not None:
+        metrics.update(meter.compute())
+    return metrics
+
+
+def fit(
+    task: Task,
+    config: TrainingConfig,
+    out_dir: str | Path,
+    device: str = "auto",
+    resume: bool = True,
+    seed: int = 0,
+    log: Callable[..., None] = print,
+) -> TrainResult:
+    """Train ``task`` for ``config.epochs`` epochs (continuing ``out_dir/last.pt`` if ``resume``).
+
+    Seed the RNGs (checkpoint.seed_everything) *before* building ``task.model`` so that its
+    initialisation is reproducible; ``seed`` here fixes the data order.
+    """
+    rank, world, local_rank = setup_distributed()
+    main = rank == 0
+    say = log if main else (lambda *_: None)
+    device_ = resolve_device(device, local_rank)
+    if config.threads:
+        torch.set_num_threads(config.threads)
+    out_dir = Path(out_dir)
+    last_path, best_path = out_dir / LAST, out_dir / BEST
+    epochs = config.epochs
+
+    model = task.model.to(device_)
+    params = [p for p in model.parameters() if p.requires_grad]
+    optimizer = make_optimizer(config, params)
+    scheduler = make_scheduler(config, optimizer, epochs)
+    use_amp = config.amp and device_.type == "cuda"  # float16 autocast is for GPUs only
+    scaler = torch.amp.GradScaler(device_.type, enabled=use_amp)
+    if task.check:
+        task.check(model)
+
+    start_epoch, step, best_val, history = 0, 0, math.inf, []
+    if resume and last_path.is_file():
+        ckpt = load_training_checkpoint(last_path)
+        for key, value in task.identity.items():
+            if ckpt.get(key) != value:
+                raise ConfigError(
+                    f"{last_path} was written by a different run ({key} differs: "
+                    f"{ckpt.get(key)!r} vs {value!r}); pass another output folder or resume=False "
+                    "(--no-resume) to start over"
+                )
+        model.load_state_dict(ckpt["model"])
+        optimizer.load_state_dict(ckpt["optimizer"])
+        if scheduler is not None and ckpt.get("scheduler") is not None:
+            scheduler.load_state_dict(ckpt["scheduler"])
+        scaler.load_state_dict(ckpt["scaler"])
+        start_epoch, step = ckpt["epoch"], ckpt["global_step"]
+        best_val, history = ckpt["best_val_loss"], ckpt["history"]
+        set_rng_states(ckpt["rng"])
+        say(f"[{task.name}] resumed {last_path}: {start_epoch} epoch(s) done, step {step}")
+    if start_epoch >= epochs:
+        say(f"[{task.name}] already trained {start_epoch}/{epochs} epochs in {out_dir}")
+
+    net = model
+    if world > 1:
+        net = nn.parallel.DistributedDataParallel(
+            model, device_ids=[local_rank] if device_.type == "cuda" else None
+        )
+    writer = open_tensorboard(out_dir, step, say) if main else None
+    rates, durations = [], []
+    for epoch in range(start_epoch, epochs):
+        loader = make_loader(
+            task.train_set,
+            config,
+            task.collate,
+            device_,
+            shuffle=True,
+            seed=seed,
+            epoch=epoch,
+            world=world,
+            rank=rank,
+        )
+        n_steps = len(loader)
+        if config.max_steps_per_epoch:
+            n_steps = min(n_steps, config.max_steps_per_epoch)
+        lr = optimizer.param_groups[0]["lr"]
+        model.train()
+        sums: dict[str, torch.Tensor] = {}  # summed on the device: no per-step GPU sync
+        samples = 0
+        start = time.perf_counter()
+        for i, batch in enumerate(loader):
+            if i >= n_steps:
+                break
+            batch = to_device(batch, device_)
+            with torch.autocast(device_.type, dtype=torch.float16, enabled=use_amp):
+                _, terms = task.step(net, batch)
+            optimizer.zero_grad(set_to_none=True)
+            scaler.scale(terms["loss"]).backward()
+            if config.grad_clip:
+                scaler.unscale_(optimizer)
+                nn.utils.clip_grad_norm_(params, config.grad_clip)
+            scaler.step(optimizer)
+            scaler.update()
+            step += 1
+            n = batch_size_of(batch)
+            samples += n
+            for key, value in terms.items():
+                sums[key] = sums.get(key, 0.0) + value.detach().float() * n
+            if main and ((i + 1) % config.log_every == 0 or i + 1 == n_steps):
+                elapsed = time.perf_counter() - start
+                mean = {k: float(v) / samples for k, v in sums.items()}
+                extra = ", ".join(f"{k} {v:.4f}" for k, v in mean.items() if k != "loss")
+                say(f"[{task.name}] epoch {epoch + 1}/{epochs} step {i + 1}/{n_steps} "
+                    f"loss {mean['loss']:.4f}{f' ({extra})' if extra else ''} "
+                    f"{samples * world / elapsed:.1f} samples/s "
+                    f"eta {_duration(elapsed / (i + 1) * (n_steps - i - 1))}")  # fmt: skip
+                if writer is not None:
+                    writer.add_scalar("train/loss", mean["loss"], step)
+        epoch_seconds = time.perf_counter() - start
+        if scheduler is not None:
+            scheduler.step()
+        row: dict[str, Any] = {"epoch": epoch + 1, "step": step, "lr": lr}
+        row.update({f"train_{k}": float(v) / max(samples, 1) for k, v in sums.items()})
+        if world > 1:
+            dist.barrier()
+        if main:
+            val = validate(task, config, device_, use_amp)
+            row.update({f"val_{k}": v for k, v in val.items()})
+            row["epoch_seconds"] = epoch_seconds
+            row["samples_per_second"] = samples * world / max(epoch_seconds, 1e-9)
+            rates.append(row["samples_per_second"])
+            durations.append(epoch_seconds)
+            history.append(row)
+            is_best = val["loss"] < best_val
+            best_val = min(best_val, val["loss"])
+            payload = {
+                "format": CHECKPOINT_FORMAT,
+                **task.identity,
+                "model": model.state_dict(),
+                "optimizer": optimizer.state_dict(),
+                "scheduler": scheduler.state_dict() if scheduler is not None else None,
+                "scaler": scaler.state_dict(),
+                "epoch": epoch + 1,
+                "global_step": step,
+                "best_val_loss": best_val,
+                "val_loss": val["loss"],
+                "history": history,
+                "rng": rng_states(),
+                "seed": seed,
+                "training_config": to_mapping(config),
+                "metadata": {
+                    **task.metadata,
+                    "environment": {**environment_info(device_), "world_size": world},
+                    "val": val,
+                },
+            }
+            buffer = io.BytesIO()
+            torch.save(payload, buffer)  # serialised once, written to last.pt (and best.pt)
+            write_bytes_atomic(last_path, buffer.getvalue())
+            if is_best:
+                write_bytes_atomic(best_path, buffer.getvalue())
+            write_csv(out_dir / METRICS_CSV, history)
+            if writer is not None:
+                for key, value in row.items():
+                    if _scalar(value) and not isinstance(value, str):
+                        writer.add_scalar(f"epoch/{key}", value, step)
+                writer.flush()
+            shown = ", ".join(
+                f"{k} {v:.4f}"
+                for k, v in row.items()
+                if k.startswith("val_") and isinstance(v, float)
+            )
+            say(f"[{task.name}] epoch {epoch + 1}/{epochs} done in {_duration(epoch_seconds)} "
+                f"({row['samples_per_second']:.1f} samples/s): {shown}"
+                f"{' (best)' if is_best else ''} → {last_path}")  # fmt: skip
+        if world > 1:
+            dist.barrier()
+        if task.check:
+            task.check(model)
+    if writer is not None:
+        writer.close()
+    return TrainResult(
+        out_dir=out_dir,
+        last=last_path,
+        best=best_path,
+        epochs=max(epochs, start_epoch),
+        global_step=step,
+        best_val_loss=best_val,
+        history=history,
+        samples_per_second=sum(rates) / len(rates) if rates else math.nan,
+        epoch_seconds=sum(durations) / len(durations) if durations else math.nan,
+        device=str(device_),
+    )

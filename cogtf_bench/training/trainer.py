@@ -1,0 +1,242 @@
+"""`cogtf-bench train`: imitation learning of one driving model row (TransFuser, every Cognitive
+TransFuser variant, AIM, CILRS) on a collected dataset.
+
+Training uses the training towns (``split="train"``) and validates on the Town05 frames
+(``split="val"``), which training never sees. Settings come from ``agents/training.yaml``
+(``<profile>.model``, :class:`~cogtf_bench.training.config.TrainingConfig`), the model from
+``agents/<row>.yaml`` at the same profile.
+
+Targets per architecture (cogtf_bench/data/dataset.py keys): TransFuser / AIM ``waypoints``
+(4, 2) m, plus ``tl_state`` for a TL head and ``semantics`` for an SS head; CILRS ``control``
+(steer, throttle, brake) and ``speed`` (its speed-prediction head).
+
+SS / TL feature-fusion variants need the frozen auxiliary networks that ``cogtf-bench train-aux``
+makes: ``model.ss_net_weights`` / ``model.tl_net_weights`` in the row's config, or else
+``<aux_dir>/ss/ss_net.pt`` and ``<aux_dir>/tl/tl_net.pt`` (``aux_dir`` defaults to
+``<out_dir>/../aux``, the layout ``train-aux --out <runs>/aux/<kind>`` writes).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping
+from dataclasses import replace
+from pathlib import Path
+from typing import Any
+
+import torch
+import torch.nn as nn
+
+from cogtf_bench.configuration import ConfigError, from_mapping, to_mapping
+from cogtf_bench.data.dataset import DrivingDataset, collate
+from cogtf_bench.data.format import sha256_of
+from cogtf_bench.models.registry import build_model, load_model_config
+from cogtf_bench.models.registry import model_row_name as _row_name
+from cogtf_bench.training.checkpoint import dataset_fingerprint, seed_everything
+from cogtf_bench.training.config import TrainingConfig, load_training_config
+from cogtf_bench.training.loop import Task, TrainResult, fit
+
+# Where train-aux puts each auxiliary network's plain weights file, relative to aux_dir.
+AUX_WEIGHTS = {"ss": Path("ss") / "ss_net.pt", "tl": Path("tl") / "tl_net.pt"}
+AUX_FIELDS = {"ss": ("ss_fusion", "ss_net_weights", "ss_net"), "tl": ("tl_fusion", "tl_net_weights", "tl_net")}  # fmt: skip
+
+
+def model_inputs(architecture: str, batch: Mapping[str, Any]) -> dict[str, Any]:
+    """The forward arguments of a model from a dataset batch (rgb uint8 → float in [0, 255])."""
+    inputs = {
+        "image": batch["rgb"].float(),
+        "speed": batch["speed"],
+        "target_point": batch["target_point"],
+    }
+    if architecture == "transfuser":
+        inputs["lidar"] = batch["lidar"]
+        inputs["with_heads"] = True  # auxiliary heads' losses in validation too: one objective
+    if architecture == "cilrs":
+        inputs["command"] = batch["command"]
+    return inputs
+
+
+def _aux_missing(kind: str, path: Path | None, field: str, agent: str, data_root, profile) -> str:
+    where = f"{path} does not exist" if path else f"no {field} and no aux_dir"
+    out = path.parent if path else Path("runs") / profile / "aux" / kind
+    return (
+        f"{agent} fuses {kind.upper()} features from a frozen, pre-trained network, but {where}. "
+        f"Make it with `cogtf-bench train-aux {kind} --data {data_root} --profile {profile} "
+        f"--out {out}` (or set model.{field} in the row's config / pass --aux-dir)"
+    )
+
+
+def resolve_aux_weights(
+    config, agent: str, aux_dir: Path | None, data_root, profile: str
+) -> tuple[Any, dict[str, Any]]:
+    """The config with each fused network's weights file filled in and checked; and metadata
+    describing each file (path, sha256, its metrics). Missing files fail naming the command."""
+    used: dict[str, Any] = {}
+    if config.architecture != "transfuser":
+        return config, used
+    for kind, (fusion_field, weights_field, net_field) in AUX_FIELDS.items():
+        if getattr(config, fusion_field) == "none":
+            continue
+        path = getattr(config, weights_field)
+        path = Path(path) if path else (aux_dir / AUX_WEIGHTS[kind] if aux_dir else None)
+        if path is None or not path.is_file():
+            raise FileNotFoundError(
+                _aux_missing(kind, path, weights_field, agent, data_root, profile)
+            )
+        saved = torch.load(path, map_location="cpu", weights_only=True)
+        expected = to_mapping(getattr(config, net_field))
+        if isinstance(saved, dict) and saved.get("config") not in (None, expected):
+            raise ConfigError(
+                f"{path} holds a {kind.upper()} network of config {saved['config']}, but {agent} "
+                f"at profile {profile!r} needs {net_field} = {expected}; retrain it with "
+                f"`cogtf-bench train-aux {kind} --profile {profile} --out {path.parent}`"
+            )
+        config = replace(config, **{weights_field: str(path)})
+        used[kind] = {
+            "path": str(path.resolve()),
+            "sha256": sha256_of(path),
+            "image_size": saved.get("image_size") if isinstance(saved, dict) else None,
+            "metrics": saved.get("metrics") if isinstance(saved, dict) else None,
+        }
+    return config, used
+
+
+def training_settings(
+    profile: str,
+    job: str,
+    training_config: TrainingConfig | str | Path | None,
+    overrides: Mapping[str, Any],
+) -> TrainingConfig:
+    """The job's TrainingConfig (given, or from a training.yaml), with non-None overrides."""
+    if isinstance(training_config, TrainingConfig):
+        values = {
+            **to_mapping(training_config),
+            **{k: v for k, v in overrides.items() if v is not None},
+        }
+        return from_mapping(TrainingConfig, values, where=f"training config ({job})")
+    return load_training_config(profile, job, training_config, **overrides)
+
+
+def _aux_state(model: nn.Module) -> dict[str, torch.Tensor]:
+    return {
+        k: v.detach().cpu().clone()
+        for k, v in model.state_dict().items()
+        if k.startswith(("ss_net.", "tl_net."))
+    }
+
+
+def frozen_check(model: nn.Module) -> Callable[[nn.Module], None]:
+    """An invariant for fit(): the frozen auxiliary networks keep ``requires_grad = False``, eval
+    mode, no gradients, and exactly the weights (and BatchNorm statistics) they were loaded with."""
+    reference = _aux_state(model)
+
+    def check(m: nn.Module) -> None:
+        for name in ("ss_net", "tl_net"):
+            aux = getattr(m, name, None)
+            if aux is None:
+                continue
+            if aux.training or any(mod.training for mod in aux.modules()):
+                raise RuntimeError(f"frozen {name} is in training mode")
+            for pname, p in aux.named_parameters():
+                if p.requires_grad or p.grad is not None:
+                    raise RuntimeError(f"frozen {name}.{pname} has requires_grad or a gradient")
+        now = _aux_state(m)
+        for key, value in reference.items():
+            if not torch.equal(value, now[key]):
+                raise RuntimeError(f"frozen auxiliary tensor {key} changed during training")
+
+    return check
+
+
+def train(
+    agent: str | Path,
+    data_root: str | Path,
+    out_dir: str | Path,
+    profile: str = "quick",
+    device: str = "auto",
+    resume: bool = True,
+    epochs: int | None = None,
+    seed: int = 0,
+    workers: int | None = None,
+    batch_size: int | None = None,
+    aux_dir: str | Path | None = None,
+    training_config: TrainingConfig | str | Path | None = None,
+    overrides: Mapping[str, Any] | None = None,
+    log: Callable[..., None] = print,
+) -> TrainResult:
+    """Train one model row; returns the :class:`TrainResult` (checkpoints under ``out_dir``).
+
+    agent: a row of agents/ (``transfuser``, ``cogtf``, ...) or a model-config YAML path.
+    data_root: a collected dataset (``cogtf-bench collect``); train towns train, Town05 validates.
+    profile: ``quick`` or ``paper`` — the model's profile and the training.yaml section.
+    device: ``auto`` | ``cpu`` | ``cuda``. resume: continue ``out_dir/last.pt`` if present.
+    epochs, workers, batch_size, overrides: replace TrainingConfig fields.
+    aux_dir: where ``train-aux`` wrote ``ss/ss_net.pt`` / ``tl/tl_net.pt`` (default
+        ``out_dir/../aux``); used by the SS/TL fusion variants unless their config names a file.
+    training_config: a TrainingConfig, or a training.yaml path (default: agents/training.yaml).
+    """
+    config = training_settings(
+        profile,
+        "model",
+        training_config,
+        {**(overrides or {}), "epochs": epochs, "workers": workers, "batch_size": batch_size},
+    )
+    out_dir = Path(out_dir)
+    agent_name = Path(agent).stem  # "cogtf" or the YAML file's stem
+    model_config = load_model_config(agent, profile)
+    aux_dir = Path(aux_dir) if aux_dir is not None else out_dir.parent / "aux"
+    model_config, aux_used = resolve_aux_weights(
+        model_config, agent_name, aux_dir, data_root, profile
+    )
+    arch = model_config.architecture
+    heads = model_config.heads if arch == "transfuser" else ()
+
+    def dataset(split: str) -> DrivingDataset:
+        return DrivingDataset(
+            data_root,
+            split,
+            image_size=model_config.image_size,
+            lidar_size=getattr(model_config, "lidar_size", None),
+            with_semantic="ss" in heads,
+            with_lidar=arch == "transfuser",
+        )
+
+    train_set, val_set = dataset("train"), dataset("val")
+    seed_everything(seed)  # before building: the initialisation is part of the run
+    model = build_model(model_config)
+
+    def step(net: nn.Module, batch: dict[str, Any]):
+        outputs = net(**model_inputs(arch, batch))
+        return outputs, model.loss(outputs, batch)
+
+    weights = dict(getattr(model, "weights_info", {}))
+    metadata = {
+        "row": _row_name(agent),
+        "weights": {
+            "image_encoder": weights.get("image_encoder", "random init (no imagenet_weights)"),
+            **({"lidar_encoder": "random init"} if arch == "transfuser" else {}),
+        },
+        "auxiliary_networks": aux_used,
+        "data": dataset_fingerprint(data_root, len(train_set), len(val_set)),
+    }
+    mapping = to_mapping(model_config)
+    task = Task(
+        name=agent_name,
+        model=model,
+        train_set=train_set,
+        val_set=val_set,
+        step=step,
+        collate=collate,
+        check=frozen_check(model) if aux_used else None,
+        identity={
+            "kind": "model",
+            "agent": agent_name,
+            "profile": profile,
+            "model_config": mapping,
+        },
+        metadata=metadata,
+    )
+    log(f"[{agent_name}] {metadata['row']} ({profile}): {len(train_set)} train / "
+        f"{len(val_set)} val frames, batch {config.batch_size}, {config.epochs} epoch(s), "
+        f"{sum(p.numel() for p in model.parameters() if p.requires_grad):,} trainable parameters, "
+        f"image encoder: {metadata['weights']['image_encoder']}")  # fmt: skip
+    return fit(task, config, out_dir, device=device, resume=resume, seed=seed, log=log)
