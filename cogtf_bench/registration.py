@@ -32,4 +32,28 @@ def register_environments() -> list[str]:
                 disable_env_checker=False,
             )
         ids.append(name)
+    # The highway-env ids are registered too but not returned (register_highway_environments
+    # returns them): tools that read every id in ENV_IDS as a SUMO preset keep working.
+    register_highway_environments()
+    return ids
+
+
+# --------------------------------------------------------------------------- highway-env
+HIGHWAY_ENTRY_POINT = "cogtf_bench.highway.env:HighwayCogTFEnv"
+
+
+def register_highway_environments() -> list[str]:
+    """Register the highway-env environments (``CogTF-HighwayIntersection-v0``, ...); idempotent.
+
+    Cheap: highway-env itself is imported only when one of them is made.
+    """
+    from cogtf_bench.highway.presets import HIGHWAY_PRESETS
+
+    ids = []
+    for preset in HIGHWAY_PRESETS:
+        name = env_id(preset)
+        if name not in gymnasium.registry:
+            gymnasium.register(id=name, entry_point=HIGHWAY_ENTRY_POINT, kwargs={"preset": preset},
+                               disable_env_checker=False)  # fmt: skip
+        ids.append(name)
     return ids

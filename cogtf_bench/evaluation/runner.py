@@ -52,7 +52,9 @@ _WORKER: dict[str, Any] = {}
 
 def _worker_env_and_agent(job: EvaluationJob):
     """The worker's environment and agent, rebuilt only when the job needs different ones."""
-    from cogtf_bench.env import CogTFEnv
+    import gymnasium
+
+    import cogtf_bench  # noqa: F401  (registers the ids in a spawned worker)
 
     spec = load_agent_spec(job.agent)
     key = (job.agent, job.checkpoint, job.profile, job.env_id, job.route_set, job.env_overrides)
@@ -60,13 +62,14 @@ def _worker_env_and_agent(job: EvaluationJob):
         close_worker()
         agent = build_agent(spec, checkpoint=job.checkpoint, profile=job.profile)
         sensors = [k for k in validate_sensors(agent) if k in SENSOR_OBSERVATIONS]
-        preset = job.env_id.removeprefix("CogTF-").removesuffix("-v0")
         overrides = {
             "route_set": job.route_set,
             "sensors": {"observations": sensors},
             **dict(job.env_overrides),
         }
-        _WORKER.update(key=key, env=CogTFEnv(preset, config=overrides), agent=agent, spec=spec)
+        # Through the registry, so every backend (SUMO towns, highway-env) builds the same way.
+        env = gymnasium.make(job.env_id, config=overrides).unwrapped
+        _WORKER.update(key=key, env=env, agent=agent, spec=spec)
     return _WORKER["env"], _WORKER["agent"], _WORKER["spec"]
 
 
@@ -199,10 +202,16 @@ def evaluate(
 ) -> dict[str, Any]:
     """Evaluate ``agent`` and write/resume the results file ``out``; returns the results."""
     from cogtf_bench.env_config import make_env_config
+    from cogtf_bench.highway import default_route_set, is_highway_env_id
 
     spec = load_agent_spec(agent)
     preset = env_id.removeprefix("CogTF-").removesuffix("-v0")
-    route_set = route_set or make_env_config(preset).route_set
+    if route_set is None:
+        route_set = (
+            default_route_set(env_id)
+            if is_highway_env_id(env_id)
+            else make_env_config(preset).route_set
+        )
     jobs = plan_evaluation(spec, env_id, route_set, repetitions, seed, weather, checkpoint, profile, routes,
                            env_overrides)  # fmt: skip
     out = Path(out)

@@ -10,6 +10,6 @@ Importing this package is cheap: highway-env is imported only when an environmen
 (:mod:`cogtf_bench.highway.env`), and nothing here needs SUMO's binaries or libsumo.
 """
 
-from cogtf_bench.highway.config import HIGHWAY_PRESETS, HighwayEnvConfig
+from cogtf_bench.highway.presets import HIGHWAY_PRESETS, default_route_set, is_highway_env_id
 
-__all__ = ["HIGHWAY_PRESETS", "HighwayEnvConfig"]
+__all__ = ["HIGHWAY_PRESETS", "default_route_set", "is_highway_env_id"]

@@ -22,21 +22,10 @@ from typing import Any, Literal
 
 from cogtf_bench.configuration import ConfigError, from_mapping, to_mapping
 from cogtf_bench.criteria import CriteriaConfig
+from cogtf_bench.highway.presets import HIGHWAY_PRESETS, ROUTE_SET_SCENARIO, Scenario
 from cogtf_bench.sensors.suite import SensorsConfig
 from cogtf_bench.world.ego import EgoVehicleConfig
 
-Scenario = Literal["intersection", "roundabout"]
-
-# Preset name -> HighwayEnvConfig fields; each registers "CogTF-<name>-v0".
-HIGHWAY_PRESETS: dict[str, dict[str, Any]] = {
-    "HighwayIntersection": {"scenario": "intersection", "route_set": "highway_intersection"},
-    "HighwayRoundabout": {"scenario": "roundabout", "route_set": "highway_roundabout"},
-}
-# Route set name -> scenario (the route sets are defined in code, cogtf_bench/highway/routes.py).
-ROUTE_SET_SCENARIO: dict[str, Scenario] = {
-    "highway_intersection": "intersection",
-    "highway_roundabout": "roundabout",
-}
 # Keys we add to a scenario's highway-env keys (documented in docs/highway.md).
 EXTENSION_KEYS: dict[Scenario, dict[str, Any]] = {
     # The roundabout of highway-env spawns no vehicles after the start; we do, at its entries

@@ -13,7 +13,8 @@ unchanged.
 
 Road options: LANE_FOLLOW on the approach and exit lanes; the junction part (the intersection's
 turning lane, or the roundabout's ring) carries LEFT, RIGHT or STRAIGHT from the heading change
-between entering and leaving it (> 45° to the left is LEFT, > 45° to the right is RIGHT), as
+between the approach road and the exit road (> 45° to the left is LEFT, > 45° to the right is
+RIGHT), as
 CARLA's planner labels the waypoints inside a junction.
 """
 
@@ -26,7 +27,7 @@ from typing import Any
 import numpy as np
 
 from cogtf_bench.geometry import polyline_resample
-from cogtf_bench.highway.frames import points_to_world, wrap_angle
+from cogtf_bench.highway.frames import heading_to_yaw, points_to_world, wrap_angle
 from cogtf_bench.planning.dense_route import SPACING, DenseRoute
 
 # The sparse-point rule is the planner's; reusing it keeps one rule for every backend.
@@ -72,7 +73,11 @@ def intersection_routes() -> list[HighwayRoute]:
     """Each approach × (left, straight, right), 55 m before to 40 m after the junction."""
     routes = []
     for k, arm in enumerate(INTERSECTION_ARMS):
-        for turn, goal in (("left", (k + 1) % 4), ("straight", (k + 2) % 4), ("right", (k - 1) % 4)):
+        for turn, goal in (
+            ("left", (k + 1) % 4),
+            ("straight", (k + 2) % 4),
+            ("right", (k - 1) % 4),
+        ):
             nodes = (f"o{k}", f"ir{k}", f"il{goal}", f"o{goal}")
             routes.append(HighwayRoute(f"{arm}_{turn}", nodes, start_s=45.0, end_s=40.0))
     return routes
@@ -105,7 +110,9 @@ ROUTE_SETS = {"highway_intersection": intersection_routes, "highway_roundabout":
 def load_highway_routes(route_set: str) -> list[HighwayRoute]:
     """The routes of a highway-env route set, in order."""
     if route_set not in ROUTE_SETS:
-        raise ValueError(f"unknown highway-env route set {route_set!r}; use one of {', '.join(ROUTE_SETS)}")
+        raise ValueError(
+            f"unknown highway-env route set {route_set!r}; use one of {', '.join(ROUTE_SETS)}"
+        )
     return ROUTE_SETS[route_set]()
 
 
@@ -156,8 +163,11 @@ def build_dense_route(network: Any, route: HighwayRoute) -> DenseRoute:
     inside = np.flatnonzero(in_junction)
     if len(inside):
         first, last = int(inside[0]), int(inside[-1])
-        before = yaw[max(first - 1, 0)]
-        after = yaw[min(last + 1, len(dense) - 1)]
+        # Heading change from the approach road to the exit road (for the roundabout the ring
+        # alone turns less than its exits do: the entry and exit lanes bend too).
+        approach, leave = network.get_lane(lanes[0]), network.get_lane(lanes[-1])
+        before = heading_to_yaw(approach.heading_at(approach.length))
+        after = heading_to_yaw(leave.heading_at(0.0))
         turn = wrap_angle(after - before)
         if turn > TURN_THRESHOLD:
             option = RoadOption.LEFT

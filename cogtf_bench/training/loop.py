@@ -101,7 +101,8 @@ class Task:
 @dataclass
 class TrainResult:
     """What :func:`fit` did. ``samples_per_second`` and ``epoch_seconds``: means over the epochs
-    this call trained (all processes together), NaN when it trained none."""
+    this call trained (all processes together), NaN when it trained none. ``model``: the
+    trained module as it is in ``last.pt`` (unwrapped, on its device)."""
 
     out_dir: Path
     last: Path
@@ -113,6 +114,7 @@ class TrainResult:
     samples_per_second: float
     epoch_seconds: float
     device: str
+    model: nn.Module | None = None
 
 
 def resolve_device(name: str, local_rank: int = 0) -> torch.device:
@@ -455,4 +457,5 @@ def fit(
         samples_per_second=sum(rates) / len(rates) if rates else math.nan,
         epoch_seconds=sum(durations) / len(durations) if durations else math.nan,
         device=str(device_),
+        model=model,
     )

@@ -33,7 +33,7 @@ from cogtf_bench.models.registry import build_model, load_model_config
 from cogtf_bench.models.registry import model_row_name as _row_name
 from cogtf_bench.training.checkpoint import dataset_fingerprint, seed_everything
 from cogtf_bench.training.config import TrainingConfig, load_training_config
-from cogtf_bench.training.loop import Task, TrainResult, fit
+from cogtf_bench.training.loop import Task, TrainResult, fit, resolve_device
 
 # Where train-aux puts each auxiliary network's plain weights file, relative to aux_dir.
 AUX_WEIGHTS = {"ss": Path("ss") / "ss_net.pt", "tl": Path("tl") / "tl_net.pt"}
@@ -134,7 +134,8 @@ def frozen_check(model: nn.Module) -> Callable[[nn.Module], None]:
             aux = getattr(m, name, None)
             if aux is None:
                 continue
-            if aux.training or any(mod.training for mod in aux.modules()):
+            # The wrapped network is what runs (FrozenAuxiliary itself has no dropout or BN).
+            if any(mod.training for mod in aux.net.modules()):
                 raise RuntimeError(f"frozen {name} is in training mode")
             for pname, p in aux.named_parameters():
                 if p.requires_grad or p.grad is not None:
@@ -180,6 +181,7 @@ def train(
         training_config,
         {**(overrides or {}), "epochs": epochs, "workers": workers, "batch_size": batch_size},
     )
+    resolve_device(device)  # fail before loading data when the device is wrong
     out_dir = Path(out_dir)
     agent_name = Path(agent).stem  # "cogtf" or the YAML file's stem
     model_config = load_model_config(agent, profile)

@@ -1,0 +1,57 @@
+# Training settings for `cogtf-bench train` (section `model`: every driving row — TransFuser, the
+# Cognitive TransFuser variants, AIM, CILRS) and `cogtf-bench train-aux ss|tl` (sections `ss`,
+# `tl`: the auxiliary networks the fusion variants freeze). Fields: TrainingConfig in
+# cogtf_bench/training/config.py. The profile names match the model rows' `profiles`.
+# Not a model row: it has no `model` key, so list_model_configs() skips it.
+
+quick:  # minutes on a 2-core laptop CPU: ~3k frames, 128 px inputs, width x0.25
+  model:
+    epochs: 2            # ≈50 samples/s for TransFuser at quick size on 2 cores: ≈1 min per epoch on 3k frames
+    batch_size: 16
+    optimizer: adam
+    lr: 1.0e-4
+    workers: 1           # one loader process overlaps PNG/npz decoding with the step
+    threads: 2
+    log_every: 20
+  ss:
+    epochs: 3
+    batch_size: 16
+    lr: 1.0e-3           # a from-scratch segmentation net learns slowly at the paper's 1e-4
+    image_size: 128      # = the quick models' image_size (the fused net sees the model input)
+    workers: 1
+    threads: 2
+  tl:
+    epochs: 3
+    batch_size: 16
+    lr: 1.0e-3
+    image_size: 128
+    workers: 1
+    threads: 2
+
+paper:  # the paper's settings (Adam, lr 1e-4, batch 10); a GPU job
+  model:
+    epochs: 30
+    batch_size: 10
+    optimizer: adam
+    lr: 1.0e-4
+    workers: 8
+    amp: true
+    log_every: 100
+  ss:
+    epochs: 40
+    batch_size: 16
+    optimizer: adamw
+    lr: 1.0e-3
+    weight_decay: 1.0e-4
+    scheduler: cosine
+    image_size: 256
+    workers: 8
+  tl:
+    epochs: 40
+    batch_size: 16
+    optimizer: adamw
+    lr: 1.0e-3
+    weight_decay: 1.0e-4
+    scheduler: cosine
+    image_size: 256
+    workers: 8

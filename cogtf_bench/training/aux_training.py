@@ -1,0 +1,291 @@
+"""`cogtf-bench train-aux ss|tl`: pre-train the auxiliary networks the Cognitive TransFuser
+variants fuse (then frozen), with the same loop, checkpoints and logs as `cogtf-bench train`.
+
+- ``ss``: the STDC-style segmentation network (cogtf_bench/models/stdc.py) on (rgb, semantics),
+  cross entropy (ignore 255) + STDC's boundary loss. Reported on the Town05 validation frames:
+  mIoU over the 19 Cityscapes classes (classes absent from both prediction and labels are left
+  out of the mean), per-class IoU, and batch-1 frames/s.
+- ``tl``: the CenterNet-style traffic-light detector (cogtf_bench/models/tl_detector.py) on
+  (rgb, the recorded traffic-light boxes whose state is one of its classes — red, yellow, green
+  by default; ``off`` lights are not targets). Reported: mAP@0.5 (VOC all-point) over classes with
+  ground truth, per-class AP, and batch-1 frames/s.
+
+Network sizes are the profile's (``STDC_SIZES`` / ``TL_SIZES``, the same as the ``ss_net`` /
+``tl_net`` overrides of the model rows' quick profiles); the input side is
+``<profile>.<kind>.image_size`` of agents/training.yaml — the models' image_size, since the
+fused network sees the model's input.
+
+Files in ``out_dir``: ``last.pt``, ``best.pt`` (fit's checkpoints), ``metrics.csv``,
+``metrics.json`` (the best epoch's metrics plus frames/s; the report reads it) and
+``<kind>_net.pt`` — ``{"state_dict", "config", "image_size", "metrics"}`` of the best epoch,
+loadable with ``torch.load(weights_only=True)``: the file ``model.ss_net_weights`` /
+``model.tl_net_weights`` (or ``train --aux-dir``) points at.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import time
+from collections.abc import Callable, Mapping
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+import torch.nn as nn
+
+from cogtf_bench.atomic_files import write_json_atomic
+from cogtf_bench.configuration import ConfigError, to_mapping
+from cogtf_bench.data.dataset import DrivingDataset, collate
+from cogtf_bench.models.stdc import IGNORE_LABEL, STDC_SIZES, STDCSeg, segmentation_loss
+from cogtf_bench.models.tl_detector import (
+    TL_SIZES,
+    TLDetector,
+    decode_detections,
+    detection_loss,
+    encode_targets,
+    mean_average_precision,
+)
+from cogtf_bench.training.checkpoint import (
+    dataset_fingerprint,
+    load_training_checkpoint,
+    save_checkpoint,
+    seed_everything,
+)
+from cogtf_bench.training.config import TrainingConfig
+from cogtf_bench.training.loop import Meter, Task, TrainResult, fit, resolve_device
+from cogtf_bench.training.trainer import training_settings
+
+KINDS = ("ss", "tl")
+METRICS_JSON = "metrics.json"
+
+
+class ConfusionMeter(Meter):
+    """Pixel confusion matrix (rows: label, columns: prediction), ignore 255 → IoU per class."""
+
+    def __init__(self, num_classes: int, names: tuple[str, ...]):
+        self.n = num_classes
+        self.names = names
+        self.matrix = torch.zeros(num_classes, num_classes, dtype=torch.int64)
+
+    def update(self, outputs: dict[str, torch.Tensor], batch: dict[str, Any]) -> None:
+        pred = outputs["logits"].argmax(1).cpu().reshape(-1)
+        label = batch["semantics"].cpu().reshape(-1)
+        keep = label != IGNORE_LABEL
+        index = label[keep] * self.n + pred[keep]
+        self.matrix += torch.bincount(index, minlength=self.n**2).reshape(self.n, self.n)
+
+    def compute(self) -> dict[str, Any]:
+        m = self.matrix.double()
+        tp = m.diag()
+        union = m.sum(0) + m.sum(1) - tp
+        iou = torch.where(union > 0, tp / union.clamp(min=1), torch.full_like(tp, math.nan))
+        valid = iou[~iou.isnan()]
+        return {
+            "miou": float(valid.mean()) if len(valid) else math.nan,
+            "pixel_accuracy": float(tp.sum() / m.sum().clamp(min=1)),
+            "per_class_iou": {name: float(v) for name, v in zip(self.names, iou, strict=True)},
+        }
+
+
+class DetectionMeter(Meter):
+    """Decoded detections and ground-truth boxes of every validation frame → mAP@0.5."""
+
+    def __init__(self, classes: tuple[str, ...]):
+        self.classes = classes
+        self.predictions: list[dict[str, np.ndarray]] = []
+        self.ground_truth: list[dict[str, np.ndarray]] = []
+
+    def update(self, outputs: dict[str, torch.Tensor], batch: dict[str, Any]) -> None:
+        detections = decode_detections({k: v.float() for k, v in outputs.items()})
+        for det, boxes, labels in zip(
+            detections, batch["tl_boxes"], batch["tl_labels"], strict=True
+        ):
+            self.predictions.append({k: v.cpu().numpy() for k, v in det.items()})
+            self.ground_truth.append({"boxes": boxes.numpy(), "labels": labels.numpy()})
+
+    def compute(self) -> dict[str, Any]:
+        mean_ap, per_class = mean_average_precision(
+            self.predictions, self.ground_truth, len(self.classes), iou_threshold=0.5
+        )
+        boxes = sum(len(g["labels"]) for g in self.ground_truth)
+        return {
+            "map50": mean_ap,
+            "per_class_ap50": dict(zip(self.classes, per_class, strict=True)),
+            "gt_boxes": boxes,
+        }
+
+
+def class_names() -> tuple[str, ...]:
+    from cogtf_bench.sensors.scene import CLASS_NAMES  # the 19 Cityscapes names, DESIGN.md §3
+
+    return tuple(CLASS_NAMES)
+
+
+@torch.inference_mode()
+def frames_per_second(
+    net: nn.Module, image_size: int, device: torch.device, warmup: int = 5, iters: int = 20
+) -> float:
+    """Batch-1 inference rate of ``net`` (eval mode), from the median time of ``iters`` calls."""
+    net.eval()
+    image = torch.rand(1, 3, image_size, image_size, device=device) * 255.0
+    times = []
+    for i in range(warmup + iters):
+        start = time.perf_counter()
+        net(image)
+        if device.type == "cuda":
+            torch.cuda.synchronize(device)
+        if i >= warmup:
+            times.append(time.perf_counter() - start)
+    return 1.0 / float(np.median(times))
+
+
+def _json_safe(value: Any) -> Any:
+    """NaN (no ground truth for a class) → null, so metrics.json is strict JSON."""
+    if isinstance(value, float) and math.isnan(value):
+        return None
+    if isinstance(value, Mapping):
+        return {k: _json_safe(v) for k, v in value.items()}
+    if isinstance(value, list | tuple):
+        return [_json_safe(v) for v in value]
+    return value
+
+
+def train_aux(
+    kind: str,
+    data_root: str | Path,
+    out_dir: str | Path,
+    profile: str = "quick",
+    device: str = "auto",
+    resume: bool = True,
+    epochs: int | None = None,
+    seed: int = 0,
+    workers: int | None = None,
+    batch_size: int | None = None,
+    training_config: TrainingConfig | str | Path | None = None,
+    overrides: Mapping[str, Any] | None = None,
+    log: Callable[..., None] = print,
+) -> TrainResult:
+    """Pre-train the SS network (``kind="ss"``) or TL detector (``"tl"``); writes out_dir's
+    checkpoints, ``metrics.json`` and ``<kind>_net.pt``. Arguments as :func:`trainer.train`."""
+    if kind not in KINDS:
+        raise ConfigError(f"unknown auxiliary network {kind!r}; choose one of {', '.join(KINDS)}")
+    config = training_settings(
+        profile,
+        kind,
+        training_config,
+        {**(overrides or {}), "epochs": epochs, "workers": workers, "batch_size": batch_size},
+    )
+    resolve_device(device)  # fail before loading data when the device is wrong
+    out_dir = Path(out_dir)
+    image_size = config.image_size or 256
+    net_config = (STDC_SIZES if kind == "ss" else TL_SIZES)[profile]
+
+    def dataset(split: str) -> DrivingDataset:
+        return DrivingDataset(
+            data_root,
+            split,
+            image_size=image_size,
+            with_semantic=kind == "ss",
+            with_lidar=False,
+            with_tl_boxes=kind == "tl",
+            tl_classes=getattr(net_config, "classes", ("red", "yellow", "green")),
+        )
+
+    train_set, val_set = dataset("train"), dataset("val")
+    seed_everything(seed)
+    if kind == "ss":
+        net: nn.Module = STDCSeg(net_config)
+        names = class_names()
+
+        def step(model: nn.Module, batch: dict[str, Any]):
+            logits, detail = model(batch["rgb"].float(), with_detail=True)
+            loss = segmentation_loss(logits, batch["semantics"], detail, config.detail_weight)
+            return {"logits": logits}, {"loss": loss}
+
+        def meter() -> Meter:
+            return ConfusionMeter(net_config.num_classes, names)
+    else:
+        net = TLDetector(net_config)
+        classes = net_config.classes
+
+        def step(model: nn.Module, batch: dict[str, Any]):
+            outputs = model(batch["rgb"].float())
+            targets = encode_targets(
+                batch["tl_boxes"], batch["tl_labels"], tuple(outputs["heatmap"].shape[-2:]),
+                len(classes),
+            )  # fmt: skip
+            device_ = outputs["heatmap"].device
+            targets = {k: v.to(device_) for k, v in targets.items()}
+            return outputs, {"loss": detection_loss(outputs, targets)}
+
+        def meter() -> Meter:
+            return DetectionMeter(classes)
+
+    task = Task(
+        name=f"{kind}-net",
+        model=net,
+        train_set=train_set,
+        val_set=val_set,
+        step=step,
+        collate=collate,
+        meter=meter,
+        identity={
+            "kind": kind,
+            "profile": profile,
+            "net_config": to_mapping(net_config),
+            "image_size": image_size,
+        },
+        metadata={
+            "weights": "random init",
+            "data": dataset_fingerprint(data_root, len(train_set), len(val_set)),
+        },
+    )
+    log(f"[{task.name}] {type(net).__name__} ({profile}, {image_size} px): {len(train_set)} "
+        f"train / {len(val_set)} val frames, batch {config.batch_size}, {config.epochs} epoch(s)")  # fmt: skip
+    result = fit(task, config, out_dir, device=device, resume=resume, seed=seed, log=log)
+    if int(os.environ.get("RANK", "0")) != 0 or not result.best.is_file():
+        return result  # only rank 0 writes; nothing to report before a first epoch
+
+    # The report's numbers: the best epoch's validation metrics plus the network's speed.
+    best = load_training_checkpoint(result.best)
+    net.load_state_dict(best["model"])
+    device_ = resolve_device(device)
+    net.to(device_)
+    fps = frames_per_second(net, image_size, device_)
+    val = best["metadata"]["val"]
+    metrics = {
+        "kind": kind,
+        "profile": profile,
+        "network": type(net).__name__,
+        "image_size": image_size,
+        "best_epoch": best["epoch"],
+        "val_loss": val["loss"],
+        **{k: v for k, v in val.items() if k != "loss"},
+        "fps": fps,
+        "fps_batch": 1,
+        "fps_device": str(device_),
+        "val_frames": len(val_set),
+        "train_frames": len(train_set),
+        "checkpoint": str(result.best),
+        "weights_file": str(out_dir / f"{kind}_net.pt"),
+    }
+    metrics = _json_safe(metrics)
+    write_json_atomic(out_dir / METRICS_JSON, metrics)
+    for path in (result.best, result.last):  # the metrics travel with the checkpoints too
+        ckpt = best if path == result.best else load_training_checkpoint(path)
+        ckpt["metadata"]["metrics"] = metrics
+        save_checkpoint(path, ckpt)
+    save_checkpoint(
+        out_dir / f"{kind}_net.pt",
+        {
+            "state_dict": best["model"],
+            "config": to_mapping(net_config),
+            "image_size": image_size,
+            "metrics": metrics,
+        },
+    )
+    headline = f"mIoU {metrics.get('miou')}" if kind == "ss" else f"mAP@0.5 {metrics.get('map50')}"
+    log(f"[{task.name}] {headline}, {fps:.1f} frames/s (batch 1, {device_}) → {out_dir / METRICS_JSON}")  # fmt: skip
+    return result

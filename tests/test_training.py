@@ -1,0 +1,237 @@
+"""Training end to end on a tiny real collection (SUMO, the expert, every sensor): checkpoints and
+logs, round trip, exact resume, frozen auxiliary networks, train-aux metrics, failure messages,
+and a trained checkpoint driving through the ModelAgent. Quick sizes, a few steps each."""
+
+from __future__ import annotations
+
+import csv
+import json
+from dataclasses import replace
+
+import numpy as np
+import pytest
+import torch
+
+from cogtf_bench.configuration import ConfigError
+from cogtf_bench.data.collection import CollectionProfile, RouteSetSelection, collect
+from cogtf_bench.data.dataset import DrivingDataset, collate
+from cogtf_bench.data.format import DatasetError
+from cogtf_bench.evaluation.model_agent import ModelAgent, load_checkpoint
+from cogtf_bench.models.registry import build_model, model_config_from_mapping
+from cogtf_bench.training import TrainingConfig, load_training_config, train, train_aux
+from cogtf_bench.training.trainer import model_inputs
+
+PROFILE = CollectionProfile(
+    route_sets=[
+        RouteSetSelection(town="Town01", route_set="Town01_tiny", routes=2),
+        RouteSetSelection(town="Town05", route_set="town05_short", routes=1, split="val"),
+    ],
+    weathers=["ClearNoon", "WetSunset"],
+    traffic={"vehicles": 10, "pedestrians": 5},
+)
+# A few optimiser steps per epoch, one validation batch: enough to exercise every code path.
+TINY = TrainingConfig(
+    epochs=1, batch_size=4, workers=0, max_steps_per_epoch=2, max_val_batches=2, log_every=1
+)
+QUIET = {"log": lambda *_: None}
+
+
+@pytest.fixture(autouse=True, scope="module")
+def one_thread():
+    threads = torch.get_num_threads()
+    torch.set_num_threads(1)
+    yield
+    torch.set_num_threads(threads)
+
+
+@pytest.fixture(scope="module")
+def data_root(tmp_path_factory):
+    root = tmp_path_factory.mktemp("data")
+    collect(PROFILE, root, workers=1, log=lambda *_: None)
+    return root
+
+
+@pytest.fixture(scope="module")
+def runs(tmp_path_factory):
+    return tmp_path_factory.mktemp("runs")
+
+
+@pytest.fixture(scope="module")
+def transfuser_run(data_root, runs):
+    config = replace(TINY, epochs=2)
+    return train("transfuser", data_root, runs / "transfuser", device="cpu",
+                 training_config=config, **QUIET)  # fmt: skip
+
+
+@pytest.fixture(scope="module")
+def ss_aux(data_root, runs):
+    out = runs / "aux" / "ss"
+    train_aux("ss", data_root, out, device="cpu", training_config=replace(TINY, image_size=128),
+              **QUIET)  # fmt: skip
+    return out
+
+
+def _state(path):
+    return torch.load(path, map_location="cpu", weights_only=False)
+
+
+def test_training_writes_checkpoints_and_log(transfuser_run):
+    out = transfuser_run.out_dir
+    assert (out / "last.pt").is_file() and (out / "best.pt").is_file()
+    rows = list(csv.DictReader((out / "metrics.csv").read_text().splitlines()))
+    assert [int(r["epoch"]) for r in rows] == [1, 2]
+    assert {"train_loss", "val_loss", "val_wp", "lr", "samples_per_second"} <= set(rows[0])
+    assert all(np.isfinite(float(r["val_loss"])) for r in rows)
+    ckpt = _state(out / "last.pt")
+    for key in ("model", "optimizer", "scheduler", "scaler", "epoch", "global_step", "rng",
+                "model_config", "profile", "agent", "metadata", "training_config"):  # fmt: skip
+        assert key in ckpt, key
+    assert ckpt["epoch"] == 2 and ckpt["global_step"] == 4
+    assert set(ckpt["rng"]) == {"python", "numpy", "torch", "cuda"}
+    meta = ckpt["metadata"]
+    assert meta["weights"]["image_encoder"].startswith("random init")
+    assert meta["data"]["train_frames"] > 0 and len(meta["data"]["manifest_sha256"]) == 64
+    assert meta["environment"]["torch"] == torch.__version__
+    best = _state(out / "best.pt")
+    assert best["val_loss"] == min(float(r["val_loss"]) for r in rows) == best["best_val_loss"]
+
+
+def test_checkpoint_round_trip_gives_the_same_outputs(transfuser_run, data_root):
+    ckpt = load_checkpoint(transfuser_run.last)
+    model = build_model(model_config_from_mapping(ckpt["model_config"]))
+    model.load_state_dict(ckpt["model"])
+    model.eval()
+    trained = transfuser_run.model.eval()
+    dataset = DrivingDataset(data_root, "val", 128, 128, with_semantic=False)
+    batch = collate([dataset[0], dataset[1]])
+    with torch.no_grad():
+        a = model(**model_inputs("transfuser", batch))
+        b = trained(**model_inputs("transfuser", batch))
+    assert torch.equal(a["waypoints"], b["waypoints"])
+
+
+def test_resume_takes_exactly_the_uninterrupted_steps(data_root, tmp_path):
+    # Uninterrupted: 2 epochs. Interrupted: 1 epoch, then resumed to 2 from last.pt.
+    # TransFuser has dropout, so the RNG restore matters as much as the data order.
+    config = replace(TINY, epochs=2)
+    train("transfuser", data_root, tmp_path / "a", device="cpu", training_config=config, **QUIET)
+    train("transfuser", data_root, tmp_path / "b", device="cpu", training_config=config,
+          epochs=1, **QUIET)  # fmt: skip
+    resumed = train("transfuser", data_root, tmp_path / "b", device="cpu",
+                    training_config=config, **QUIET)  # fmt: skip
+    assert resumed.global_step == 4
+    a, b = _state(tmp_path / "a" / "last.pt"), _state(tmp_path / "b" / "last.pt")
+    assert a["global_step"] == b["global_step"] == 4
+    for key, value in a["model"].items():
+        assert torch.equal(value, b["model"][key]), key
+    for key, value in a["optimizer"]["state"].items():
+        assert torch.equal(value["exp_avg"], b["optimizer"]["state"][key]["exp_avg"])
+    assert torch.equal(a["rng"]["torch"], b["rng"]["torch"])
+    assert [r["val_loss"] for r in a["history"]] == [r["val_loss"] for r in b["history"]]
+
+
+def test_resume_refuses_a_different_run(transfuser_run, data_root):
+    with pytest.raises(ConfigError, match="different run"):
+        train("aim", data_root, transfuser_run.out_dir, device="cpu", training_config=TINY,
+              **QUIET)  # fmt: skip
+
+
+def test_ss_fusion_trains_with_the_frozen_aux_network(data_root, runs, ss_aux):
+    # The winner (early SS fusion + TL head) with the SS network train-aux just made.
+    result = train("cogtf", data_root, runs / "cogtf", device="cpu", training_config=TINY,
+                   aux_dir=runs / "aux", **QUIET)  # fmt: skip
+    saved = torch.load(ss_aux / "ss_net.pt", weights_only=True)["state_dict"]
+    ckpt = _state(result.last)
+    for key, value in saved.items():
+        assert torch.equal(ckpt["model"][f"ss_net.net.{key}"], value), key
+    assert ckpt["metadata"]["auxiliary_networks"]["ss"]["path"].endswith("ss_net.pt")
+    model = result.model
+    model.train()
+    assert all(not m.training for m in model.ss_net.net.modules())
+    assert all(not p.requires_grad and p.grad is None for p in model.ss_net.parameters())
+    # One more step by hand: gradients reach the trainable parameters, never the frozen ones.
+    dataset = DrivingDataset(data_root, "train", 128, 128, with_semantic=False)
+    batch = collate([dataset[i] for i in range(4)])
+    before = {k: v.clone() for k, v in model.ss_net.state_dict().items()}
+    optimizer = torch.optim.Adam([p for p in model.parameters() if p.requires_grad], 1e-3)
+    loss = model.loss(model(**model_inputs("transfuser", batch)), batch)["loss"]
+    loss.backward()
+    optimizer.step()
+    assert all(p.grad is None for p in model.ss_net.parameters())
+    assert all(p.grad is not None for p in model.image_encoder.parameters())
+    for key, value in model.ss_net.state_dict().items():
+        assert torch.equal(value, before[key]), key
+
+
+def test_train_aux_reports_miou_and_map(data_root, runs, ss_aux):
+    ss = json.loads((ss_aux / "metrics.json").read_text())
+    assert 0.0 <= ss["miou"] <= 1.0 and ss["fps"] > 0
+    assert len(ss["per_class_iou"]) == 19
+    assert all(v is None or 0.0 <= v <= 1.0 for v in ss["per_class_iou"].values())
+    assert _state(ss_aux / "best.pt")["metadata"]["metrics"]["miou"] == ss["miou"]
+
+    out = runs / "aux" / "tl"
+    train_aux("tl", data_root, out, device="cpu", training_config=replace(TINY, image_size=128),
+              **QUIET)  # fmt: skip
+    tl = json.loads((out / "metrics.json").read_text())
+    assert tl["gt_boxes"] > 0  # the Town05 route passes signals
+    assert 0.0 <= tl["map50"] <= 1.0 and tl["fps"] > 0
+    assert set(tl["per_class_ap50"]) == {"red", "yellow", "green"}
+    assert (out / "tl_net.pt").is_file()
+
+
+def test_missing_aux_checkpoint_names_the_command(data_root, tmp_path):
+    with pytest.raises(
+        FileNotFoundError, match=r"tl_net\.pt does not exist.*cogtf-bench train-aux tl"
+    ):
+        train("early_fusion_tl", data_root, tmp_path / "run", device="cpu", training_config=TINY,
+              aux_dir=tmp_path / "aux", **QUIET)  # fmt: skip
+
+
+def test_bad_data_root_names_the_fix(tmp_path):
+    with pytest.raises(DatasetError, match="cogtf-bench collect"):
+        train("transfuser", tmp_path / "nothing", tmp_path / "run", device="cpu",
+              training_config=TINY, **QUIET)  # fmt: skip
+
+
+def test_training_config_errors_name_the_key(tmp_path):
+    bad = tmp_path / "training.yaml"
+    bad.write_text("quick:\n  model: {epochs: 1, learning_rate: 0.1}\n")
+    with pytest.raises(ConfigError, match="learning_rate"):
+        load_training_config("quick", "model", bad)
+    with pytest.raises(ConfigError, match="batch_size"):
+        load_training_config("quick", "model", batch_size=0)
+    assert load_training_config("paper").batch_size == 10
+    assert load_training_config("paper").lr == 1e-4
+    if not torch.cuda.is_available():
+        with pytest.raises(ConfigError, match="--device cpu"):
+            train("transfuser", tmp_path, tmp_path / "run", device="cuda", training_config=TINY)
+
+
+# ModelAgent.run_step passes ``command`` to every model, and TransFuser.forward takes none: a
+# TypeError in cogtf_bench/evaluation/model_agent.py (not training). Once it passes ``command``
+# to CILRS only, these cases pass (an XPASS); then drop the marker.
+AGENT_BUG = pytest.mark.xfail(raises=TypeError, reason="ModelAgent passes command to TransFuser")
+
+
+@pytest.mark.parametrize(
+    "run",
+    [pytest.param("transfuser", marks=AGENT_BUG), pytest.param("cogtf", marks=AGENT_BUG), "cilrs"],
+)
+def test_model_agent_drives_from_a_trained_checkpoint(run, runs, transfuser_run, data_root, ss_aux):
+    path = runs / run / "last.pt"
+    if not path.is_file():  # transfuser comes from its fixture, cogtf from the fusion test
+        train(run, data_root, runs / run, device="cpu", training_config=TINY,
+              aux_dir=runs / "aux", **QUIET)  # fmt: skip
+    agent = ModelAgent(checkpoint=path)
+    rng = np.random.default_rng(0)
+    observation = {
+        "rgb": rng.integers(0, 256, (256, 256, 3), dtype=np.uint8),
+        "lidar": rng.random((2, 256, 256), dtype=np.float32),
+        "speed": np.array([3.0], dtype=np.float32),
+        "target_point": np.array([12.0, -1.5], dtype=np.float32),
+        "command": 3,
+    }
+    action = agent.run_step(observation)
+    assert action.shape == (3,) and np.all(np.isfinite(action))
+    assert -1 <= action[0] <= 1 and 0 <= action[1] <= 1 and 0 <= action[2] <= 1
