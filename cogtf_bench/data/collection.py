@@ -65,6 +65,9 @@ class CollectionProfile:
     added to the expert's steering for recovery data (0: none); applied in bursts of
     ``noise_duration`` s every ``noise_period`` s. raw_points: also store raw LiDAR points.
     traffic: overrides of the environment's traffic section (e.g. fewer vehicles).
+    seconds_per_metre: the route timeout while collecting (the leaderboard's 0.8 s/m + 5 s ends
+    tiny routes that start at a red light before the expert has crossed the junction; data runs
+    are not scored, so they get more time).
     """
 
     route_sets: list[RouteSetSelection]
@@ -77,6 +80,7 @@ class CollectionProfile:
     noise_duration: float = 1.0
     raw_points: bool = False
     traffic: dict[str, Any] = field(default_factory=dict)
+    seconds_per_metre: float = 2.5
 
     def validate(self) -> None:
         if not self.route_sets:
@@ -151,6 +155,7 @@ def _worker_env(town: str, route_set: str, profile: CollectionProfile):
             "route_set": route_set,
             "sensors": {"observations": []},
             "traffic": dict(profile.traffic),
+            "criteria": {"seconds_per_metre": profile.seconds_per_metre},
         }
         _WORKER["env"] = CogTFEnv(config=config)
         _WORKER["key"] = key
