@@ -6,11 +6,11 @@
 
 quick:  # minutes on a 2-core laptop CPU: ~3k frames, 128 px inputs, width x0.25
   model:
-    epochs: 2            # ≈50 samples/s for TransFuser at quick size on 2 cores: ≈1 min per epoch on 3k frames
+    epochs: 1            # TransFuser quick: 40-50 samples/s on 2 cores, so ≈1.5 min per epoch on ~4k frames
     batch_size: 16
     optimizer: adam
-    lr: 1.0e-4
-    workers: 1           # one loader process overlaps PNG/npz decoding with the step
+    lr: 5.0e-4           # one epoch of a small model from scratch: 5x the paper's 1e-4 (quick only)
+    workers: 0           # loading is ~10% of a step; on 2 cores a loader process only competes (measured 40 → 25 samples/s)
     threads: 2
     log_every: 20
   ss:
@@ -18,14 +18,14 @@ quick:  # minutes on a 2-core laptop CPU: ~3k frames, 128 px inputs, width x0.25
     batch_size: 16
     lr: 1.0e-3           # a from-scratch segmentation net learns slowly at the paper's 1e-4
     image_size: 128      # = the quick models' image_size (the fused net sees the model input)
-    workers: 1
+    workers: 0
     threads: 2
   tl:
     epochs: 3
     batch_size: 16
     lr: 1.0e-3
     image_size: 128
-    workers: 1
+    workers: 0
     threads: 2
 
 paper:  # the paper's settings (Adam, lr 1e-4, batch 10); a GPU job

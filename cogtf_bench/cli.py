@@ -107,6 +107,15 @@ def _cmd_bench(args: argparse.Namespace) -> int:
         )
         bench_models(args.profile, warmup=args.warmup, iters=args.iters, device=args.device)
         return 0
+    if args.what == "evaluate":
+        from cogtf_bench.benchmarks.evaluate_bench import run_evaluate_bench
+
+        print(
+            f"cogtf-bench bench evaluate --steps {args.steps} (simulated seconds per agent: steps / 20)"
+        )
+        for row in run_evaluate_bench(seconds=args.steps / 20.0, threads=args.threads or 2):
+            print(row.line())
+        return 0
     if args.what == "collect":
         from cogtf_bench.benchmarks.collect_bench import run_collect_bench
 
@@ -156,6 +165,43 @@ def _cmd_evaluate(args: argparse.Namespace) -> int:
               f"{sum(r['status'] == STATUS_COMPLETED for r in results['_checkpoint']['records'])} completed")  # fmt: skip
     print(f"results: {args.out}")
     return 0
+
+
+def _cmd_train(args: argparse.Namespace) -> int:
+    from cogtf_bench.training import train
+
+    out = Path(args.out) if args.out else Path("runs") / args.profile / Path(args.agent).stem
+    result = train(args.agent, Path(args.data), out, profile=args.profile, device=args.device,
+                   resume=not args.no_resume, epochs=args.epochs, seed=args.seed, workers=args.workers,
+                   batch_size=args.batch_size, aux_dir=args.aux_dir, training_config=args.training_config)  # fmt: skip
+    print(f"best checkpoint: {result.best} (validation loss {result.best_val_loss:.4f})")
+    return 0
+
+
+def _cmd_train_aux(args: argparse.Namespace) -> int:
+    from cogtf_bench.training import train_aux
+
+    out = Path(args.out) if args.out else Path("runs") / args.profile / "aux" / args.kind
+    result = train_aux(args.kind, Path(args.data), out, profile=args.profile, device=args.device,
+                       resume=not args.no_resume, epochs=args.epochs, seed=args.seed, workers=args.workers,
+                       batch_size=args.batch_size, training_config=args.training_config)  # fmt: skip
+    print(f"best checkpoint: {result.best}; metrics: {Path(result.out_dir) / 'metrics.json'}")
+    return 0
+
+
+def _add_training_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--data", default="data/quick", help="dataset folder (cogtf-bench collect)")
+    p.add_argument("--out", help="run folder (default: runs/<profile>/...)")
+    p.add_argument("--profile", default="quick", choices=["quick", "paper"])
+    p.add_argument("--device", default="auto", help="auto, cpu or cuda")
+    p.add_argument("--epochs", type=int, help="override the profile's epochs")
+    p.add_argument("--batch-size", type=int, help="override the profile's batch size")
+    p.add_argument("--workers", type=int, help="data-loader worker processes")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument(
+        "--no-resume", action="store_true", help="start over instead of resuming last.pt"
+    )
+    p.add_argument("--training-config", help="a training YAML instead of agents/training.yaml")
 
 
 def _cmd_report(args: argparse.Namespace) -> int:
@@ -223,7 +269,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=_cmd_drive)
 
     p = sub.add_parser("bench", help="speed benchmarks")
-    p.add_argument("what", choices=["env", "sensors", "collect", "models"])
+    p.add_argument("what", choices=["env", "sensors", "collect", "models", "evaluate"])
     p.add_argument("--preset", default="Town05Short")
     p.add_argument("--routes", type=int, default=4)
     p.add_argument("--steps", type=int, default=600)
@@ -251,6 +297,23 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--config", help="EnvConfig overrides as JSON")
     p.add_argument("--out", required=True, help="results file (leaderboard 1.0 JSON)")
     p.set_defaults(func=_cmd_evaluate)
+
+    p = sub.add_parser(
+        "train", help="train a model row (TransFuser, a variant, AIM, CILRS); resumes"
+    )
+    p.add_argument("agent", help="model row in agents/ (e.g. transfuser, cogtf) or a path")
+    p.add_argument(
+        "--aux-dir", help="folder with ss/ss_net.pt and tl/tl_net.pt (default: <out>/../aux)"
+    )
+    _add_training_arguments(p)
+    p.set_defaults(func=_cmd_train)
+
+    p = sub.add_parser(
+        "train-aux", help="pre-train the segmentation (ss) or traffic-light (tl) network"
+    )
+    p.add_argument("kind", choices=["ss", "tl"])
+    _add_training_arguments(p)
+    p.set_defaults(func=_cmd_train_aux)
 
     p = sub.add_parser("report", help="leaderboard tables and HTML report from a results folder")
     p.add_argument("results", help="folder of <agent_key>__<route_set>.json results files")

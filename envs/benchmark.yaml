@@ -12,9 +12,10 @@ quick:  # a laptop CPU in under an hour: every agent, a documented subset of the
   agents: [expert, cilrs, aim, transfuser, early_fusion_tl, late_fusion_tl, early_fusion_ss,
            all_fusion_ss, aux_head_tl, aux_head_ss, aux_head_tl_ss, cogtf]
   evaluations:
-    - {route_set: town05_short, env: CogTF-Town05Short-v0, routes: ["0", "5", "10", "15", "20", "25"], repetitions: 1}
-    - {route_set: town05_long, env: CogTF-Town05Long-v0, routes: ["3"], repetitions: 1}
-  transfer: []
+    - {route_set: town05_short, env: CogTF-Town05Short-v0, routes: ["0", "8", "16", "24"], repetitions: 1}
+    - {route_set: town05_long, env: CogTF-Town05Long-v0, routes: ["0"], repetitions: 1}
+  transfer:
+    - {route_set: highway_intersection, env: CogTF-HighwayIntersection-v0, routes: [south_left, east_straight], repetitions: 1}
 
 paper:  # the full study: all routes, 3 repetitions (a GPU box for training)
   collection: paper
@@ -28,4 +29,6 @@ paper:  # the full study: all routes, 3 repetitions (a GPU box for training)
   evaluations:
     - {route_set: town05_short, env: CogTF-Town05Short-v0, repetitions: 3}
     - {route_set: town05_long, env: CogTF-Town05Long-v0, repetitions: 3}
-  transfer: []
+  transfer:
+    - {route_set: highway_intersection, env: CogTF-HighwayIntersection-v0, repetitions: 3}
+    - {route_set: highway_roundabout, env: CogTF-HighwayRoundabout-v0, repetitions: 3}

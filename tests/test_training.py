@@ -208,16 +208,7 @@ def test_training_config_errors_name_the_key(tmp_path):
             train("transfuser", tmp_path, tmp_path / "run", device="cuda", training_config=TINY)
 
 
-# ModelAgent.run_step passes ``command`` to every model, and TransFuser.forward takes none: a
-# TypeError in cogtf_bench/evaluation/model_agent.py (not training). Once it passes ``command``
-# to CILRS only, these cases pass (an XPASS); then drop the marker.
-AGENT_BUG = pytest.mark.xfail(raises=TypeError, reason="ModelAgent passes command to TransFuser")
-
-
-@pytest.mark.parametrize(
-    "run",
-    [pytest.param("transfuser", marks=AGENT_BUG), pytest.param("cogtf", marks=AGENT_BUG), "cilrs"],
-)
+@pytest.mark.parametrize("run", ["transfuser", "cogtf", "cilrs"])
 def test_model_agent_drives_from_a_trained_checkpoint(run, runs, transfuser_run, data_root, ss_aux):
     path = runs / run / "last.pt"
     if not path.is_file():  # transfuser comes from its fixture, cogtf from the fusion test

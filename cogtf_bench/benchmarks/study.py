@@ -24,6 +24,7 @@ from dataclasses import dataclass, field
 from datetime import date
 from pathlib import Path
 
+from cogtf_bench.atomic_files import write_text_atomic
 from cogtf_bench.configuration import ConfigError, from_mapping, load_yaml
 from cogtf_bench.resources import envs_dir, routes_dir
 
@@ -48,7 +49,8 @@ class StudyProfile:
     sizes (``quick`` or ``paper``). data, runs, results: output folders (relative to the
     working directory). workers: parallel processes for collection and evaluation. agents: rows
     (agents/ file stems; model rows are trained, others only evaluated). evaluations: route
-    sets on Town05; transfer: route sets of other simulators (their own table).
+    sets on Town05; transfer: route sets of other simulators (their own table), driven by
+    ``transfer_agents``.
     """
 
     collection: str
@@ -60,6 +62,7 @@ class StudyProfile:
     agents: list[str] = field(default_factory=list)
     evaluations: list[EvaluationSpec] = field(default_factory=list)
     transfer: list[EvaluationSpec] = field(default_factory=list)
+    transfer_agents: list[str] = field(default_factory=lambda: ["expert", "transfuser", "cogtf"])
 
     def validate(self) -> None:
         if self.model_profile not in ("quick", "paper"):
@@ -103,7 +106,10 @@ def run_study(profile_name: str) -> int:
     print(
         f"cogtf-bench benchmark --profile {profile_name}: data {data}, runs {runs}, results {results}"
     )
-    specs = {name: load_agent_spec(name) for name in profile.agents}
+    specs = {
+        name: load_agent_spec(name)
+        for name in dict.fromkeys([*profile.agents, *profile.transfer_agents])
+    }
     model_rows = [name for name, spec in specs.items() if spec.is_model]
     total = 6
 
@@ -127,33 +133,46 @@ def run_study(profile_name: str) -> int:
     stage.done(f"({manifest['frames']} frames)")
 
     stage = _Stage(3, total, "auxiliary networks: segmentation and traffic-light detector")
-    from cogtf_bench.training.aux_training import train_aux
+    from cogtf_bench.training import train, train_aux
 
     aux_dir = runs / "aux"
+    (results / "aux_metrics").mkdir(parents=True, exist_ok=True)
     for kind in ("ss", "tl"):
-        train_aux(kind, data, aux_dir / kind, profile=profile.model_profile)
+        result = train_aux(kind, data, aux_dir / kind, profile=profile.model_profile)
+        metrics = Path(result.out_dir) / "metrics.json"
+        if metrics.is_file():  # the report's auxiliary-network table reads these
+            write_text_atomic(
+                results / "aux_metrics" / f"{kind}.json", metrics.read_text(encoding="utf-8")
+            )
     stage.done()
 
     stage = _Stage(4, total, f"agents: training {len(model_rows)} model rows")
-    from cogtf_bench.training.trainer import train
-
     checkpoints = {}
     for number, name in enumerate(model_rows, start=1):
         print(f"   ({number}/{len(model_rows)}) {specs[name].name}", flush=True)
         result = train(name, data, runs / name, profile=profile.model_profile, aux_dir=aux_dir)
-        checkpoints[name] = str(result.best_checkpoint)
+        checkpoints[name] = str(result.best)
     stage.done()
 
-    stage = _Stage(5, total, "evaluation: every agent on the leaderboard route sets")
-    from cogtf_bench.evaluation.runner import evaluate
+    stage = _Stage(
+        5, total, "evaluation: every agent on the leaderboard route sets, one pool of workers"
+    )
+    from cogtf_bench.evaluation.runner import EvaluationTask, evaluate_many
 
-    for evaluation in [*profile.evaluations, *profile.transfer]:
-        for name in profile.agents:
-            out = results / f"{name}__{evaluation.route_set}.json"
-            print(f"   {specs[name].name} on {evaluation.route_set}", flush=True)
-            evaluate(name, out, evaluation.env, evaluation.route_set, evaluation.repetitions,
-                     checkpoint=checkpoints.get(name), profile=profile.model_profile,
-                     workers=profile.workers, routes=evaluation.routes, log=lambda line: print(f"     {line}"))  # fmt: skip
+    tasks = [
+        EvaluationTask(name, results / f"{name}__{evaluation.route_set}.json", evaluation.env,
+                       evaluation.route_set, evaluation.repetitions, checkpoint=checkpoints.get(name),
+                       routes=evaluation.routes)
+        for evaluation, agents in [*((e, profile.agents) for e in profile.evaluations),
+                                   *((e, profile.transfer_agents) for e in profile.transfer)]
+        for name in agents
+    ]  # fmt: skip
+    evaluate_many(
+        tasks,
+        profile.model_profile,
+        profile.workers,
+        log=lambda line: print(f"   {line}", flush=True),
+    )
     stage.done()
 
     stage = _Stage(6, total, "report")

@@ -185,6 +185,22 @@ def plan_evaluation(
     ]  # fmt: skip
 
 
+@dataclass(frozen=True)
+class EvaluationTask:
+    """One results file to produce: an agent on a route set (see :func:`evaluate`)."""
+
+    agent: str | Path
+    out: Path
+    env_id: str = "CogTF-Town05Short-v0"
+    route_set: str | None = None
+    repetitions: int = 1
+    seed: int = 0
+    weather: str = "ClearNoon"
+    checkpoint: str | None = None
+    routes: list[str] | None = None
+    env_overrides: dict[str, Any] | None = None
+
+
 def evaluate(
     agent: str | Path,
     out: Path,
@@ -201,41 +217,72 @@ def evaluate(
     log=print,
 ) -> dict[str, Any]:
     """Evaluate ``agent`` and write/resume the results file ``out``; returns the results."""
+    task = EvaluationTask(agent, Path(out), env_id, route_set, repetitions, seed, weather, checkpoint, routes,
+                          env_overrides)  # fmt: skip
+    return evaluate_many([task], profile, workers, log)[0]
+
+
+def evaluate_many(
+    tasks: list[EvaluationTask], profile: str = "quick", workers: int = 1, log=print
+) -> list[dict[str, Any]]:
+    """Evaluate several (agent, route set) pairs with one pool of workers, so that every worker
+    stays busy across agents; each task's results file is written and resumed on its own."""
     from cogtf_bench.env_config import make_env_config
     from cogtf_bench.highway import default_route_set, is_highway_env_id
 
-    spec = load_agent_spec(agent)
-    preset = env_id.removeprefix("CogTF-").removesuffix("-v0")
-    if route_set is None:
-        route_set = (
-            default_route_set(env_id)
-            if is_highway_env_id(env_id)
-            else make_env_config(preset).route_set
+    states = []
+    pending: list[EvaluationJob] = []
+    owner: dict[int, int] = {}
+    for number, task in enumerate(tasks):
+        spec = load_agent_spec(task.agent)
+        route_set = task.route_set
+        if route_set is None:
+            preset = task.env_id.removeprefix("CogTF-").removesuffix("-v0")
+            route_set = (
+                default_route_set(task.env_id)
+                if is_highway_env_id(task.env_id)
+                else make_env_config(preset).route_set
+            )
+        jobs = plan_evaluation(spec, task.env_id, route_set, task.repetitions, task.seed, task.weather,
+                               task.checkpoint, profile, task.routes, task.env_overrides)  # fmt: skip
+        out = Path(task.out)
+        results = scoring.load_results(out) if out.is_file() else scoring.empty_results(len(jobs))
+        results["_checkpoint"]["progress"][1] = len(jobs)
+        done = {(r["route_id"], r.get("repetition", 0)) for r in results["_checkpoint"]["records"]}
+        todo = [job for job in jobs if (job.route_id, job.repetition) not in done]
+        log(
+            f"evaluate {spec.name} on {route_set}: {len(jobs)} route runs, {len(jobs) - len(todo)} already in {out}"
         )
-    jobs = plan_evaluation(spec, env_id, route_set, repetitions, seed, weather, checkpoint, profile, routes,
-                           env_overrides)  # fmt: skip
-    out = Path(out)
-    results = scoring.load_results(out) if out.is_file() else scoring.empty_results(len(jobs))
-    results["_checkpoint"]["progress"][1] = len(jobs)
-    done = {(r["route_id"], r.get("repetition", 0)) for r in results["_checkpoint"]["records"]}
-    pending = [job for job in jobs if (job.route_id, job.repetition) not in done]
-    log(
-        f"evaluate {spec.name} on {route_set}: {len(jobs)} route runs, {len(jobs) - len(pending)} already in {out}"
-    )
+        for job in todo:
+            owner[id(job)] = number
+        pending.extend(todo)
+        states.append((spec, out, results, len(jobs)))
+    # Jobs of one agent stay together, so a worker mostly reuses its environment and model.
     executor = make_executor(min(workers, max(len(pending), 1)))
     try:
         for job, record in executor.map_unordered(evaluate_route, pending):
+            spec, out, results, _ = states[_owner_of(owner, pending, job)]
             scoring.merge_record(results, record)
             scoring.save_results(out, results)
             s = record["scores"]
-            log(f"  route {job.route_id} rep {job.repetition}: {record['status']:40s} DS {s['score_composed']:6.2f} "
-                f"RC {s['score_route']:6.2f} IP {s['score_penalty']:.3f}")  # fmt: skip
+            log(f"  {spec.key} route {job.route_id} rep {job.repetition}: {record['status']:40s} "
+                f"DS {s['score_composed']:6.2f} RC {s['score_route']:6.2f} IP {s['score_penalty']:.3f}")  # fmt: skip
     finally:
         executor.close()
         close_worker()
-    if len(results["_checkpoint"]["records"]) >= len(jobs):
-        results = scoring.build_results(
-            results["_checkpoint"]["records"], len(jobs), results.get("sensors", [])
-        )
-        scoring.save_results(out, results)
-    return results
+    finished = []
+    for _, out, results, total in states:
+        if len(results["_checkpoint"]["records"]) >= total:
+            results = scoring.build_results(
+                results["_checkpoint"]["records"], total, results.get("sensors", [])
+            )
+            scoring.save_results(out, results)
+        finished.append(results)
+    return finished
+
+
+def _owner_of(owner: dict[int, int], pending: list[EvaluationJob], job: EvaluationJob) -> int:
+    """The task a job (possibly a pickled copy from a worker) belongs to."""
+    if id(job) in owner:
+        return owner[id(job)]
+    return owner[id(pending[pending.index(job)])]

@@ -189,6 +189,10 @@ def train(
     model_config, aux_used = resolve_aux_weights(
         model_config, agent_name, aux_dir, data_root, profile
     )
+    for kind, info in aux_used.items():
+        if info["image_size"] not in (None, model_config.image_size):
+            log(f"[{agent_name}] warning: the {kind.upper()} network was trained at "
+                f"{info['image_size']} px but runs at the model's {model_config.image_size} px")  # fmt: skip
     arch = model_config.architecture
     heads = model_config.heads if arch == "transfuser" else ()
 
