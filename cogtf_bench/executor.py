@@ -12,6 +12,7 @@ passed wherever an executor is taken; scoring and results files never see how jo
 from __future__ import annotations
 
 import multiprocessing
+import os
 from collections.abc import Callable, Iterable, Iterator
 from typing import Any, Protocol, TypeVar
 
@@ -43,6 +44,23 @@ def _call(packed: tuple[Callable[[Any], Any], Any]) -> tuple[Any, Any]:
     return job, fn(job)
 
 
+def _init_worker(threads: int) -> None:
+    # Before torch is imported in the worker: busy-waiting OpenMP teams in as many workers as
+    # cores make every forward pass crawl (measured 5-20x slower); passive waiting and a share of
+    # the cores each keep the workers from fighting.
+    os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")
+    os.environ.setdefault("OMP_NUM_THREADS", str(threads))
+    os.environ.setdefault("MKL_NUM_THREADS", str(threads))
+
+
+def threads_per_worker(workers: int) -> int:
+    """CPU threads each of ``workers`` processes may use without oversubscribing the machine."""
+    cores = (
+        len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count() or 1
+    )
+    return max(1, cores // max(workers, 1))
+
+
 class LocalProcessExecutor:
     """A pool of ``workers`` spawned processes; each job runs in one of them."""
 
@@ -51,7 +69,7 @@ class LocalProcessExecutor:
             raise ValueError(f"workers must be >= 1, got {workers}")
         self.workers = workers
         self._pool = multiprocessing.get_context("spawn").Pool(
-            processes=workers, maxtasksperchild=None
+            processes=workers, initializer=_init_worker, initargs=(threads_per_worker(workers),)
         )
 
     def map_unordered(self, fn: Callable[[J], R], jobs: Iterable[J]) -> Iterator[tuple[J, R]]:

@@ -13,6 +13,7 @@ Records carry extra fields beside the leaderboard's: ``repetition``, ``seed``, `
 
 from __future__ import annotations
 
+import dataclasses
 import time
 import traceback
 from dataclasses import dataclass
@@ -24,7 +25,7 @@ import numpy as np
 from cogtf_bench import scoring
 from cogtf_bench.agent_api import OBSERVATION_KEYS, validate_sensors
 from cogtf_bench.agent_config import AgentSpec, build_agent, load_agent_spec
-from cogtf_bench.executor import make_executor
+from cogtf_bench.executor import make_executor, threads_per_worker
 from cogtf_bench.planning.route_files import load_route_set
 
 SENSOR_OBSERVATIONS = ("rgb", "lidar")  # what the env renders per step when an agent reads it
@@ -45,6 +46,8 @@ class EvaluationJob:
     seed: int
     weather: str
     env_overrides: tuple[tuple[str, Any], ...] = ()
+    threads: int = 1  # torch CPU threads of the agent (the machine's cores shared by the workers)
+    task: int = 0  # which EvaluationTask of an evaluate_many call it belongs to
 
 
 _WORKER: dict[str, Any] = {}
@@ -60,7 +63,9 @@ def _worker_env_and_agent(job: EvaluationJob):
     key = (job.agent, job.checkpoint, job.profile, job.env_id, job.route_set, job.env_overrides)
     if _WORKER.get("key") != key:
         close_worker()
-        agent = build_agent(spec, checkpoint=job.checkpoint, profile=job.profile)
+        agent = build_agent(
+            spec, checkpoint=job.checkpoint, profile=job.profile, threads=job.threads
+        )
         sensors = [k for k in validate_sensors(agent) if k in SENSOR_OBSERVATIONS]
         overrides = {
             "route_set": job.route_set,
@@ -232,7 +237,6 @@ def evaluate_many(
 
     states = []
     pending: list[EvaluationJob] = []
-    owner: dict[int, int] = {}
     for number, task in enumerate(tasks):
         spec = load_agent_spec(task.agent)
         route_set = task.route_set
@@ -253,15 +257,16 @@ def evaluate_many(
         log(
             f"evaluate {spec.name} on {route_set}: {len(jobs)} route runs, {len(jobs) - len(todo)} already in {out}"
         )
-        for job in todo:
-            owner[id(job)] = number
-        pending.extend(todo)
+        pending.extend(dataclasses.replace(job, task=number) for job in todo)
         states.append((spec, out, results, len(jobs)))
     # Jobs of one agent stay together, so a worker mostly reuses its environment and model.
-    executor = make_executor(min(workers, max(len(pending), 1)))
+    workers = min(workers, max(len(pending), 1))
+    threads = threads_per_worker(workers)
+    pending = [dataclasses.replace(job, threads=threads) for job in pending]
+    executor = make_executor(workers)
     try:
         for job, record in executor.map_unordered(evaluate_route, pending):
-            spec, out, results, _ = states[_owner_of(owner, pending, job)]
+            spec, out, results, _ = states[job.task]
             scoring.merge_record(results, record)
             scoring.save_results(out, results)
             s = record["scores"]
@@ -279,10 +284,3 @@ def evaluate_many(
             scoring.save_results(out, results)
         finished.append(results)
     return finished
-
-
-def _owner_of(owner: dict[int, int], pending: list[EvaluationJob], job: EvaluationJob) -> int:
-    """The task a job (possibly a pickled copy from a worker) belongs to."""
-    if id(job) in owner:
-        return owner[id(job)]
-    return owner[id(pending[pending.index(job)])]
