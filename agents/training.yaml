@@ -7,6 +7,7 @@
 quick:  # minutes on a 2-core laptop CPU: ~3k frames, 128 px inputs, width x0.25
   model:
     epochs: 1            # TransFuser quick: 40-50 samples/s on 2 cores, so ≈1.5 min per epoch on ~4k frames
+    max_steps_per_epoch: 160   # ≈2.6k samples of the ≈3.8k: keeps 11 rows under ≈12 min (the hour budget)
     batch_size: 16
     optimizer: adam
     lr: 5.0e-4           # one epoch of a small model from scratch: 5x the paper's 1e-4 (quick only)
@@ -14,14 +15,14 @@ quick:  # minutes on a 2-core laptop CPU: ~3k frames, 128 px inputs, width x0.25
     threads: 2
     log_every: 20
   ss:
-    epochs: 3
+    epochs: 2
     batch_size: 16
     lr: 1.0e-3           # a from-scratch segmentation net learns slowly at the paper's 1e-4
     image_size: 128      # = the quick models' image_size (the fused net sees the model input)
     workers: 0
     threads: 2
   tl:
-    epochs: 3
+    epochs: 2
     batch_size: 16
     lr: 1.0e-3
     image_size: 128

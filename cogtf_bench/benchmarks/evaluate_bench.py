@@ -39,7 +39,9 @@ class EvaluateBenchRow:
 
     def line(self) -> str:
         return (f"{self.agent:12s} {self.profile:6s} {self.rate:6.2f} simulated s per wall s; "
-                f"full Town05 Long ≈ {self.projected_long_min:5.1f} min")  # fmt: skip
+                f"full Town05 Long ≈ {self.projected_long_min:5.1f} min in one process, "
+                f"≈ {self.projected_long_min / 2:5.1f} min with `evaluate --workers 2` "
+                f"(its routes split over the 2 cores)")  # fmt: skip
 
 
 def _random_checkpoint(name: str, profile: str, folder: Path) -> Path:

@@ -250,10 +250,12 @@ def _load_aux(path: Path, kind: str) -> dict[str, Any]:
     if fps is not None and (not isinstance(fps, int | float) or isinstance(fps, bool) or fps < 0):
         fail(f"fps must be a number >= 0, got {fps!r}")
     per_class = data.get("per_class_iou", {})
+    # null: a class absent from the validation frames (its IoU is undefined, not zero).
     if not isinstance(per_class, dict) or not all(
-        isinstance(v, int | float) and not isinstance(v, bool) for v in per_class.values()
+        v is None or (isinstance(v, int | float) and not isinstance(v, bool))
+        for v in per_class.values()
     ):
-        fail("per_class_iou must map class names to numbers")
+        fail("per_class_iou must map class names to numbers (or null for classes never seen)")
     return {"kind": kind, **data}
 
 

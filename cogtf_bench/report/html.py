@@ -173,7 +173,10 @@ def render_html(
         parts.append(f'<p class="note">Paper: {escape("; ".join(refs))}.</p>')
         per_class = data.aux.get("ss", {}).get("per_class_iou") or {}
         if per_class:
-            body = [[name, f"{100 * float(v):.1f}"] for name, v in per_class.items()]
+            body = [
+                [name, "–" if v is None else f"{100 * float(v):.1f}"]
+                for name, v in per_class.items()
+            ]
             parts.append(_table(["Class", "IoU"], _plain_rows(body)))
 
     parts.append("<h2>The paper's Table 1 (CARLA), for comparison</h2>")
