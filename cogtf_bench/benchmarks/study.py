@@ -26,6 +26,7 @@ from pathlib import Path
 
 from cogtf_bench.atomic_files import write_text_atomic
 from cogtf_bench.configuration import ConfigError, from_mapping, load_yaml
+from cogtf_bench.executor import threads_per_worker
 from cogtf_bench.resources import envs_dir, routes_dir
 
 BENCHMARK_FILE = "benchmark.yaml"
@@ -178,7 +179,8 @@ def run_study(profile_name: str) -> int:
     stage = _Stage(6, total, "report")
     from cogtf_bench.report import build_report, format_console_table
 
-    machine = f"{platform.machine()} {platform.processor() or ''} ({_cpu_count()} cores), {platform.system()}".strip()
+    cores = threads_per_worker(1)
+    machine = f"{platform.machine()} {platform.processor() or ''} ({cores} cores), {platform.system()}".strip()
     paths = build_report(results, results / "report", title=f"cogtf-bench, {profile_name} profile",
                          machine=machine, date=date.today().isoformat())  # fmt: skip
     print(format_console_table(results))
@@ -187,9 +189,3 @@ def run_study(profile_name: str) -> int:
     stage.done()
     print(f"\nbenchmark {profile_name} finished in {(time.perf_counter() - started) / 60:.1f} min")
     return 0
-
-
-def _cpu_count() -> int:
-    import os
-
-    return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count() or 1
