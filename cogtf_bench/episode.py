@@ -7,6 +7,7 @@ keys it declared, and ``info["privileged"]`` only if it is a privileged agent.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
@@ -28,16 +29,28 @@ class EpisodeResult:
 
 
 def run_episode(
-    env: CogTFEnv, agent: Agent, route: str | int, seed: int, max_steps: int | None = None
+    env: CogTFEnv,
+    agent: Agent,
+    route: str | int,
+    seed: int,
+    max_steps: int | None = None,
+    max_seconds: float | None = None,
+    weather: str | None = None,
+    before_step: Callable[[], None] | None = None,
 ) -> EpisodeResult:
-    """Drive ``route`` with ``agent`` until the episode ends (or ``max_steps`` steps)."""
+    """Drive ``route`` with ``agent`` until the episode ends, or ``max_steps`` steps or
+    ``max_seconds`` simulated seconds have passed. ``before_step`` runs before every step (the
+    video grabs its frames there); ``weather`` overrides the environment's for this episode."""
     keys = validate_sensors(agent)
-    observation, info = env.reset(seed=seed, options={"route": route})
+    options = {"route": route, **({"weather": weather} if weather else {})}
+    observation, info = env.reset(seed=seed, options=options)
     agent.setup(env.route)
     events: list[dict[str, Any]] = []
     steps = 0
     try:
         while True:
+            if before_step is not None:
+                before_step()
             seen = {key: observation[key] for key in keys}
             action = agent.run_step(seen, info["privileged"] if agent.privileged else None)
             observation, _, terminated, truncated, info = env.step(
@@ -47,7 +60,9 @@ def run_episode(
             events.extend(info["events"])
             if terminated or truncated:
                 return EpisodeResult(info["route_record"], steps, events, info)
-            if max_steps is not None and steps >= max_steps:
+            if (max_steps is not None and steps >= max_steps) or (
+                max_seconds is not None and info["time"] >= max_seconds
+            ):
                 return EpisodeResult(env.current_record(), steps, events, info)
     finally:
         agent.destroy()

@@ -44,6 +44,24 @@ class EnvBenchResult:
         ]
 
 
+def timed_drive(env: CogTFEnv, route: str, seed: int, steps: int, per_step) -> float:
+    """Seconds spent in ``steps`` pure-pursuit steps, each followed by ``per_step()``; resets at
+    route ends are not timed."""
+    env.reset(seed=seed, options={"route": route})
+    follower = PurePursuitFollower(env.route, env.config.ego)
+    elapsed = 0.0
+    for done in range(steps):
+        ego = env.ego
+        start = time.perf_counter()
+        _, _, terminated, truncated, _ = env.step(follower.act(ego.x, ego.y, ego.yaw, ego.speed))
+        per_step()
+        elapsed += time.perf_counter() - start
+        if terminated or truncated:
+            env.reset(seed=seed + done + 1, options={"route": route})
+            follower = PurePursuitFollower(env.route, env.config.ego)
+    return elapsed
+
+
 def run_env_bench(
     preset: str = "Town05Short", routes: int = 4, steps: int = 600, seed: int = 0
 ) -> EnvBenchResult:
@@ -62,22 +80,7 @@ def run_env_bench(
             vehicles += sim.vehicle_count()
             pedestrians += sim.person_count()
 
-            _, info = env.reset(seed=seed, options={"route": route})
-            follower = PurePursuitFollower(env.route, env.config.ego)
-            done_steps = 0
-            start = time.perf_counter()
-            while done_steps < steps:
-                ego = info["privileged"]["ego"]
-                _, _, terminated, truncated, info = env.step(
-                    follower.act(ego["x"], ego["y"], ego["yaw"], ego["speed"])
-                )
-                done_steps += 1
-                if terminated or truncated:
-                    env_time += time.perf_counter() - start
-                    _, info = env.reset(seed=seed + done_steps, options={"route": route})
-                    follower = PurePursuitFollower(env.route, env.config.ego)
-                    start = time.perf_counter()
-            env_time += time.perf_counter() - start
+            env_time += timed_drive(env, route, seed, steps, lambda: None)
     finally:
         env.close()
     count = min(routes, len(env.route_ids))

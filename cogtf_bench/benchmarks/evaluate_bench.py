@@ -20,6 +20,7 @@ import torch
 
 from cogtf_bench.agent_config import build_agent, load_agent_spec
 from cogtf_bench.configuration import to_mapping
+from cogtf_bench.episode import run_episode
 from cogtf_bench.planning.route_files import load_route_set
 
 EXPERT_MEAN_SPEED = 6.0  # m/s over Town05 Long, measured (docs/benchmarks.md)
@@ -57,29 +58,21 @@ def _random_checkpoint(name: str, profile: str, folder: Path) -> Path:
 def _drive(
     agent_name: str, checkpoint: Path | None, seconds: float, route: str
 ) -> tuple[float, float]:
+    """(simulated s, wall s) of ``seconds`` of one Town05 Long route, reset not timed."""
     from cogtf_bench.env import CogTFEnv
+    from cogtf_bench.world.ego import EgoVehicleConfig
 
     spec = load_agent_spec(agent_name)
-    env = CogTFEnv("Town05Long", config={"sensors": {"observations": []}})
+    agent = build_agent(
+        spec, checkpoint=str(checkpoint) if checkpoint else None, ego=EgoVehicleConfig()
+    )
+    observations = [k for k in agent.sensors if k in ("rgb", "lidar")]
+    env = CogTFEnv("Town05Long", config={"sensors": {"observations": observations}})
+    started: list[float] = []
     try:
-        agent = build_agent(
-            spec, checkpoint=str(checkpoint) if checkpoint else None, ego=env.config.ego
-        )
-        observations = [k for k in agent.sensors if k in ("rgb", "lidar")]
-        env.close()
-        env = CogTFEnv("Town05Long", config={"sensors": {"observations": observations}})
-        observation, info = env.reset(seed=0, options={"route": route})
-        agent.setup(env.route)
-        start = time.perf_counter()
-        while info["time"] < seconds:
-            seen = {k: observation[k] for k in agent.sensors}
-            action = agent.run_step(seen, info["privileged"] if agent.privileged else None)
-            observation, _, terminated, truncated, info = env.step(
-                np.asarray(action, dtype=np.float64)
-            )
-            if terminated or truncated:
-                break
-        return info["time"], time.perf_counter() - start
+        result = run_episode(env, agent, route, seed=0, max_seconds=seconds,
+                             before_step=lambda: started or started.append(time.perf_counter()))  # fmt: skip
+        return result.last_info["time"], time.perf_counter() - started[0]
     finally:
         env.close()
 

@@ -14,7 +14,7 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass, field
 
-from cogtf_bench.control.pure_pursuit import PurePursuitFollower
+from cogtf_bench.benchmarks.env_bench import timed_drive
 from cogtf_bench.env import CogTFEnv
 from cogtf_bench.sensors.scene import dynamic_boxes
 
@@ -43,23 +43,6 @@ class SensorBenchResult:
         return lines
 
 
-def _drive(env: CogTFEnv, route: str, seed: int, steps: int, per_step) -> float:
-    """Seconds spent in ``steps`` steps, each followed by ``per_step()`` (resets not timed)."""
-    env.reset(seed=seed, options={"route": route})
-    follower = PurePursuitFollower(env.route, env.config.ego)
-    elapsed = 0.0
-    for done in range(steps):
-        ego = env.ego
-        start = time.perf_counter()
-        _, _, terminated, truncated, _ = env.step(follower.act(ego.x, ego.y, ego.yaw, ego.speed))
-        per_step()
-        elapsed += time.perf_counter() - start
-        if terminated or truncated:
-            env.reset(seed=seed + done + 1, options={"route": route})
-            follower = PurePursuitFollower(env.route, env.config.ego)
-    return elapsed
-
-
 def run_sensor_bench(
     preset: str = "Town05Short", routes: int = 2, steps: int = 400, seed: int = 0
 ) -> SensorBenchResult:
@@ -79,7 +62,7 @@ def run_sensor_bench(
                 env.sim.step()
             totals["sumo"] += time.perf_counter() - start
 
-            totals["env"] += _drive(env, route, seed, steps, lambda: None)
+            totals["env"] += timed_drive(env, route, seed, steps, lambda: None)
 
             def sensors() -> None:
                 t0 = time.perf_counter()
@@ -98,7 +81,7 @@ def run_sensor_bench(
                 parts["camera rgb + semantic + TL boxes"] += t2 - t1
                 parts["lidar BEV histogram"] += t3 - t2
 
-            totals["sensor_env"] += _drive(env, route, seed, steps, sensors)
+            totals["sensor_env"] += timed_drive(env, route, seed, steps, sensors)
     finally:
         env.close()
     count = len(route_ids) * steps
