@@ -28,6 +28,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from functools import cached_property
 
 import numpy as np
 
@@ -74,12 +75,16 @@ class DenseRoute:
     def __len__(self) -> int:
         return len(self.points)
 
+    @cached_property
+    def _sparse_cumulative(self) -> np.ndarray:
+        # Route metres of the sparse points; asked for every step, computed once.
+        return self.cumulative[self.sparse_indices]
+
     def target_point_index(self, progress_index: int, min_distance: float = 4.0) -> int:
         """Dense index of the target point: the first sparse point ≥ ``min_distance`` metres of
         route length beyond ``progress_index``; the last point when none is that far."""
         goal = self.cumulative[progress_index] + min_distance
-        sparse_cumulative = self.cumulative[self.sparse_indices]
-        k = int(np.searchsorted(sparse_cumulative, goal - 1e-9, side="left"))
+        k = int(np.searchsorted(self._sparse_cumulative, goal - 1e-9, side="left"))
         return int(self.sparse_indices[min(k, len(self.sparse_indices) - 1)])
 
     def command_at(self, sparse_index: int) -> RoadOption:
