@@ -8,7 +8,7 @@ One sample per recorded frame that has four future frames in its run. A sample i
 - ``speed`` (1,) m/s, ``target_point`` (2,) m and ``command`` () int64 — the observation;
 - ``waypoints`` (4, 2) float32 — ego positions 0.5, 1.0, 1.5, 2.0 s ahead in the current ego
   frame (the next four 2 Hz frames), metres;
-- ``tl_state`` () int64 — 0 stop, 1 proceed (``models.transfuser.TL_STATES``; the privileged
+- ``tl_state`` () int64 — 0 stop, 1 proceed (``labels.TL_STATES``; the privileged
   light state at that frame);
 - ``semantics`` (H, W) int64 Cityscapes train ids (255 ignore), resized with nearest neighbour;
 - ``control`` (3,) float32 — the expert's steer, throttle, brake (for CILRS);
@@ -31,7 +31,7 @@ from torch.utils.data import Dataset, default_collate
 
 from cogtf_bench.data.collection import frame_targets, read_measurements
 from cogtf_bench.data.format import DatasetError, read_manifest
-from cogtf_bench.models.transfuser import TL_STATES
+from cogtf_bench.labels import TL_STATES
 
 HORIZON = 4
 

@@ -84,11 +84,35 @@ def lane_geometries(network: Any) -> list[LaneGeometry]:
     return result
 
 
+class RoadsideObjects:
+    """The footprints the ego can collide with (tree trunks, buildings): ``boxes`` (M, 5)
+    ``(cx, cy, yaw, half_length, half_width)`` in the world frame and their ``ids`` (the
+    interface of the towns' :class:`~cogtf_bench.world.layout.StaticLayout`)."""
+
+    def __init__(self, boxes: np.ndarray, ids: list[str]) -> None:
+        self.boxes = np.asarray(boxes, dtype=np.float64).reshape(-1, 5)
+        self.ids = ids
+
+    def within(self, x: float, y: float, radius: float) -> np.ndarray:
+        """Indices of objects whose centre is within ``radius`` m of (x, y)."""
+        if not len(self.boxes):
+            return np.zeros(0, dtype=np.int64)
+        return np.flatnonzero(np.hypot(self.boxes[:, 0] - x, self.boxes[:, 1] - y) <= radius)
+
+    def overlapping(self, box: tuple[float, float, float, float, float]) -> np.ndarray:
+        """Indices of objects whose footprint overlaps ``box`` (cx, cy, yaw, hl, hw)."""
+        if not len(self.boxes):
+            return np.zeros(0, dtype=np.int64)
+        near = np.flatnonzero(np.hypot(self.boxes[:, 0] - box[0], self.boxes[:, 1] - box[1]) < 15.0)
+        if not len(near):
+            return near
+        return near[boxes_overlap_many(box, self.boxes[near])]
+
+
 class HighwayScene:
     """Ground map and static boxes of a highway-env road network (see the module docstring).
 
-    ``layout_boxes`` (M, 5) are the footprints the ego can collide with (tree trunks, buildings),
-    ``layout_ids`` their ids.
+    ``layout`` holds the :class:`RoadsideObjects` the ego can collide with.
     """
 
     def __init__(self, network: Any, roadside_objects: bool = True, seed: int = 0) -> None:
@@ -100,8 +124,7 @@ class HighwayScene:
         )
         self.boxes = SceneBoxes.from_rows(rows)
         self.heads: list[TrafficLightHead] = []  # highway-env has no traffic lights
-        self.layout_boxes = np.asarray(footprints, dtype=np.float64).reshape(-1, 5)
-        self.layout_ids = ids
+        self.layout = RoadsideObjects(np.asarray(footprints, dtype=np.float64), ids)
         g = self.boxes.geometry
         self._radius = np.hypot(g[:, 3], g[:, 4]) if len(g) else np.zeros(0)
 
@@ -114,17 +137,6 @@ class HighwayScene:
     def head_lamps(self, tls_states: dict[str, str]) -> np.ndarray:
         """No heads: an empty lamp array (the camera's interface)."""
         return np.zeros(0, dtype=np.uint8)
-
-    def overlapping(self, box: tuple[float, float, float, float, float]) -> np.ndarray:
-        """Indices of roadside objects whose footprint overlaps ``box`` (cx, cy, yaw, hl, hw)."""
-        if not len(self.layout_boxes):
-            return np.zeros(0, dtype=np.int64)
-        near = np.flatnonzero(
-            np.hypot(self.layout_boxes[:, 0] - box[0], self.layout_boxes[:, 1] - box[1]) < 15.0
-        )
-        if not len(near):
-            return near
-        return near[boxes_overlap_many(box, self.layout_boxes[near])]
 
 
 def build_ground(lanes: list[LaneGeometry], resolution: float = GROUND_RESOLUTION) -> GroundMap:

@@ -59,8 +59,6 @@ FusionMode = Literal["none", "early", "late", "all"]
 AuxHeads = Literal["none", "tl", "ss", "tl_ss"]
 # Which transformer blocks (0-based) a fusion mode feeds.
 FUSION_BLOCKS = {"none": (), "early": (0,), "late": (3,), "all": (0, 1, 2, 3)}
-# TL head classes: DESIGN.md §3 (stop = red or yellow on the governing light within 30 m).
-TL_STATES = ("stop", "proceed")
 
 
 @dataclass(frozen=True)
@@ -478,7 +476,7 @@ class TransFuser(nn.Module):
         with_heads: bool | None = None,
     ) -> dict[str, torch.Tensor]:
         """Returns ``waypoints`` (B, pred_len, 2) m, ego frame; plus, when ``with_heads``
-        (default: in training mode), ``tl_logits`` (B, 2) over :data:`TL_STATES` and ``ss_logits``
+        (default: in training mode), ``tl_logits`` (B, 2) over :data:`cogtf_bench.labels.TL_STATES` and ``ss_logits``
         (B, 19, H/8, W/8). ``aux_features``: precomputed ``auxiliary_features(image)``.
         """
         cfg = self.config

@@ -15,13 +15,12 @@ scenario starts when the ego's route progress passes its ``trigger_index`` on th
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass, field
-from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from cogtf_bench.planning.route_files import load_scenarios
 from cogtf_bench.world.road_network import RoadNetwork
 from cogtf_bench.world.simulation import HIDDEN_PREFIX, KIND_VEHICLE, ActorSnapshot, SumoSimulation
 
@@ -43,13 +42,14 @@ class ScenarioDefinition:
     params: dict[str, Any] = field(default_factory=dict)
 
 
-def scenario_definitions(name_or_path: str | Path) -> dict[str, list[ScenarioDefinition]]:
-    """Scenario definitions per route id for a route set (name, or path of its XML/JSON file).
-
-    A route set without a scenario file has none. Reading and format checks are
-    :func:`cogtf_bench.planning.route_files.load_scenarios`'s; this adds typed parameters.
+def scenario_definitions(
+    raw: Mapping[str, list[dict[str, Any]]], where: str = "scenarios"
+) -> dict[str, list[ScenarioDefinition]]:
+    """Typed scenario definitions per route id, from the entries of a route set's scenario file
+    as :func:`cogtf_bench.planning.route_files.load_scenarios` reads them (reading and format
+    checks are that function's; the world layer does not read route files). ``where`` names the
+    route set in errors.
     """
-    raw = load_scenarios(name_or_path)
     result: dict[str, list[ScenarioDefinition]] = {}
     for route_id, entries in raw.items():
         parsed = []
@@ -65,7 +65,7 @@ def scenario_definitions(name_or_path: str | Path) -> dict[str, list[ScenarioDef
                 )
             except (KeyError, TypeError, ValueError, IndexError) as error:
                 raise ScenarioFileError(
-                    f"scenarios of {name_or_path}: route {route_id} scenario {i} is malformed ({error!r})"
+                    f"scenarios of {where}: route {route_id} scenario {i} is malformed ({error!r})"
                 ) from error
         result[str(route_id)] = sorted(parsed, key=lambda d: d.trigger_index)
     return result

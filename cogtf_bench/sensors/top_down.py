@@ -7,12 +7,14 @@ yellow, the ego green.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+from typing import Protocol
+
 import cv2
 import numpy as np
 
-from cogtf_bench.geometry import box_corners
+from cogtf_bench.geometry import Box, box_corners
 from cogtf_bench.planning.dense_route import DenseRoute
-from cogtf_bench.sensors.scene import StaticScene
 from cogtf_bench.world.ego import EgoState, EgoVehicleConfig
 from cogtf_bench.world.simulation import KIND_PEDESTRIAN, ActorSnapshot
 
@@ -29,8 +31,40 @@ EGO_COLOUR = (40, 200, 60)
 _SHIFT = 3
 
 
+class GroundLookup(Protocol):
+    """A raster of ground materials (:class:`cogtf_bench.sensors.scene.GroundMap`)."""
+
+    def lookup(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
+        """Material index at world points (m), the shape of ``x``."""
+        ...
+
+
+class StaticObjects(Protocol):
+    """Static roadside objects: ``boxes`` (N, 5) ``(cx, cy, yaw, half_length, half_width)`` in
+    the world frame and their ``ids`` (:class:`cogtf_bench.world.layout.StaticLayout`, the
+    highway scene's roadside objects)."""
+
+    boxes: np.ndarray
+    ids: Sequence[str]
+
+    def within(self, x: float, y: float, radius: float) -> np.ndarray:
+        """Indices of objects within ``radius`` m of (x, y)."""
+        ...
+
+    def overlapping(self, box: Box) -> Sequence[int] | np.ndarray:
+        """Indices of objects whose footprint overlaps ``box``."""
+        ...
+
+
+class TopDownScene(Protocol):
+    """What the top-down map (and the environment core's contacts) read of a sensor scene."""
+
+    ground: GroundLookup
+    layout: StaticObjects
+
+
 def render_top_down(
-    scene: StaticScene,
+    scene: TopDownScene,
     route: DenseRoute,
     ego: EgoState,
     actors: ActorSnapshot,

@@ -1,0 +1,105 @@
+"""The import contract: lower layers never import higher ones (docs/design.md §2).
+
+Every ``import cogtf_bench...`` and ``from cogtf_bench... import`` in the package, at module
+level or inside a function, is read with :mod:`ast`; a module may import its own package and
+any group of a lower layer, nothing else.
+"""
+
+from __future__ import annotations
+
+import ast
+from pathlib import Path
+
+import pytest
+
+PACKAGE = Path(__file__).resolve().parents[1] / "cogtf_bench"
+
+# Lowest first. A group is a top-level module or subpackage of cogtf_bench. Groups in one layer
+# do not import each other.
+LAYERS: list[tuple[str, ...]] = [
+    ("resources", "atomic_files", "geometry", "labels"),
+    ("configuration",),
+    ("world",),
+    ("planning",),
+    ("sensors", "scoring"),
+    ("criteria",),
+    ("env_config", "agent_api", "models", "executor"),
+    ("env_core",),
+    ("env", "highway"),
+    ("registration", "control", "agent_config"),
+    ("episode",),
+    ("expert",),
+    ("data",),
+    ("training",),
+    ("evaluation", "report"),
+    ("video", "benchmarks"),
+    ("cli",),
+    ("__init__",),
+]
+RANK = {group: rank for rank, layer in enumerate(LAYERS) for group in layer}
+
+
+def _group(module: str) -> str:
+    """``cogtf_bench.world.ego`` -> ``world``. The package itself (``import cogtf_bench``, or a
+    name of its ``__init__`` such as ``ENV_IDS``) is its registration of the environments."""
+    parts = module.split(".")
+    if len(parts) > 1 and ((PACKAGE / parts[1]).is_dir() or (PACKAGE / f"{parts[1]}.py").is_file()):
+        return parts[1]
+    return "registration"
+
+
+def _imports(path: Path) -> list[tuple[int, str]]:
+    """(line, imported cogtf_bench module) of every import statement in ``path``."""
+    found = []
+    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+        if isinstance(node, ast.Import):
+            found += [(node.lineno, a.name) for a in node.names if a.name.startswith("cogtf_bench")]
+        elif isinstance(node, ast.ImportFrom) and node.level == 0 and node.module:
+            if node.module == "cogtf_bench":  # from cogtf_bench import criteria
+                found += [(node.lineno, f"cogtf_bench.{a.name}") for a in node.names]
+            elif node.module.startswith("cogtf_bench."):
+                found.append((node.lineno, node.module))
+    return found
+
+
+def _source_files() -> list[Path]:
+    return sorted(PACKAGE.rglob("*.py"))
+
+
+def _own_group(path: Path) -> str:
+    relative = path.relative_to(PACKAGE)
+    return relative.parts[0] if len(relative.parts) > 1 else relative.stem
+
+
+def test_every_group_has_a_layer() -> None:
+    groups = {_own_group(path) for path in _source_files()}
+    missing = sorted(groups - set(RANK))
+    assert not missing, f"add {missing} to LAYERS in tests/test_layering.py"
+
+
+@pytest.mark.parametrize("path", _source_files(), ids=lambda p: str(p.relative_to(PACKAGE)))
+def test_no_upward_import(path: Path) -> None:
+    own = _own_group(path)
+    upward = [
+        f"{path.relative_to(PACKAGE.parent)}:{line} imports {module} "
+        f"(layer {RANK[_group(module)]} > {RANK[own]})"
+        for line, module in _imports(path)
+        if _group(module) != own and RANK.get(_group(module), -1) >= RANK[own]
+    ]
+    assert not upward, "\n".join(upward)
+
+
+def test_the_contract_sees_an_upward_import(tmp_path: Path) -> None:
+    # The parser finds both import forms, also inside functions, so the check above can fail.
+    source = tmp_path / "module.py"
+    source.write_text(
+        "from cogtf_bench import env\n"
+        "def f():\n"
+        "    import cogtf_bench.cli\n"
+        "    from cogtf_bench.models.transfuser import TransFuser\n"
+    )
+    modules = [module for _, module in _imports(source)]
+    assert modules == ["cogtf_bench.env", "cogtf_bench.cli", "cogtf_bench.models.transfuser"]
+    assert [_group(m) for m in modules] == ["env", "cli", "models"]
+    assert _group("cogtf_bench") == _group("cogtf_bench.ENV_IDS") == "registration"
+    assert RANK["world"] < RANK["planning"] < RANK["env"] < RANK["cli"]
