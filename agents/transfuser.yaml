@@ -1,23 +1,4 @@
 # TransFuser (CVPR 2021): RGB ResNet34 + LiDAR ResNet18, four fusion transformers.
-# Model config (schema: cogtf_bench/models/registry.py). `name` is the leaderboard row label of
-# DESIGN.md §1 Table 1; `class` (the driving agent) arrives with the agent stage. `model` holds the
-# fields of TransFuserConfig (architecture: transfuser | aim | cilrs; for transfuser the Cognitive
-# TransFuser knobs ss_fusion, tl_fusion ∈ none|early|late|all and aux_heads ∈ none|tl|ss|tl_ss).
-# `profiles` deep-merge overrides into `model`: quick = small inputs and widths for CPU runs, the
-# same code path; paper = the paper's sizes.
+# A model row (docs/design.md §7); the shared fields are in shared/transfuser.yaml.
+base: shared/transfuser.yaml
 name: "TransFuser (baseline)"
-model:
-  architecture: transfuser
-  ss_fusion: none
-  tl_fusion: none
-  aux_heads: none
-  loss_weights: {wp: 1.0, tl: 1.0, ss: 0.3}
-  imagenet_weights: null  # optional local torchvision resnet34 state dict for the image branch
-profiles:
-  quick:
-    image_size: 128
-    lidar_size: 128
-    width_mult: 0.25
-    n_layer: 2
-    anchors: 4
-  paper: {}

@@ -1,7 +1,8 @@
 """Agent configs in agents/: which class drives, with which parameters (one file per row).
 
 Schema of ``agents/<row>.yaml`` (model rows add ``model``/``profiles``, read by
-:mod:`cogtf_bench.models.registry`)::
+:mod:`cogtf_bench.models.registry`; ``base: shared/<file>.yaml`` deep-merges a shared file under
+the row, :func:`cogtf_bench.configuration.load_config_file`)::
 
     name: Expert (privileged autopilot)       # the leaderboard row label
     class: cogtf_bench.expert.agent:ExpertAgent   # any importable Agent subclass (module:Class)
@@ -21,11 +22,12 @@ from pathlib import Path
 from typing import Any
 
 from cogtf_bench.agent_api import Agent
-from cogtf_bench.configuration import ConfigError, load_yaml
+from cogtf_bench.configuration import ConfigError, load_config_file
 from cogtf_bench.resources import agents_dir
 
 TOP_LEVEL_KEYS = ("name", "class", "params", "model", "profiles")
 MODEL_AGENT_CLASS = "cogtf_bench.evaluation.model_agent:ModelAgent"
+MOVED_TRAINING_FILE = "training.yaml"  # agents/training.yaml: now agents/shared/training.yaml
 
 
 @dataclass(frozen=True)
@@ -61,7 +63,12 @@ def agent_config_path(name_or_path: str | Path) -> Path:
 def load_agent_spec(name_or_path: str | Path) -> AgentSpec:
     """Read and validate an agent config (errors name the file and key)."""
     path = agent_config_path(name_or_path)
-    data = load_yaml(path) or {}
+    if path.resolve() == (agents_dir() / MOVED_TRAINING_FILE).resolve():
+        raise ConfigError(
+            f"{path} is not an agent row: the training settings live in "
+            f"agents/shared/training.yaml (moved from agents/training.yaml)"
+        )
+    data = load_config_file(path) or {}
     if not isinstance(data, dict):
         raise ConfigError(f"{path}: expected a mapping at the top level")
     unknown = sorted(set(data) - set(TOP_LEVEL_KEYS))

@@ -8,6 +8,7 @@ YAML file never silently falls back to a default.
 
 from __future__ import annotations
 
+import copy
 import dataclasses
 import types
 import typing
@@ -34,6 +35,82 @@ def load_yaml(path: str | Path) -> Any:
             return yaml.safe_load(handle)
     except yaml.YAMLError as error:
         raise ConfigError(f"{path} is not valid YAML: {error}") from error
+
+
+def deep_merge(base: Mapping[str, Any], override: Mapping[str, Any]) -> dict[str, Any]:
+    """``base`` with ``override`` on top: nested mappings merge key by key, any other value (a
+    list included) replaces the base's; a dataclass value is first turned into a mapping. The
+    inputs are not modified. The one merge rule of every config (presets, profiles, bases)."""
+    merged = copy.deepcopy(dict(base))
+    for key, value in override.items():
+        if dataclasses.is_dataclass(value) and not isinstance(value, type):
+            value = to_mapping(value)
+        if isinstance(value, Mapping) and isinstance(merged.get(key), Mapping):
+            merged[key] = deep_merge(merged[key], value)
+        else:
+            merged[key] = copy.deepcopy(value)
+    return merged
+
+
+def profile_section(
+    profiles: Any, name: str, where: str, what: str = "profile", choices: Any = None
+) -> dict[str, Any]:
+    """The section ``name`` of a mapping of named sections (profiles or presets), as a dict.
+
+    The one profile rule: a config file (or a ``profiles`` key) maps names to sections; an
+    unknown name is a :class:`ConfigError` listing the names there are. ``choices`` (names that
+    must exist, e.g. ``("quick", "paper")``) also rejects names outside it in ``profiles``. A
+    section that is null is empty. ``where`` (a file, a key path) prefixes the errors.
+    """
+    if profiles is None:
+        profiles = {}
+    if not isinstance(profiles, Mapping):
+        raise ConfigError(f"{where}: expected a mapping of {what} names, got {_kind(profiles)}")
+    if choices is not None:
+        bad = sorted(str(k) for k in profiles if k not in choices)
+        if bad:
+            raise ConfigError(
+                f"{where}: unknown {what}(s) {', '.join(map(repr, bad))}; valid: "
+                f"{', '.join(choices)}"
+            )
+        if name not in choices:
+            raise ConfigError(f"unknown {what} {name!r}; choose one of {', '.join(choices)}")
+    elif name not in profiles:
+        raise ConfigError(
+            f"{where}: no {what} {name!r}; available: {', '.join(sorted(map(str, profiles)))}"
+        )
+    section = profiles.get(name)
+    if section is None:
+        return {}
+    if not isinstance(section, Mapping):
+        raise ConfigError(f"{where}: {what} {name!r} must be a mapping, got {_kind(section)}")
+    return dict(section)
+
+
+BASE_KEY = "base"
+
+
+def load_config_file(path: str | Path) -> Any:
+    """A YAML config file with its ``base`` resolved: ``base: shared/x.yaml`` (relative to the
+    file's folder) names a file whose mapping is deep-merged under this one's (bases may have
+    bases). Files without ``base`` read as :func:`load_yaml` reads them."""
+    return _load_with_base(Path(path), ())
+
+
+def _load_with_base(path: Path, seen: tuple[Path, ...]) -> Any:
+    data = load_yaml(path)
+    if not isinstance(data, Mapping) or BASE_KEY not in data:
+        return data
+    base_name = data[BASE_KEY]
+    if not isinstance(base_name, str):
+        raise ConfigError(f"{path}: base must be a file path, got {_kind(base_name)}")
+    base_path = (path.parent / base_name).resolve()
+    if base_path in seen or base_path == path.resolve():
+        raise ConfigError(f"{path}: base {base_name!r} includes itself")
+    base = _load_with_base(base_path, (*seen, path.resolve()))
+    if not isinstance(base, Mapping):
+        raise ConfigError(f"{base_path} (base of {path}): expected a mapping at the top level")
+    return deep_merge(base, {k: v for k, v in data.items() if k != BASE_KEY})
 
 
 def load_dataclass(cls: type[T], path: str | Path) -> T:

@@ -6,13 +6,19 @@ given keys; unknown keys raise :class:`~cogtf_bench.configuration.ConfigError` n
 
 from __future__ import annotations
 
-import dataclasses
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Literal
 
-from cogtf_bench.configuration import ConfigError, from_mapping, load_yaml, to_mapping
+from cogtf_bench.configuration import (
+    ConfigError,
+    deep_merge,
+    from_mapping,
+    load_yaml,
+    profile_section,
+)
 from cogtf_bench.criteria import CriteriaConfig
+from cogtf_bench.planning.route_files import canonical_route_set, route_set_town
 from cogtf_bench.resources import envs_dir
 from cogtf_bench.sensors.suite import SensorsConfig
 from cogtf_bench.world.ego import EgoVehicleConfig
@@ -25,8 +31,11 @@ PRESETS_FILE = "presets.yaml"
 class EnvConfig:
     """Everything an episode depends on besides the seed and the route.
 
-    town: folder in envs/ (``Town05`` for evaluation, ``Town01``... for training).
-    route_set: name of a route file in routes/ (``town05_short``, ``Town01_tiny``, ...).
+    town: folder in envs/ (``Town05`` for evaluation, ``Town01``... for training). It follows
+        the route set (the ``town`` of its routes) unless given; a town the route set does not
+        drive in is an error.
+    route_set: name of a route file in routes/ (``town05_short``, ``town01_tiny``, ...; the old
+        spellings such as ``Town01_tiny`` still work, with a FutureWarning).
     scenarios: play the route set's scenarios (routes/<route_set>_scenarios.json).
     traffic: background vehicles and pedestrians (counts default to the town spec's).
     ego: the ego's physical parameters.
@@ -66,6 +75,15 @@ class EnvConfig:
         towns = available_towns()
         if self.town not in towns:
             raise ConfigError(f"town {self.town!r} is unknown; available towns: {', '.join(towns)}")
+        try:
+            route_town = route_set_town(self.route_set)
+        except (FileNotFoundError, ValueError) as error:
+            raise ConfigError(f"route_set: {error}") from None
+        if route_town != self.town:
+            raise ConfigError(
+                f"route set {self.route_set!r} drives in {route_town}, not in town {self.town!r}; "
+                f"leave 'town' out (it follows the route set) or pick a {self.town} route set"
+            )
 
     # Paths of the town's generated files.
     @property
@@ -99,30 +117,23 @@ def make_env_config(
 ) -> EnvConfig:
     """An EnvConfig from a preset name (see envs/presets.yaml) with ``overrides`` applied on top.
 
-    Nested sections (``traffic``, ``ego``, ``criteria``) merge key by key.
+    Nested sections (``traffic``, ``ego``, ``criteria``, ``sensors``) merge key by key
+    (:func:`~cogtf_bench.configuration.deep_merge`); ``town`` follows ``route_set`` unless given.
     """
     if isinstance(overrides, EnvConfig):
         return overrides
     base: dict[str, Any] = {}
     if preset is not None:
-        presets = load_presets()
-        if preset not in presets:
-            raise ConfigError(
-                f"unknown environment preset {preset!r}; available: {', '.join(sorted(presets))}"
-            )
-        base = dict(presets[preset])
-    merged = _merge(base, dict(overrides or {}))
+        base = profile_section(
+            load_presets(), preset, str(envs_dir() / PRESETS_FILE), "environment preset"
+        )
+    merged = deep_merge(base, dict(overrides or {}))
+    if isinstance(merged.get("route_set"), str):
+        merged["route_set"] = canonical_route_set(merged["route_set"])
+        if "town" not in merged:
+            try:
+                merged["town"] = route_set_town(merged["route_set"])
+            except (FileNotFoundError, ValueError) as error:
+                raise ConfigError(f"route_set: {error}") from None
     where = f"env preset {preset}" if preset else "env config"
     return from_mapping(EnvConfig, merged, where=where)
-
-
-def _merge(base: dict[str, Any], overrides: dict[str, Any]) -> dict[str, Any]:
-    merged = dict(base)
-    for key, value in overrides.items():
-        if isinstance(value, dict) and isinstance(merged.get(key), dict):
-            merged[key] = _merge(merged[key], value)
-        elif dataclasses.is_dataclass(value) and not isinstance(value, type):
-            merged[key] = to_mapping(value)
-        else:
-            merged[key] = value
-    return merged

@@ -4,7 +4,7 @@
 
 quick:  # a laptop CPU in under an hour: every agent, a documented subset of the routes
   collection: quick          # envs/collection.yaml profile
-  model_profile: quick       # model/training sizes (agents/*.yaml profiles, agents/training.yaml)
+  model_profile: quick       # model/training sizes (agents/*.yaml profiles, agents/shared/training.yaml)
   data: data/quick
   runs: runs/quick
   results: results/quick

@@ -4,16 +4,16 @@
 
 quick:  # a few thousand frames: minutes on a laptop CPU
   route_sets:
-    - {town: Town01, route_set: Town01_tiny, routes: 10}
-    - {town: Town02, route_set: Town02_tiny, routes: 10}
-    - {town: Town03, route_set: Town03_tiny, routes: 10}
-    - {town: Town04, route_set: Town04_tiny, routes: 10}
-    - {town: Town06, route_set: Town06_tiny, routes: 10}
-    - {town: Town07, route_set: Town07_tiny, routes: 10}
-    - {town: Town10, route_set: Town10_tiny, routes: 10}
-    - {town: Town01, route_set: Town01_short, routes: 3}
-    - {town: Town03, route_set: Town03_short, routes: 3}
-    - {town: Town10, route_set: Town10_short, routes: 3}
+    - {town: Town01, route_set: town01_tiny, routes: 10}
+    - {town: Town02, route_set: town02_tiny, routes: 10}
+    - {town: Town03, route_set: town03_tiny, routes: 10}
+    - {town: Town04, route_set: town04_tiny, routes: 10}
+    - {town: Town06, route_set: town06_tiny, routes: 10}
+    - {town: Town07, route_set: town07_tiny, routes: 10}
+    - {town: Town10, route_set: town10_tiny, routes: 10}
+    - {town: Town01, route_set: town01_short, routes: 3}
+    - {town: Town03, route_set: town03_short, routes: 3}
+    - {town: Town10, route_set: town10_short, routes: 3}
     - {town: Town05, route_set: town05_short, routes: 8, split: val}
   weathers: [ClearNoon, CloudySunset, WetNoon, HardRainNoon]
   weathers_per_route: 1
@@ -22,20 +22,20 @@ quick:  # a few thousand frames: minutes on a laptop CPU
 
 paper:  # ≈150k frames over 7 training towns x 14 weathers (TransFuser's dataset size)
   route_sets:
-    - {town: Town01, route_set: Town01_tiny}
-    - {town: Town02, route_set: Town02_tiny}
-    - {town: Town03, route_set: Town03_tiny}
-    - {town: Town04, route_set: Town04_tiny}
-    - {town: Town06, route_set: Town06_tiny}
-    - {town: Town07, route_set: Town07_tiny}
-    - {town: Town10, route_set: Town10_tiny}
-    - {town: Town01, route_set: Town01_short}
-    - {town: Town02, route_set: Town02_short}
-    - {town: Town03, route_set: Town03_short}
-    - {town: Town04, route_set: Town04_short}
-    - {town: Town06, route_set: Town06_short}
-    - {town: Town07, route_set: Town07_short}
-    - {town: Town10, route_set: Town10_short}
+    - {town: Town01, route_set: town01_tiny}
+    - {town: Town02, route_set: town02_tiny}
+    - {town: Town03, route_set: town03_tiny}
+    - {town: Town04, route_set: town04_tiny}
+    - {town: Town06, route_set: town06_tiny}
+    - {town: Town07, route_set: town07_tiny}
+    - {town: Town10, route_set: town10_tiny}
+    - {town: Town01, route_set: town01_short}
+    - {town: Town02, route_set: town02_short}
+    - {town: Town03, route_set: town03_short}
+    - {town: Town04, route_set: town04_short}
+    - {town: Town06, route_set: town06_short}
+    - {town: Town07, route_set: town07_short}
+    - {town: Town10, route_set: town10_short}
     - {town: Town05, route_set: town05_short, split: val}
   weathers: [ClearNoon, CloudyNoon, WetNoon, WetCloudyNoon, MidRainyNoon, HardRainNoon, SoftRainNoon,
              ClearSunset, CloudySunset, WetSunset, WetCloudySunset, MidRainSunset, HardRainSunset,

@@ -14,7 +14,7 @@ from cogtf_bench.geometry import point_to_ego
 
 PROFILE = CollectionProfile(
     route_sets=[
-        RouteSetSelection(town="Town01", route_set="Town01_tiny", routes=2),
+        RouteSetSelection(town="Town01", route_set="town01_tiny", routes=2),
         RouteSetSelection(town="Town05", route_set="town05_short", routes=1, split="val"),
     ],
     weathers=["ClearNoon", "WetSunset"],

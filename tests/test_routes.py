@@ -15,6 +15,8 @@ from cogtf_bench.planning.route_files import (
     load_route_set,
     load_scenarios,
     read_routes,
+    route_set_name,
+    route_set_town,
     routes_to_xml,
     write_routes,
 )
@@ -172,12 +174,27 @@ def test_town05_scenarios_cover_every_type() -> None:
 def test_training_sets() -> None:
     towns = [p.parent.name for p in envs_dir().glob("*/*.net.xml") if p.parent.name != "Town05"]
     for town in sorted(towns)[:2]:
-        tiny = load_route_set(f"{town}_tiny")
-        short = load_route_set(f"{town}_short")
+        tiny = load_route_set(route_set_name(town, "tiny"))
+        short = load_route_set(route_set_name(town, "short"))
         assert len(tiny) >= 32 and len(short) >= 16
         network = _network(town)
         for definition in tiny[:8]:
             assert 35.0 <= plan_route(network, definition.keypoints).length <= 70.0
         for definition in short[:8]:
             assert 90.0 <= plan_route(network, definition.keypoints).length <= 320.0
-        assert _check_scenarios(f"{town}_short")
+        assert _check_scenarios(route_set_name(town, "short"))
+
+
+def test_one_naming_scheme_and_the_old_names() -> None:
+    assert route_set_name("Town01", "tiny") == "town01_tiny"
+    assert route_set_town("town01_tiny") == "Town01"
+    assert route_set_town("town05_long") == "Town05"
+    # Every set in routes/ follows the scheme (lower case: <town>_<kind> or highway_<scenario>).
+    names = sorted(p.stem for p in routes_dir().glob("*.xml"))
+    assert names and all(name == name.lower() for name in names), names
+    # An old spelling still loads the same routes, with a warning naming the new one.
+    with pytest.warns(FutureWarning, match="'Town01_tiny' is deprecated; use 'town01_tiny'"):
+        old = load_route_set("Town01_tiny")
+    assert old == load_route_set("town01_tiny")
+    with pytest.warns(FutureWarning):
+        assert load_scenarios("Town01_short") == load_scenarios("town01_short")

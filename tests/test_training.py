@@ -23,7 +23,7 @@ from cogtf_bench.training.trainer import model_inputs
 
 PROFILE = CollectionProfile(
     route_sets=[
-        RouteSetSelection(town="Town01", route_set="Town01_tiny", routes=2),
+        RouteSetSelection(town="Town01", route_set="town01_tiny", routes=2),
         RouteSetSelection(town="Town05", route_set="town05_short", routes=1, split="val"),
     ],
     weathers=["ClearNoon", "WetSunset"],

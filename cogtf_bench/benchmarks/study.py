@@ -25,7 +25,7 @@ from datetime import date
 from pathlib import Path
 
 from cogtf_bench.atomic_files import write_text_atomic
-from cogtf_bench.configuration import ConfigError, from_mapping, load_yaml
+from cogtf_bench.configuration import ConfigError, from_mapping, load_yaml, profile_section
 from cogtf_bench.executor import threads_per_worker
 from cogtf_bench.resources import envs_dir, routes_dir
 
@@ -73,13 +73,10 @@ class StudyProfile:
 
 
 def load_study_profile(name: str) -> StudyProfile:
+    """The profile ``name`` of envs/benchmark.yaml (errors list the profiles there are)."""
     path = envs_dir() / BENCHMARK_FILE
-    data = load_yaml(path) or {}
-    if name not in data:
-        raise ConfigError(
-            f"{path}: no benchmark profile {name!r}; available: {', '.join(sorted(data))}"
-        )
-    return from_mapping(StudyProfile, data[name], where=f"{path}:{name}")
+    section = profile_section(load_yaml(path), name, str(path), "benchmark profile")
+    return from_mapping(StudyProfile, section, where=f"{path}:{name}")
 
 
 class _Stage:

@@ -1,9 +1,11 @@
 """Model configs in agents/ and the one place that turns them into modules.
 
-Schema of an agents/<row>.yaml model config::
+Schema of an agents/<row>.yaml model config (after its ``base``, e.g. agents/shared/transfuser.yaml,
+is deep-merged under it: :func:`cogtf_bench.configuration.load_config_file`)::
 
+    base: shared/transfuser.yaml       # optional: the shared fields, relative to the row's folder
     name: Early fusion (SS)            # the leaderboard row label (DESIGN.md §1 Table 1)
-    class: module:AgentClass           # optional for now: the driving agent wrapping the model
+    class: module:AgentClass           # optional: the driving agent (default: ModelAgent)
     params: {...}                      # optional: agent parameters (controller etc.), not read here
     model:                             # the model section; keys of the architecture's config
       architecture: transfuser         #   transfuser | aim | cilrs
@@ -22,14 +24,19 @@ architecture raise :class:`~cogtf_bench.configuration.ConfigError` naming the fi
 
 from __future__ import annotations
 
-import copy
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
 import torch.nn as nn
 
-from cogtf_bench.configuration import ConfigError, from_mapping, load_yaml
+from cogtf_bench.configuration import (
+    ConfigError,
+    deep_merge,
+    from_mapping,
+    load_config_file,
+    profile_section,
+)
 from cogtf_bench.models.aim import AIM, AIMConfig
 from cogtf_bench.models.cilrs import CILRS, CILRSConfig
 from cogtf_bench.models.transfuser import TransFuser, TransFuserConfig
@@ -69,26 +76,16 @@ def list_model_configs() -> list[str]:
 
     names = []
     for file in sorted(agents_dir().glob("*.yaml")):
-        data = load_yaml(file)
+        data = load_config_file(file)
         if isinstance(data, Mapping) and "model" in data:
             names.append(file.stem)
     return names
 
 
-def _deep_merge(base: dict, override: Mapping, where: str) -> dict:
-    out = copy.deepcopy(base)
-    for key, value in override.items():
-        if isinstance(value, Mapping) and isinstance(out.get(key), Mapping):
-            out[key] = _deep_merge(dict(out[key]), value, f"{where}.{key}")
-        else:
-            out[key] = copy.deepcopy(value)
-    return out
-
-
 def read_model_file(path_or_name: str | Path) -> tuple[Path, dict[str, Any]]:
     """Load and shape-check the top level of a model config file."""
     path = model_config_path(path_or_name)
-    data = load_yaml(path)
+    data = load_config_file(path)
     if not isinstance(data, Mapping):
         raise ConfigError(f"{path}: expected a mapping at the top level")
     unknown = sorted(str(k) for k in data if k not in TOP_LEVEL_KEYS)
@@ -127,21 +124,9 @@ def model_config_from_mapping(data: Mapping[str, Any], where: str = "model") -> 
 
 def load_model_config(path_or_name: str | Path, profile: str = "paper") -> ModelConfig:
     """Model config of one leaderboard row at one profile (``quick`` or ``paper``)."""
-    if profile not in PROFILES:
-        raise ConfigError(f"unknown profile {profile!r}; choose one of {', '.join(PROFILES)}")
     path, data = read_model_file(path_or_name)
-    profiles = data.get("profiles") or {}
-    if not isinstance(profiles, Mapping):
-        raise ConfigError(f"{path}: 'profiles' must be a mapping")
-    bad = sorted(str(k) for k in profiles if k not in PROFILES)
-    if bad:
-        raise ConfigError(
-            f"{path}: unknown profile(s) {', '.join(map(repr, bad))}; valid: {PROFILES}"
-        )
-    overrides = profiles.get(profile) or {}
-    if not isinstance(overrides, Mapping):
-        raise ConfigError(f"{path}: profiles.{profile} must be a mapping")
-    merged = _deep_merge(dict(data["model"]), overrides, f"{path}:profiles.{profile}")
+    overrides = profile_section(data.get("profiles"), profile, f"{path}:profiles", choices=PROFILES)
+    merged = deep_merge(data["model"], overrides)
     return model_config_from_mapping(merged, where=f"{path}:model[{profile}]")
 
 

@@ -20,6 +20,7 @@ from __future__ import annotations
 import json
 import math
 import os
+import warnings
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 from pathlib import Path
@@ -121,8 +122,48 @@ def available_route_sets(root: str | os.PathLike | None = None) -> list[str]:
     return sorted(p.stem for p in folder.glob("*.xml"))
 
 
+def route_set_name(town: str, kind: str) -> str:
+    """The one naming scheme of route sets: ``<town>_<kind>`` in lower case (``town05_short``,
+    ``town05_long``, ``town01_tiny``); highway-env's sets are ``highway_<scenario>``."""
+    return f"{town.lower()}_{kind}"
+
+
+def canonical_route_set(name_or_path: str | os.PathLike) -> str | os.PathLike:
+    """A route-set name in the naming scheme of :func:`route_set_name`.
+
+    An old spelling (``Town01_tiny``) still resolves, with a FutureWarning naming the new one;
+    paths and unknown names are returned unchanged.
+    """
+    if not isinstance(name_or_path, str) or Path(name_or_path).suffix or "/" in name_or_path:
+        return name_or_path
+    lowered = name_or_path.lower()
+    folder = routes_dir()
+    if (
+        lowered != name_or_path
+        and not (folder / f"{name_or_path}.xml").is_file()
+        and (folder / f"{lowered}.xml").is_file()
+    ):
+        warnings.warn(
+            f"route set name {name_or_path!r} is deprecated; use {lowered!r}",
+            FutureWarning,
+            stacklevel=3,
+        )
+        return lowered
+    return name_or_path
+
+
+def route_set_town(name_or_path: str | os.PathLike) -> str:
+    """The town a route set drives in: its routes' ``town`` attribute (ValueError if they
+    disagree or the set is empty)."""
+    towns = {route.town for route in load_route_set(name_or_path)}
+    if len(towns) != 1:
+        raise ValueError(f"route set {name_or_path}: routes name towns {sorted(towns)}")
+    return towns.pop()
+
+
 def route_set_path(name_or_path: str | os.PathLike) -> Path:
     """Resolve a route-set name (``town05_short``) or a path to its XML file."""
+    name_or_path = canonical_route_set(name_or_path)
     candidate = Path(name_or_path)
     if candidate.suffix == ".xml" or candidate.exists():
         if not candidate.is_file():
@@ -158,6 +199,7 @@ def load_scenarios(name_or_path: str | os.PathLike) -> dict[str, list[dict[str, 
 
     A route set without a scenario file has no scenarios (an empty dict).
     """
+    name_or_path = canonical_route_set(name_or_path)
     candidate = Path(name_or_path)
     if candidate.suffix == ".json":
         path = candidate

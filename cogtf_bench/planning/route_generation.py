@@ -8,7 +8,7 @@ From each town's ``envs/<Town>/<Town>.net.xml``:
 - ``town05_long``: 10 routes of 500–2100 m (target lengths with mean ≈1240 m, as CARLA's
   531–2101 m, mean 1230 m), random non-repeating drives through several signalised junctions,
   some also through unsignalised ones; one keypoint on every edge so the route is unambiguous.
-- ``<Town>_tiny`` (≈50 m, 64 routes) and ``<Town>_short`` (100–300 m, 32 routes) for every
+- ``<town>_tiny`` (≈50 m, 64 routes) and ``<town>_short`` (100–300 m, 32 routes) for every
   other (training) town.
 - ``<set>_scenarios.json`` for each set (schema in docs/routes_format.md).
 
@@ -30,7 +30,12 @@ import numpy as np
 from cogtf_bench.geometry import wrap_angle
 from cogtf_bench.planning.dense_route import DenseRoute, plan_route
 from cogtf_bench.planning.road_option import RoadOption
-from cogtf_bench.planning.route_files import RouteDefinition, write_routes, write_scenarios
+from cogtf_bench.planning.route_files import (
+    RouteDefinition,
+    route_set_name,
+    write_routes,
+    write_scenarios,
+)
 from cogtf_bench.world.road_network import RoadNetwork
 
 EVALUATION_TOWN = "Town05"
@@ -665,10 +670,10 @@ def build_routes(towns_root: str | os.PathLike, routes_root: str | os.PathLike) 
         ]
         short = _walk_routes(network, town, f"{town}_short", short_lengths, min_signalised=0)
         for name, definitions in ((f"{town}_tiny", tiny), (f"{town}_short", short)):
-            rng = _rng(f"{name}_scenarios")
+            rng = _rng(f"{name}_scenarios")  # seeded by the historical name: files unchanged
             written += _write_set(
                 routes_root,
-                name,
+                route_set_name(town, name.rsplit("_", 1)[1]),
                 network,
                 definitions,
                 lambda routes, rng=rng, net=network: {

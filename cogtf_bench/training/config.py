@@ -1,4 +1,4 @@
-"""Training settings: ``agents/training.yaml``, one section per profile and job.
+"""Training settings: ``agents/shared/training.yaml``, one section per profile and job.
 
 Schema::
 
@@ -18,9 +18,10 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Literal
 
-from cogtf_bench.configuration import ConfigError, from_mapping, load_yaml
+from cogtf_bench.configuration import ConfigError, from_mapping, load_yaml, profile_section
 
-TRAINING_FILE = "training.yaml"
+TRAINING_FILE = "shared/training.yaml"  # in agents/, beside the model rows' shared bases
+OLD_TRAINING_FILE = "training.yaml"  # agents/training.yaml until the move
 PROFILES = ("quick", "paper")
 JOBS = ("model", "ss", "tl")
 
@@ -90,24 +91,19 @@ def training_config_path() -> Path:
 def load_training_config(
     profile: str, job: str = "model", path: str | Path | None = None, **overrides: object
 ) -> TrainingConfig:
-    """The ``job`` section (model | ss | tl) of ``profile`` in agents/training.yaml.
+    """The ``job`` section (model | ss | tl) of ``profile`` in agents/shared/training.yaml.
 
     ``overrides`` replace single fields (e.g. ``epochs=3`` from the command line).
     """
-    if profile not in PROFILES:
-        raise ConfigError(f"unknown profile {profile!r}; choose one of {', '.join(PROFILES)}")
     if job not in JOBS:
         raise ConfigError(f"unknown training job {job!r}; choose one of {', '.join(JOBS)}")
     path = Path(path) if path is not None else training_config_path()
+    if not path.is_file() and path.name == OLD_TRAINING_FILE and path.parent.name == "agents":
+        raise ConfigError(
+            f"{path} does not exist: the training settings moved to agents/{TRAINING_FILE}"
+        )
     data = load_yaml(path) or {}
-    if not isinstance(data, dict):
-        raise ConfigError(f"{path}: expected a mapping of profiles at the top level")
-    unknown = sorted(str(k) for k in data if k not in PROFILES)
-    if unknown:
-        raise ConfigError(f"{path}: unknown profile(s) {unknown}; valid: {', '.join(PROFILES)}")
-    section = data.get(profile) or {}
-    if not isinstance(section, dict):
-        raise ConfigError(f"{path}: {profile} must be a mapping")
+    section = profile_section(data, profile, str(path), choices=PROFILES)
     bad = sorted(str(k) for k in section if k not in JOBS)
     if bad:
         raise ConfigError(f"{path}: {profile}: unknown job(s) {bad}; valid: {', '.join(JOBS)}")
