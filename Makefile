@@ -5,10 +5,11 @@ PROFILE ?= quick
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: help install test lint format benchmark build-towns build-routes bench clean
+.PHONY: help install test test-fast lint format benchmark build-towns build-routes bench clean
 
 help:
 	@echo "make test        create $(VENV), install cogtf-bench, run the tests"
+	@echo "make test-fast   the tests not marked slow (the inner loop)"
 	@echo "make benchmark   run the study end to end (PROFILE=quick|paper, default quick)"
 	@echo "make lint        ruff check + format check"
 	@echo "make format      ruff format + autofix"
@@ -29,6 +30,9 @@ install: $(STAMP)
 test: $(STAMP)
 	$(BIN)/ruff check cogtf_bench tests
 	$(BIN)/python -m pytest -q
+
+test-fast: $(STAMP)
+	$(BIN)/python -m pytest -q -m "not slow"
 
 lint: $(STAMP)
 	$(BIN)/ruff check cogtf_bench tests

@@ -66,12 +66,7 @@ class EnvConfig:
     sumo_args: list[str] = field(default_factory=list)
 
     def validate(self) -> None:
-        if self.step_length <= 0 or self.step_length > 0.5:
-            raise ConfigError(f"step_length must be in (0, 0.5] s, got {self.step_length}")
-        if self.warmup < 0:
-            raise ConfigError(f"warmup must be >= 0 s, got {self.warmup}")
-        if self.context_radius < 10:
-            raise ConfigError(f"context_radius must be >= 10 m, got {self.context_radius}")
+        validate_timing(self.step_length, self.warmup, self.context_radius)
         towns = available_towns()
         if self.town not in towns:
             raise ConfigError(f"town {self.town!r} is unknown; available towns: {', '.join(towns)}")
@@ -97,6 +92,17 @@ class EnvConfig:
     @property
     def layout_path(self) -> Path:
         return self.town_dir / "layout.json"
+
+
+def validate_timing(step_length: float, warmup: float, context_radius: float) -> None:
+    """The checks every environment config shares: ``step_length`` in (0, 0.5] s, ``warmup``
+    >= 0 s, ``context_radius`` >= 10 m (ConfigError naming the field otherwise)."""
+    if step_length <= 0 or step_length > 0.5:
+        raise ConfigError(f"step_length must be in (0, 0.5] s, got {step_length}")
+    if warmup < 0:
+        raise ConfigError(f"warmup must be >= 0 s, got {warmup}")
+    if context_radius < 10:
+        raise ConfigError(f"context_radius must be >= 10 m, got {context_radius}")
 
 
 def available_towns() -> list[str]:

@@ -159,6 +159,7 @@ class RouteDrivingEnv(gym.Env):
 
     # ------------------------------------------------------------------------------- hooks
     def _plan_route(self, route_id: str) -> DenseRoute:
+        """The 1 m dense route of ``route_id`` (world frame)."""
         raise NotImplementedError
 
     def _start_world(self, seed: int) -> ActorSnapshot:
@@ -172,30 +173,40 @@ class RouteDrivingEnv(gym.Env):
         raise NotImplementedError
 
     def _world_time(self) -> float:
+        """Simulated seconds since the episode started (after the warm-up)."""
         raise NotImplementedError
 
     def _world_running(self) -> bool:
+        """Whether the world can still be read (False once a crashed simulator is closed)."""
         return True
 
     def _outside_route_lanes(self) -> bool:
+        """The ego's centre off the drivable area or on a lane that is not one of the route's."""
         raise NotImplementedError
 
     def _traffic_light_ahead(self) -> dict[str, Any]:
+        """The privileged light state on the route ahead (``info["privileged"]["traffic_light"]``);
+        a world without lights always says proceed."""
         return dict(NO_TRAFFIC_LIGHT)
 
     def _traffic_light_states(self) -> Callable[[str], str]:
+        """A lookup from a traffic-light id to its signal string, for the sensors' lamps."""
         raise NotImplementedError
 
     def _static_objects(self) -> StaticObjects:
+        """The static objects the ego can collide with (``collisions_layout``)."""
         raise NotImplementedError
 
     def _build_scene(self) -> TopDownScene:
+        """The sensor scene (built once, on first use of the sensors or the renderer)."""
         raise NotImplementedError
 
     def _close_world(self) -> None:
+        """Stop the simulator (idempotent)."""
         raise NotImplementedError
 
     def _make_criteria(self, route: DenseRoute) -> crit.RouteCriteria:
+        """The leaderboard criteria of an episode on ``route``."""
         return crit.RouteCriteria(route.points, route.cumulative, config=self.config.criteria)
 
     def _steer_noise(self) -> float:

@@ -12,21 +12,10 @@ from cogtf_bench.data.dataset import DrivingDataset
 from cogtf_bench.data.format import DatasetError, read_manifest, verify_dataset
 from cogtf_bench.geometry import point_to_ego
 
-PROFILE = CollectionProfile(
-    route_sets=[
-        RouteSetSelection(town="Town01", route_set="town01_tiny", routes=2),
-        RouteSetSelection(town="Town05", route_set="town05_short", routes=1, split="val"),
-    ],
-    weathers=["ClearNoon", "WetSunset"],
-    traffic={"vehicles": 10, "pedestrians": 5},
-)
-
 
 @pytest.fixture(scope="module")
-def dataset_root(tmp_path_factory):
-    root = tmp_path_factory.mktemp("data")
-    collect(PROFILE, root, workers=1, log=lambda *_: None)
-    return root
+def dataset_root(tiny_data):
+    return tiny_data  # collected once per session (conftest.py), shared with the training tests
 
 
 def test_collection_writes_complete_runs_and_a_manifest(dataset_root):
@@ -72,7 +61,7 @@ def test_dataset_targets_are_the_recorded_future_poses(dataset_root):
     assert len(val) > 0 and "semantics" not in val[0]
 
 
-def test_interrupted_collection_resumes(dataset_root, tmp_path):
+def test_interrupted_collection_resumes(dataset_root, tiny_profile, tmp_path):
     root = tmp_path / "copy"
     shutil.copytree(dataset_root, root)
     manifest = read_manifest(root)
@@ -83,7 +72,7 @@ def test_interrupted_collection_resumes(dataset_root, tmp_path):
     untouched = root / manifest["runs"][1]["folder"] / "run.json"
     before = untouched.stat().st_mtime_ns
     logs = []
-    collect(PROFILE, root, workers=1, log=logs.append)
+    collect(tiny_profile, root, workers=1, log=logs.append)
     assert not leftover.exists()
     assert (removed / "run.json").is_file()
     assert untouched.stat().st_mtime_ns == before
@@ -113,8 +102,8 @@ def test_missing_manifest_says_how_to_fix(tmp_path):
         DrivingDataset(tmp_path)
 
 
-def test_plan_rotates_weathers_and_rejects_town05_training():
-    jobs = plan_jobs(PROFILE, root=None)
+def test_plan_rotates_weathers_and_rejects_town05_training(tiny_profile):
+    jobs = plan_jobs(tiny_profile, root=None)
     assert [j.key.weather for j in jobs[:2]] == ["ClearNoon", "WetSunset"]
     with pytest.raises(ValueError, match="Town05"):
         CollectionProfile(

@@ -192,6 +192,7 @@ def test_gymnasium_env_checker_passes():
     assert "CHECK_ENV_OK" in result.stdout, result.stderr[-3000:]
 
 
+@pytest.mark.slow
 def test_async_vector_env_with_two_workers():
     code = (
         "import functools, gymnasium, numpy as np\n"

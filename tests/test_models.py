@@ -5,6 +5,7 @@ Quick sizes everywhere except the parameter count, which only constructs the pap
 
 from __future__ import annotations
 
+import math
 from dataclasses import replace
 from pathlib import Path
 
@@ -303,9 +304,11 @@ def test_tl_detector_decode_and_map():
     assert per_class[0] == pytest.approx(0.5) and per_class[2] == pytest.approx(1.0)
 
 
-def test_latency_helpers_run():
+def test_latency_rows_are_consistent():
+    # No timing is asserted (a loaded machine would fail it for the wrong reason, see
+    # docs/benchmarks.md); what is checked is how each row is derived from its measurements.
     config = quick("transfuser")
-    assert measure_latency(config, batch=1, warmup=0, iters=1) > 0
+    assert math.isfinite(measure_latency(config, batch=1, warmup=0, iters=1))
     rows = bench_models(
         "quick",
         names=["early_fusion_ss", "transfuser"],
@@ -315,4 +318,13 @@ def test_latency_helpers_run():
         verbose=False,
     )
     assert [r["config"] for r in rows] == ["transfuser", "early_fusion_ss"]
-    assert rows[0]["ratio_to_transfuser"] == 1.0 and rows[1]["latency_ms"] > 0
+    base, fused = rows
+    assert base["ratio_to_transfuser"] == 1.0
+    assert fused["ratio_to_transfuser"] == pytest.approx(fused["latency_ms"] / base["latency_ms"])
+    for row in rows:
+        assert row["fps"] == pytest.approx(1000.0 / row["latency_ms"])
+        model = build_model(quick(row["config"]))
+        assert row["params_m"] == pytest.approx(count_parameters(model) / 1e6)
+    # The fused SS network is frozen: it adds parameters but no trainable ones.
+    assert fused["params_m"] > base["params_m"]
+    assert fused["trainable_params_m"] < fused["params_m"]

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import math
-import time
 
 import numpy as np
 import pytest
@@ -50,17 +49,6 @@ def test_lane_at_centres_and_off_road(small: RoadNetwork) -> None:
     assert not small.is_sidewalk_at(*_lane_middle(small.lane("e00_01_1")))
 
 
-def test_lane_at_is_fast(small: RoadNetwork) -> None:
-    rng = np.random.default_rng(0)
-    points = rng.uniform([950, 1950], [1350, 2350], size=(20000, 2)).tolist()
-    lane_at = small.lane_at
-    start = time.perf_counter()
-    for x, y in points:
-        lane_at(x, y)
-    per_call = (time.perf_counter() - start) / len(points)
-    assert per_call < 5e-6  # target 3 µs; margin for slow CI machines
-
-
 def test_stop_lines_at_ends_of_signalised_lanes(small: RoadNetwork) -> None:
     assert small.stop_lines
     for line in small.stop_lines:
@@ -91,10 +79,9 @@ def test_load_is_cached(small: RoadNetwork) -> None:
 
 
 @pytest.mark.skipif(not (envs_dir() / "Town05" / "Town05.net.xml").is_file(), reason="no Town05")
-def test_town05_loads_fast() -> None:
-    start = time.perf_counter()
+def test_town05_stop_lines_lie_at_their_lane_ends() -> None:
+    # Load time is not asserted (docs/benchmarks.md: no timed tests); the parse from scratch is.
     network = road_network._build((envs_dir() / "Town05" / "Town05.net.xml").resolve())
-    assert time.perf_counter() - start < 2.0
     assert len(network.stop_lines) > 20
     for line in network.stop_lines[:20]:
         lane = network.lane(line.lane_id)

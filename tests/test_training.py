@@ -13,7 +13,6 @@ import pytest
 import torch
 
 from cogtf_bench.configuration import ConfigError
-from cogtf_bench.data.collection import CollectionProfile, RouteSetSelection, collect
 from cogtf_bench.data.dataset import DrivingDataset, collate
 from cogtf_bench.data.format import DatasetError
 from cogtf_bench.evaluation.model_agent import ModelAgent, load_checkpoint
@@ -21,14 +20,6 @@ from cogtf_bench.models.registry import build_model, model_config_from_mapping
 from cogtf_bench.training import TrainingConfig, load_training_config, train, train_aux
 from cogtf_bench.training.trainer import model_inputs
 
-PROFILE = CollectionProfile(
-    route_sets=[
-        RouteSetSelection(town="Town01", route_set="town01_tiny", routes=2),
-        RouteSetSelection(town="Town05", route_set="town05_short", routes=1, split="val"),
-    ],
-    weathers=["ClearNoon", "WetSunset"],
-    traffic={"vehicles": 10, "pedestrians": 5},
-)
 # A few optimiser steps per epoch, one validation batch: enough to exercise every code path.
 TINY = TrainingConfig(
     epochs=1, batch_size=4, workers=0, max_steps_per_epoch=2, max_val_batches=2, log_every=1
@@ -45,10 +36,8 @@ def one_thread():
 
 
 @pytest.fixture(scope="module")
-def data_root(tmp_path_factory):
-    root = tmp_path_factory.mktemp("data")
-    collect(PROFILE, root, workers=1, log=lambda *_: None)
-    return root
+def data_root(tiny_data):
+    return tiny_data  # collected once per session (conftest.py), shared with the collection tests
 
 
 @pytest.fixture(scope="module")
@@ -110,6 +99,7 @@ def test_checkpoint_round_trip_gives_the_same_outputs(transfuser_run, data_root)
     assert torch.equal(a["waypoints"], b["waypoints"])
 
 
+@pytest.mark.slow
 def test_resume_takes_exactly_the_uninterrupted_steps(data_root, tmp_path):
     # Uninterrupted: 2 epochs. Interrupted: 1 epoch, then resumed to 2 from last.pt.
     # TransFuser has dropout, so the RNG restore matters as much as the data order.
@@ -208,6 +198,7 @@ def test_training_config_errors_name_the_key(tmp_path):
             train("transfuser", tmp_path, tmp_path / "run", device="cuda", training_config=TINY)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("run", ["transfuser", "cogtf", "cilrs"])
 def test_model_agent_drives_from_a_trained_checkpoint(run, runs, transfuser_run, data_root, ss_aux):
     path = runs / run / "last.pt"
@@ -224,5 +215,9 @@ def test_model_agent_drives_from_a_trained_checkpoint(run, runs, transfuser_run,
         "command": 3,
     }
     action = agent.run_step(observation)
-    assert action.shape == (3,) and np.all(np.isfinite(action))
+    assert action.shape == (3,)
     assert -1 <= action[0] <= 1 and 0 <= action[1] <= 1 and 0 <= action[2] <= 1
+    # The checkpoint alone determines the action: a second agent loaded from it (eval mode, the
+    # same weights, a fresh controller) acts identically.
+    again = ModelAgent(checkpoint=path)
+    np.testing.assert_array_equal(again.run_step(observation), action)

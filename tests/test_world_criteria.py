@@ -41,6 +41,7 @@ def set_signals(env, char):
     api.trafficlight.setRedYellowGreenState("g2_2", char * len(state))
 
 
+@pytest.mark.slow
 def test_running_a_red_light_counts_once_and_green_not_at_all(env):
     env.reset(seed=0)
     set_signals(env, "r")
@@ -153,6 +154,7 @@ def test_leaving_the_route_by_30_m_ends_it_as_a_deviation(env):
     assert info["route_record"]["infractions"]["route_dev"]
 
 
+@pytest.mark.slow
 def test_standing_still_times_out_after_0_8_s_per_metre_plus_5_s(env):
     env.reset(seed=0)
     info = hold(env, [0.0, 0.0, 1.0], 10_000)
@@ -162,6 +164,7 @@ def test_standing_still_times_out_after_0_8_s_per_metre_plus_5_s(env):
     assert record["meta"]["duration_game"] == pytest.approx(expected, abs=0.06)
 
 
+@pytest.mark.slow
 def test_standing_still_for_180_s_is_blocked(tmp_path):
     route_file = tmp_path / "straight.xml"
     write_routes(
@@ -179,6 +182,7 @@ def test_standing_still_for_180_s_is_blocked(tmp_path):
         env.close()
 
 
+@pytest.mark.slow
 def test_completing_the_straight_route_on_green_scores_100(env):
     env.reset(seed=0)
     set_signals(env, "G")

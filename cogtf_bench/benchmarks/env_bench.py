@@ -5,13 +5,17 @@ calls on its simulation (the same towns, traffic and ego, nothing read); reset a
 seed and time ``steps`` environment steps driven by the pure-pursuit follower (ego dynamics,
 mirroring, actor reads, every leaderboard criterion, observation and info; no sensors, see
 `bench sensors`). Resets at route ends are not timed. The ratio is
-environment step time over bare SUMO step time (target: at most 2).
+environment step time over bare SUMO step time (target: at most 2). The road network's
+``lane_at`` lookup (called by the outside-route-lanes criterion every step) is timed too, over
+random points of the town (target: 3 µs per call).
 """
 
 from __future__ import annotations
 
 import time
 from dataclasses import dataclass
+
+import numpy as np
 
 from cogtf_bench.control.pure_pursuit import PurePursuitFollower
 from cogtf_bench.env import CogTFEnv
@@ -28,6 +32,7 @@ class EnvBenchResult:
     env_steps_per_s: float
     vehicles: float
     pedestrians: float
+    lane_at_us: float = float("nan")
 
     @property
     def ratio(self) -> float:
@@ -41,6 +46,7 @@ class EnvBenchResult:
             f"bare SUMO steps/s:   {self.sumo_steps_per_s:10.1f}",
             f"environment steps/s: {self.env_steps_per_s:10.1f}  (no sensors)",
             f"ratio env/SUMO step time: {self.ratio:.2f}  (target <= 2.00)",
+            f"road network lane_at: {self.lane_at_us:.2f} µs per call  (target <= 3)",
         ]
 
 
@@ -83,6 +89,7 @@ def run_env_bench(
             env_time += timed_drive(env, route, seed, steps, lambda: None)
     finally:
         env.close()
+    lane_at = time_lane_at(env)
     count = min(routes, len(env.route_ids))
     total = count * steps
     return EnvBenchResult(
@@ -93,4 +100,16 @@ def run_env_bench(
         total / env_time,
         vehicles / count,
         pedestrians / count,
+        lane_at,
     )
+
+
+def time_lane_at(env: CogTFEnv, points: int = 20000, seed: int = 0) -> float:
+    """Mean µs per ``network.lane_at`` call over uniform random points of the town's bounds."""
+    x0, y0, x1, y1 = env.network.bounds
+    xy = np.random.default_rng(seed).uniform([x0, y0], [x1, y1], size=(points, 2)).tolist()
+    lane_at = env.network.lane_at
+    start = time.perf_counter()
+    for x, y in xy:
+        lane_at(x, y)
+    return (time.perf_counter() - start) / points * 1e6

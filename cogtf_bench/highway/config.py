@@ -22,6 +22,7 @@ from typing import Any, Literal
 
 from cogtf_bench.configuration import ConfigError, from_mapping, to_mapping
 from cogtf_bench.criteria import CriteriaConfig
+from cogtf_bench.env_config import validate_timing
 from cogtf_bench.highway.presets import HIGHWAY_PRESETS, ROUTE_SET_SCENARIO, Scenario
 from cogtf_bench.sensors.suite import SensorsConfig
 from cogtf_bench.world.ego import EgoVehicleConfig
@@ -66,12 +67,7 @@ class HighwayEnvConfig:
     roadside_objects: bool = True
 
     def validate(self) -> None:
-        if self.step_length <= 0 or self.step_length > 0.5:
-            raise ConfigError(f"step_length must be in (0, 0.5] s, got {self.step_length}")
-        if self.warmup < 0:
-            raise ConfigError(f"warmup must be >= 0 s, got {self.warmup}")
-        if self.context_radius < 10:
-            raise ConfigError(f"context_radius must be >= 10 m, got {self.context_radius}")
+        validate_timing(self.step_length, self.warmup, self.context_radius)
         expected = ROUTE_SET_SCENARIO.get(self.route_set)
         if expected is None:
             raise ConfigError(

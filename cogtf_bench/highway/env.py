@@ -1,13 +1,15 @@
 """The highway-env Gymnasium environments: highway-env's roads and traffic, cogtf-bench's car,
 sensors and leaderboard criteria.
 
-``gymnasium.make("CogTF-HighwayIntersection-v0")`` / ``"CogTF-HighwayRoundabout-v0"``. The
-interface is :class:`cogtf_bench.env.CogTFEnv`'s, key for key: the same action (steer, throttle,
-brake; CARLA conventions, positive steer turns right), the same observation Dict (``rgb``,
-``lidar``, ``speed``, ``target_point``, ``command``) rendered by the same camera and LiDAR, the
-same ``info`` (``events``, ``time``, ``route_id``, ``route_completion``, ``status``, ``weather``,
-``privileged`` with ``ego``, ``traffic_light``, ``actors``, ``route``), the same reward, and the
-same leaderboard route record at the end (:class:`cogtf_bench.criteria.RouteCriteria`, unchanged).
+``gymnasium.make("CogTF-HighwayIntersection-v0")`` / ``"CogTF-HighwayRoundabout-v0"``. Both
+this environment and :class:`cogtf_bench.env.CogTFEnv` are backends of one core,
+:class:`cogtf_bench.env_core.RouteDrivingEnv`, so the interface is the same, key for key: the
+same action (steer, throttle, brake; CARLA conventions, positive steer turns right), the same
+observation Dict (``rgb``, ``lidar``, ``speed``, ``target_point``, ``command``) rendered by the
+same camera and LiDAR, the same ``info`` (``events``, ``time``, ``route_id``,
+``route_completion``, ``status``, ``weather``, ``privileged`` with ``ego``, ``traffic_light``,
+``actors``, ``route``), the same reward, and the same leaderboard route record at the end
+(:class:`cogtf_bench.criteria.RouteCriteria`, unchanged).
 
 Differences, all due to the simulator (docs/highway.md): no traffic lights (the traffic-light
 state is always "proceed" and the record carries ``"red_light_applicable": false``), no
