@@ -11,6 +11,7 @@ from cogtf_bench.agent_config import load_agent_spec
 from cogtf_bench.benchmarks.study import load_study_profile
 from cogtf_bench.configuration import ConfigError, deep_merge, load_config_file, profile_section
 from cogtf_bench.env_config import EnvConfig, make_env_config
+from cogtf_bench.highway.config import make_highway_config
 from cogtf_bench.models.registry import list_model_configs, load_model_config
 from cogtf_bench.resources import agents_dir
 from cogtf_bench.training.config import load_training_config
@@ -48,6 +49,8 @@ def test_profile_rule_names_what_exists() -> None:
         load_model_config("transfuser", "huge")
     with pytest.raises(ConfigError, match="unknown profile 'huge'; choose one of quick, paper"):
         load_training_config("huge")
+    with pytest.raises(ConfigError, match="no highway-env preset 'Nowhere'; available: Highway"):
+        make_highway_config("Nowhere", None)
 
 
 def test_base_files_are_merged_under_the_row(tmp_path: Path) -> None:

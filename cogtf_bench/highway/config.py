@@ -20,7 +20,7 @@ from collections.abc import Iterable
 from dataclasses import dataclass, field, fields
 from typing import Any, Literal
 
-from cogtf_bench.configuration import ConfigError, from_mapping, to_mapping
+from cogtf_bench.configuration import ConfigError, deep_merge, from_mapping, profile_section
 from cogtf_bench.criteria import CriteriaConfig
 from cogtf_bench.env_config import validate_timing
 from cogtf_bench.highway.presets import HIGHWAY_PRESETS, ROUTE_SET_SCENARIO, Scenario
@@ -101,22 +101,18 @@ def make_highway_config(
         return overrides
     base: dict[str, Any] = {}
     if preset is not None:
-        if preset not in HIGHWAY_PRESETS:
-            raise ConfigError(
-                f"unknown highway-env preset {preset!r}; available: {', '.join(HIGHWAY_PRESETS)}"
-            )
-        base = dict(HIGHWAY_PRESETS[preset])
+        base = profile_section(HIGHWAY_PRESETS, preset, "highway-env presets", "highway-env preset")
     overrides = dict(overrides or {})
     scenario = overrides.get("scenario", base.get("scenario", "intersection"))
     ours = {f.name for f in fields(HighwayEnvConfig)}
     allowed = set(highway_keys or ()) | set(EXTENSION_KEYS.get(scenario, {}))
     highway = dict(base.pop("highway", {}))
     highway.update(overrides.pop("highway", None) or {})
-    merged: dict[str, Any] = dict(base)
     unknown = []
+    own: dict[str, Any] = {}
     for key, value in overrides.items():
         if key in ours:
-            merged[key] = to_mapping(value)
+            own[key] = value
         elif key in allowed:
             highway[key] = value
         else:
@@ -130,6 +126,7 @@ def make_highway_config(
             f"environment; cogtf-bench keys: {', '.join(sorted(ours))}; highway-env keys: "
             f"{', '.join(sorted(allowed))}"
         )
+    merged = deep_merge(base, own)
     merged["highway"] = highway
     where = f"highway-env preset {preset}" if preset else "highway-env config"
     return from_mapping(HighwayEnvConfig, merged, where=where)

@@ -28,7 +28,7 @@ from pathlib import Path
 from typing import Any
 
 from cogtf_bench import criteria as crit
-from cogtf_bench.configuration import ConfigError
+from cogtf_bench.configuration import profile_section
 from cogtf_bench.env_core import RouteDrivingEnv, check_render_mode
 from cogtf_bench.highway.config import HighwayEnvConfig, make_highway_config
 from cogtf_bench.highway.frames import to_highway
@@ -167,11 +167,9 @@ def _scenario_of(preset: str | None, config: Any) -> str:
         return str(config["scenario"])
     if preset is None:
         return "intersection"
-    if preset not in HIGHWAY_PRESETS:
-        raise ConfigError(
-            f"unknown highway-env preset {preset!r}; available: {', '.join(HIGHWAY_PRESETS)}"
-        )
-    return HIGHWAY_PRESETS[preset]["scenario"]
+    return profile_section(HIGHWAY_PRESETS, preset, "highway-env presets", "highway-env preset")[
+        "scenario"
+    ]
 
 
 def write_route_files(folder: str | Path) -> list[Path]:
