@@ -250,6 +250,7 @@ def test_rgb_array_render_is_a_composite(make_env):
         env.close()
 
 
+@pytest.mark.slow
 def test_video_command_writes_an_mp4(tmp_path):
     out = tmp_path / "episode.mp4"
     result = subprocess.run(

@@ -179,6 +179,7 @@ def test_resnet_stage_shapes():
     assert lidar.conv1.weight.shape == (64, 2, 7, 7)
 
 
+@pytest.mark.slow
 def test_imagenet_weights_round_trip(tmp_path: Path):
     source = resnet34()
     with torch.no_grad():
