@@ -21,7 +21,7 @@ monitor                    scenario_runner criterion                   ends the 
 :class:`TimeoutMonitor`    the route's ``Timeout`` behaviour           yes (route_timeout)
 =========================  ==========================================  =======================
 
-Frames and units: world frame x/y in metres (DESIGN.md §3), time in simulated seconds since
+Frames and units: world frame x/y in metres (docs/conventions.md), time in simulated seconds since
 the route started, speed in m/s. Messages use the leaderboard's wording, coordinates rounded to
 3 decimals, z always 0.0 (the stand-in towns are flat).
 
@@ -33,13 +33,15 @@ of the monitor says so. The per-step path uses plain floats and lists (no numpy)
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 
 import numpy as np
 
 from cogtf_bench import scoring
 from cogtf_bench.configuration import ConfigError
+from cogtf_bench.geometry import segments_intersect
+from cogtf_bench.world.road_network import JUNCTION, RoadNetwork
 
 # Leaderboard infraction keys (the record's "infractions" dict), plus the completion event.
 COLLISIONS_LAYOUT = "collisions_layout"
@@ -84,7 +86,7 @@ END_STATUS = {
 }
 
 Contact = tuple[str, str, float, float]  # (other_id, kind, x, y): an actor overlapping the ego
-Crossing = tuple[str, str, str, float, float]  # (tls_id, lane_id, state_char, x, y)
+Crossing = tuple[str, str, str, float, float]  # (light_id, lane_id, state_char, x, y)
 StopViolation = tuple[str, float, float]  # (stop_id, x, y): the env decided the ego ran it
 
 
@@ -137,16 +139,15 @@ def _at(x: float, y: float) -> str:
 class CriteriaConfig:
     """Thresholds of the leaderboard 1.0 criteria; the defaults are the leaderboard's values.
 
-    Timeout: ``seconds_per_metre * dense route length + timeout_offset_s`` (0.8 s/m + 5 s is
-    TransFuser's evaluation setting, DESIGN.md §5).
+    Timeout: ``int(seconds_per_metre * dense route length + timeout_offset_s)`` seconds of
+    elapsed time (``_estimate_route_timeout``; 0.8 s/m + 5 s, docs/design.md §5).
     """
 
     seconds_per_metre: float = 0.8
     timeout_offset_s: float = 5.0
-    # RouteCompletionTest: window of route points examined after the current one. The
-    # leaderboard uses 2; 4 keeps track up to 80 m/s at 20 Hz with 1 m spacing and catches up
-    # quickly after a lag on curves.
-    completion_window: int = 4
+    # RouteCompletionTest: window of route points examined after the current one (WINDOWS_SIZE;
+    # 2 points of 1 m per 0.05 s tick keep track up to 40 m/s, above the ego's top speed).
+    completion_window: int = 2
     completion_percentage: float = 99.0  # completed when RC > this ...
     completion_distance_m: float = 10.0  # ... and the ego is closer than this to the route end
     # InRouteTest: nearest point among the current one and the next ``deviation_window``.
@@ -161,9 +162,11 @@ class CriteriaConfig:
     collision_min_area_m: float = 3.0  # a new collision this close to a registered one: ignored
     collision_max_area_m: float = 5.0  # a registered location farther than this: forgotten
     collision_max_id_time_s: float = 5.0  # the last actor id is ignored for this long
-    # A red crossing of the light counted last is ignored until the ego has progressed this far
-    # along the route (one count per passage; see RedLightMonitor).
-    red_light_passage_m: float = 50.0
+    # RunningRedLightTest: lights whose trigger (stop-line centre) is farther are not checked.
+    red_light_distance_m: float = 15.0
+    # OutsideRouteLanesTest: allowance beyond half the lane width, and its route-point window.
+    outside_allowed_m: float = 1.3
+    outside_window: int = 3
 
     def validate(self) -> None:
         """Raise :class:`ConfigError` on values that make no sense."""
@@ -178,7 +181,7 @@ class CriteriaConfig:
         for name in positive:
             if not getattr(self, name) > 0:
                 raise ConfigError(f"{name} must be > 0, got {getattr(self, name)!r}")
-        for name in ("completion_window", "deviation_window"):
+        for name in ("completion_window", "deviation_window", "outside_window"):
             if getattr(self, name) < 1:
                 raise ConfigError(f"{name} must be >= 1, got {getattr(self, name)!r}")
         if not 0 <= self.completion_percentage <= 100:
@@ -190,11 +193,155 @@ class CriteriaConfig:
             "blocked_speed_mps",
             "collision_min_area_m",
             "collision_max_id_time_s",
-            "red_light_passage_m",
+            "red_light_distance_m",
+            "outside_allowed_m",
             "deviation_max_percentage",
         ):
             if getattr(self, name) < 0:
                 raise ConfigError(f"{name} must be >= 0, got {getattr(self, name)!r}")
+
+
+# --------------------------------------------------------------------------------------------
+# Facts from the road network, computed as CARLA's map queries would give them.
+# --------------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True, slots=True)
+class LanePosition:
+    """Where the ego's centre is on the road network, as ``OutsideRouteLanesTest`` reads it from
+    ``map.get_waypoint(location, project_to_road=True)``.
+
+    ``lane_id`` is the nearest driving lane ("" inside a junction), ``lane_yaw`` its direction
+    at the projection (radians CCW from +x), ``outside`` whether the centre is farther than
+    ``lane_width / 2 + allowance`` from that lane's centre line.
+    """
+
+    lane_id: str
+    is_junction: bool
+    lane_yaw: float
+    outside: bool
+
+
+def _project(shape: np.ndarray, x: float, y: float) -> tuple[float, float]:
+    """(distance from (x, y) to the polyline ``shape``, heading of its nearest segment)."""
+    best, yaw = math.inf, 0.0
+    for (ax, ay), (bx, by) in zip(shape[:-1].tolist(), shape[1:].tolist(), strict=True):
+        dx, dy = bx - ax, by - ay
+        length2 = dx * dx + dy * dy
+        if length2 == 0.0:
+            continue
+        u = min(1.0, max(0.0, ((x - ax) * dx + (y - ay) * dy) / length2))
+        d = math.hypot(ax + u * dx - x, ay + u * dy - y)
+        if d < best:
+            best, yaw = d, math.atan2(dy, dx)
+    return best, yaw
+
+
+def lane_position(network: RoadNetwork, x: float, y: float, allowed_m: float = 1.3) -> LanePosition:
+    """The ego centre's :class:`LanePosition` (world metres). On a lane or inside a junction the
+    raster answers at once; off the road the nearest normal lane is searched, and a point within
+    ``allowed_m`` of a junction's area counts as at that junction (SUMO's internal lanes leave
+    parts of the junction area uncovered, CARLA's junction lanes do not)."""
+    index = network.lane_at(x, y)
+    if index == JUNCTION:
+        return LanePosition("", True, 0.0, False)
+    if index >= 0:
+        lane = network.lanes[index]
+        return LanePosition(lane.id, False, _project(lane.shape, x, y)[1], False)
+    index, _, _ = network.nearest_lane(x, y)
+    lane = network.lanes[index]
+    distance, yaw = _project(lane.shape, x, y)
+    if distance > 0.5 * lane.width + allowed_m:
+        for k in range(8):
+            a = k * math.pi / 4
+            if (
+                network.lane_at(x + allowed_m * math.cos(a), y + allowed_m * math.sin(a))
+                == JUNCTION
+            ):
+                return LanePosition("", True, 0.0, False)
+        return LanePosition(lane.id, False, yaw, True)
+    return LanePosition(lane.id, False, yaw, False)
+
+
+class RedLightGeometry:
+    """``RunningRedLightTest``'s geometry on a SUMO network: which lights the ego's tail crosses.
+
+    A light is one approach of a traffic-light junction: the stop lines of one incoming edge,
+    its trigger the mean of their centres (id ``"<tls_id>:<edge_id>"``). Per step, as the
+    leaderboard: the tail segment runs from ``-0.8 * half_length`` to ``-(half_length + 1 m)``
+    behind the ego's centre along its heading; a light is examined when its trigger is within
+    ``distance_m`` (15 m) of the centre; its lane counts when the tail's far point is in that
+    lane (nearest driving lane when off the road) and the ego heads along it (positive dot
+    product); the tail then crosses the lane's stop line, 0.8 of the lane width centred on the
+    lane end across it. Red or not is :class:`RedLightMonitor`'s call.
+    """
+
+    def __init__(self, network: RoadNetwork, distance_m: float = 15.0):
+        self.network = network
+        self.distance_m = distance_m
+        groups: dict[tuple[str, str], list] = {}
+        for line in network.stop_lines:
+            edge = network.lane(line.lane_id).edge_id
+            groups.setdefault((line.tls_id, edge), []).append(line)
+        self._light_of: dict[str, tuple[str, float, float]] = {}
+        offset = 0.0
+        for (tls_id, edge), lines in groups.items():
+            cx = sum(line.centre[0] for line in lines) / len(lines)
+            cy = sum(line.centre[1] for line in lines) / len(lines)
+            for line in lines:
+                self._light_of[line.lane_id] = (f"{tls_id}:{edge}", cx, cy)
+                offset = max(offset, math.hypot(line.centre[0] - cx, line.centre[1] - cy))
+        self._reach = distance_m + offset
+
+    def light_of(self, lane_id: str) -> tuple[str, float, float]:
+        """(light id, trigger x, trigger y) of the approach a governed lane belongs to."""
+        return self._light_of[lane_id]
+
+    def crossings(
+        self,
+        x: float,
+        y: float,
+        yaw: float,
+        half_length: float,
+        signals: Callable[[str], str],
+        route_links: Mapping[str, int],
+    ) -> list[Crossing]:
+        """``(light_id, lane_id, signal, trigger_x, trigger_y)`` for each light whose stop line
+        the tail crosses at this step. ``signals(tls_id)`` is the junction's SUMO state string;
+        ``signal`` the char of the link the route takes from that lane (``route_links``), or,
+        off the route, red only when every link of the lane is red."""
+        lines = self.network.stop_lines_near(x, y, self._reach)
+        if not lines:
+            return []
+        c, s = math.cos(yaw), math.sin(yaw)
+        close = (x - 0.8 * half_length * c, y - 0.8 * half_length * s)
+        far = (x - (half_length + 1.0) * c, y - (half_length + 1.0) * s)
+        tail_lane: str | None = None
+        found: list[Crossing] = []
+        for line in lines:
+            light_id, lx, ly = self._light_of[line.lane_id]
+            if (lx - x) ** 2 + (ly - y) ** 2 > self.distance_m**2:
+                continue
+            if c * math.cos(line.yaw) + s * math.sin(line.yaw) <= 0.0:
+                continue
+            if tail_lane is None:
+                tail_lane = lane_position(self.network, far[0], far[1]).lane_id
+            if tail_lane != line.lane_id:
+                continue
+            (ax, ay), (bx, by) = line.p0, line.p1
+            mx, my = 0.5 * (ax + bx), 0.5 * (ay + by)
+            hx, hy = 0.4 * (bx - ax), 0.4 * (by - ay)  # 0.4 lane widths each side of the centre
+            if not segments_intersect(close, far, (mx - hx, my - hy), (mx + hx, my + hy)):
+                continue
+            state = signals(line.tls_id)
+            link = route_links.get(line.lane_id)
+            if link is not None:
+                signal = state[link]
+            else:
+                chars = [state[i] for i in line.link_indices]
+                signal = next((ch for ch in chars if ch not in RED_STATES), chars[0])
+            found.append((light_id, line.lane_id, signal, lx, ly))
+        return found
 
 
 # --------------------------------------------------------------------------------------------
@@ -210,10 +357,13 @@ class CollisionMonitor:
 
     1. registered collision locations farther than ``max_area`` (5 m) from the ego are forgotten;
     2. the last collided actor id is forgotten once more than ``max_id_time`` (5 s) has passed
-       since that collision was registered;
-    3. each contact, in the order given: ignored if its actor id equals the last registered id,
+       since the last registered collision (of any kind: a layout hit restarts that clock);
+    3. each contact, in the order given: ignored if its actor id equals the last remembered id,
        or if the ego is within ``min_area`` (3 m, inclusive) of a registered location; otherwise
-       it is a collision, the ego location is registered and the id remembered.
+       it is a collision and the ego location is registered. Its id is remembered only for
+       vehicles and pedestrians: CARLA's map objects all have id 0, which ``CollisionTest``
+       never remembers, so layout hits are de-duplicated by the distance rule alone and do not
+       displace the vehicle or pedestrian met before.
 
     As in CARLA, the *ego* location is registered and compared, not the contact point, so two
     contacts in the same step count once (the second is within 0 m of the first's location).
@@ -264,8 +414,9 @@ class CollisionMonitor:
             if any((p[0] - x) ** 2 + (p[1] - y) ** 2 <= min2 for p in self.registered):
                 continue
             self.registered.append((x, y))
-            self.last_id = other_id
             self.last_time = t
+            if key != COLLISIONS_LAYOUT:
+                self.last_id = other_id
             self.count += 1
             message = (
                 f"Agent collided against object with type={kind} and id={other_id} at {_at(x, y)}"
@@ -275,49 +426,43 @@ class CollisionMonitor:
 
 
 class RedLightMonitor:
-    """Red-light infractions from the stop-line crossings the environment detects.
+    """scenario_runner ``RunningRedLightTest``'s counting, fed the crossings of
+    :class:`RedLightGeometry` (which does its geometry).
 
-    A crossing counts when the SUMO state of the link the ego takes is red (``'r'``) or
-    red-yellow (``'u'``); yellow is not an infraction, as in CARLA. The leaderboard ignores a
-    red light whose id equals the last one run, forever; that merges a genuine second passage on
-    a route that loops back through a junction. Here a crossing of the same ``tls_id`` as the
-    last counted one is ignored only until the ego has progressed ``passage_m`` metres along the
-    route since it was counted; that still counts one per passage when the ego crosses two stop
-    lines of one light (e.g. changing lanes at the line).
+    A crossing counts when the signal of the lane the ego's tail is in is red: SUMO's ``'r'``,
+    or ``'u'`` (red-yellow, SUMO's last red second before green; CARLA's cycle has no such state
+    and shows red then). Yellow is not an infraction (CARLA counts ``TrafficLightState.Red``
+    only). A light equal to the last one counted is skipped, as the leaderboard skips
+    ``_last_red_light_id``: one count per light until another light is run. A light is one
+    approach of a SUMO traffic-light junction (the lanes of one incoming edge), as each CARLA
+    traffic-light actor governs one approach.
     """
 
-    def __init__(self, passage_m: float = 50.0):
-        self._passage_m = passage_m
+    def __init__(self):
         self.last_id: str | None = None
-        self._last_progress = 0.0
         self.count = 0
 
     def step(
         self,
         t: float,
-        progress_m: float,
         crossings: Sequence[Crossing],
         events: list[CriteriaEvent] | None = None,
     ) -> list[CriteriaEvent]:
-        """``progress_m``: metres of route passed so far (for the passage rule)."""
         if events is None:
             events = []
-        for tls_id, _lane_id, state, x, y in crossings:
-            if state not in RED_STATES:
+        for light_id, _lane_id, state, x, y in crossings:
+            if light_id == self.last_id or state not in RED_STATES:
                 continue
-            if tls_id == self.last_id and progress_m - self._last_progress < self._passage_m:
-                continue
-            self.last_id = tls_id
-            self._last_progress = progress_m
+            self.last_id = light_id
             self.count += 1
             events.append(
                 CriteriaEvent(
                     RED_LIGHT,
-                    f"Agent ran a red light {tls_id} at {_at(x, y)}",
+                    f"Agent ran a red light {light_id} at {_at(x, y)}",
                     t,
                     x,
                     y,
-                    tls_id,
+                    light_id,
                     "traffic_light",
                 )
             )
@@ -443,30 +588,83 @@ class RouteProgress:
 class OutsideLanesMonitor:
     """scenario_runner ``OutsideRouteLanesTest``: share of the completed route driven outside.
 
-    The environment says each step whether the ego is outside its route lanes (off the drivable
-    area, or on a lane that is not the route's / drives the wrong way). As in scenario_runner
-    the distances are *route progress*, not odometer distance: the metres of route passed at a
-    step count as "outside" when the ego is outside at that step, and the percentage is
-    ``outside / route distance completed * 100`` (the leaderboard's denominator is the completed
-    route, not the whole route length; its message says "% of the completed route"). The single
-    event is issued when the route ends (``finish``), and the penalty factor is
-    ``1 - percentage / 100``. The odometer distance outside is kept too (``outside_odometer_m``)
-    for diagnostics.
+    Per step the ego is *outside* when its centre is farther than ``lane_width / 2 + 1.3 m``
+    from the nearest driving lane (``LanePosition.outside``; the towns have no parking lanes),
+    and on a *wrong lane* by the leaderboard's toggle (:meth:`_wrong_lane`): entering a lane
+    from a junction against its direction (more than 120° off), or a lane change whose lane
+    direction jumps by 150°-210° (toggles: going onto the opposite lane and coming back).
+    Junction interiors are never wrong. Either makes the step's route progress count as outside.
+
+    The distances are the leaderboard's: an own index over the dense route, advanced over the
+    next ``window`` (3) points whose ``dot(ego - point, direction) > 0``, adding the straight
+    distance between the points passed; the percentage is ``outside / completed * 100`` and the
+    penalty factor ``1 - percentage / 100``. The single event is issued when the route ends
+    (``finish``). A plain bool instead of a :class:`LanePosition` is taken as the step's
+    outside-or-wrong flag (environments without a lane graph). ``outside_odometer_m`` keeps the
+    odometer metres outside, for diagnostics.
     """
 
-    def __init__(self):
+    MAX_VEHICLE_ANGLE = 120.0  # degrees between the ego's yaw and the lane entered from a junction
+    MAX_WAYPOINT_ANGLE = 150.0  # degrees of lane-direction change that toggles "wrong lane"
+
+    def __init__(self, route: RouteProgress, window: int = 3):
+        self._route = route  # shares the point and direction lists
+        self._window = window
+        self.index = 0
         self.total_m = 0.0
         self.outside_m = 0.0
         self.outside_odometer_m = 0.0
+        self.outside_active = False
+        self.wrong_lane_active = False
+        self._last_lane: str | None = None
+        self._previous: LanePosition | None = None
 
     @property
     def percentage(self) -> float:
         return 100.0 * self.outside_m / self.total_m if self.total_m > 0 else 0.0
 
-    def step(self, progress_delta_m: float, distance_m: float, outside: bool) -> None:
-        self.total_m += progress_delta_m
-        if outside:
-            self.outside_m += progress_delta_m
+    def _wrong_lane(self, position: LanePosition, yaw: float) -> None:
+        previous = self._previous or position  # the leaderboard starts from the ego's waypoint
+        if position.is_junction:
+            self.wrong_lane_active = False
+        elif position.lane_id != self._last_lane:
+            if previous.is_junction:
+                angle = math.degrees(position.lane_yaw - yaw) % 360.0
+                limit = self.MAX_VEHICLE_ANGLE
+                self.wrong_lane_active = not (angle < limit or angle > 360.0 - limit)
+            else:
+                angle = math.degrees(previous.lane_yaw - position.lane_yaw) % 360.0
+                limit = self.MAX_WAYPOINT_ANGLE
+                if limit <= angle <= 360.0 - limit:
+                    self.wrong_lane_active = not self.wrong_lane_active
+                else:
+                    self.wrong_lane_active = False
+        self._last_lane = position.lane_id
+        self._previous = position
+
+    def step(
+        self, x: float, y: float, yaw: float, position: LanePosition | bool, distance_m: float
+    ) -> None:
+        """One step: ego centre (m) and yaw (rad) in the world frame, where it is on the
+        network, and the odometer metres of the step."""
+        if isinstance(position, LanePosition):
+            self.outside_active = position.outside
+            self._wrong_lane(position, yaw)
+            active = self.outside_active or self.wrong_lane_active
+        else:
+            active = bool(position)
+        r = self._route
+        px, py, dx, dy = r.px, r.py, r.dx, r.dy
+        start = self.index
+        for k in range(start + 1, min(start + self._window + 1, r.n)):
+            if (x - px[k]) * dx[k] + (y - py[k]) * dy[k] > 0:
+                cur = self.index
+                passed = math.hypot(px[k] - px[cur], py[k] - py[cur])
+                self.index = k
+                self.total_m += passed
+                if active:
+                    self.outside_m += passed
+        if active:
             self.outside_odometer_m += distance_m
 
     def finish(
@@ -551,13 +749,26 @@ class BlockedMonitor:
 
 
 class TimeoutMonitor:
-    """The route's ``Timeout`` behaviour: times out when ``t > timeout_s``."""
+    """The route's ``TimeOut`` behaviour: times out when the elapsed time exceeds ``timeout_s``.
+
+    Elapsed time is 0 at the first step (``SimulationTimeCondition`` takes its start time on
+    the tree's first tick), so a route of timeout T ends at the first step more than T after
+    the first one.
+    """
 
     def __init__(self, timeout_s: float):
         self.timeout_s = timeout_s
+        self.start_time: float | None = None
 
     def step(self, t: float) -> bool:
-        return t > self.timeout_s
+        if self.start_time is None:
+            self.start_time = t
+        return t - self.start_time > self.timeout_s
+
+
+def route_timeout_s(dense_length_m: float, config: CriteriaConfig) -> int:
+    """``_estimate_route_timeout``: ``int(0.8 s/m * dense length + 5 s)`` (int truncates)."""
+    return int(config.seconds_per_metre * dense_length_m + config.timeout_offset_s)
 
 
 # --------------------------------------------------------------------------------------------
@@ -570,8 +781,8 @@ class RouteCriteria:
 
     ``points`` (N, 2) and ``cumulative`` (N,) are the dense (1 m) route in world metres.
     ``route_length`` is the record's ``meta.route_length`` (the leaderboard computes it along the
-    route's keypoints; pass the value to report, default the dense length). The timeout uses the
-    dense length: ``config.seconds_per_metre * cumulative[-1] + config.timeout_offset_s``.
+    route's keypoints, :func:`scoring.keypoint_route_length`; default the dense length). The
+    timeout uses the dense length: :func:`route_timeout_s`.
 
     Call :meth:`step` once per simulation step; when the env stops a route that no criterion
     ended, call :meth:`finish` for the end-of-route event; :meth:`record` gives the record.
@@ -597,9 +808,9 @@ class RouteCriteria:
         self.collisions = CollisionMonitor(
             config.collision_min_area_m, config.collision_max_area_m, config.collision_max_id_time_s
         )
-        self.red_lights = RedLightMonitor(config.red_light_passage_m)
+        self.red_lights = RedLightMonitor()
         self.stop_signs = StopSignMonitor()
-        self.outside_lanes = OutsideLanesMonitor()
+        self.outside_lanes = OutsideLanesMonitor(self.progress, config.outside_window)
         self.in_route = InRouteMonitor(
             self.progress,
             config.deviation_window,
@@ -608,12 +819,11 @@ class RouteCriteria:
             config.deviation_max_percentage,
         )
         self.blocked = BlockedMonitor(config.blocked_speed_mps, config.blocked_time_s)
-        self.timeout = TimeoutMonitor(
-            config.seconds_per_metre * self.progress.total + config.timeout_offset_s
-        )
+        self.timeout = TimeoutMonitor(route_timeout_s(self.progress.total, config))
         self.events: list[CriteriaEvent] = []
         self.done = False
         self.reason = ""  # "route_completed", "route_dev", "vehicle_blocked" or "route_timeout"
+        self.reasons: list[str] = []  # every route-ending criterion of the last step
         self.distance_driven_m = 0.0
         self.time = 0.0
         self._x = float(self.progress.px[0])
@@ -629,10 +839,11 @@ class RouteCriteria:
         y: float,
         speed: float,
         distance: float = 0.0,
-        outside_lanes: bool = False,
+        outside_lanes: LanePosition | bool = False,
         contacts: Sequence[Contact] = (),
         red_light_crossings: Sequence[Crossing] = (),
         stop_violations: Sequence[StopViolation] = (),
+        yaw: float = 0.0,
     ) -> list[CriteriaEvent]:
         """Feed one simulation step; returns the events new at this step (usually empty).
 
@@ -641,16 +852,21 @@ class RouteCriteria:
             x, y: ego position in the world frame, metres (the bounding-box centre).
             speed: ego speed, m/s (>= 0).
             distance: metres the ego travelled during this step (odometer; used for
-                ``distance_driven_m`` and the per-km rates).
-            outside_lanes: whether the ego is outside its route lanes at this step.
+                ``distance_driven_m`` and the per-km-driven rates).
+            outside_lanes: the ego centre's :class:`LanePosition` (:func:`lane_position`), or
+                a bool saying whether it is outside its route lanes at this step.
             contacts: ``(other_id, kind, x, y)`` for every actor overlapping the ego at this step,
                 kind in ``"vehicle" | "pedestrian" | "layout"``, x/y the contact point.
-            red_light_crossings: ``(tls_id, lane_id, state_char, x, y)`` for each stop line the
-                ego crossed at this step, state_char the SUMO state of the link it takes and x/y
-                the position to report (stop line or signal).
+            red_light_crossings: ``(light_id, lane_id, state_char, x, y)`` for each light whose
+                stop line the ego's tail crosses at this step (:class:`RedLightGeometry`).
             stop_violations: ``(stop_id, x, y)`` for each stop sign the env decided was run.
+            yaw: ego heading, radians CCW from +x (for the wrong-lane rule).
 
-        After the route has ended (``done``) further calls do nothing and return ``[]``.
+        Every criterion is updated at every step, in the leaderboard's order; when several
+        route-ending ones fire at the same step, all their events are recorded, and the status
+        follows ``compute_route_statistics``: completed if the route was completed, else the
+        last failure in the order timeout, deviation, blocked. After the route has ended
+        (``done``) further calls do nothing and return ``[]``.
         """
         if self.done:
             return []
@@ -659,36 +875,38 @@ class RouteCriteria:
         self._x = x
         self._y = y
         self.distance_driven_m += distance
-        self.collisions.step(t, x, y, contacts, events)
         progress = self.progress
-        delta = progress.step(x, y)
-        self.outside_lanes.step(delta, distance, outside_lanes)
+        progress.step(x, y)
+        self.outside_lanes.step(x, y, yaw, outside_lanes, distance)
+        self.collisions.step(t, x, y, contacts, events)
         if red_light_crossings:
-            self.red_lights.step(
-                t, progress.cumulative[progress.index], red_light_crossings, events
-            )
+            self.red_lights.step(t, red_light_crossings, events)
         if stop_violations:
             self.stop_signs.step(t, stop_violations, events)
-        # The in-route tracker follows the ego even after completion is decided, but a completed
-        # route ends as completed (the leaderboard's status says "Completed" when the target was
-        # reached, whatever else happened at that tick).
         deviated = self.in_route.step(x, y)
+        blocked = self.blocked.step(t, speed)
+        timed_out = self.timeout.step(t)
+        ends = []
         if progress.completed:
-            self._end(ROUTE_COMPLETED, "Destination was successfully reached", events)
-        elif deviated:
-            self._end(ROUTE_DEV, f"Agent deviated from the route at {_at(x, y)}", events)
-        elif self.blocked.step(t, speed):
-            self._end(VEHICLE_BLOCKED, f"Agent got blocked at {_at(x, y)}", events)
-        elif self.timeout.step(t):
-            self._end(ROUTE_TIMEOUT, "Route timeout.", events)
+            ends.append((ROUTE_COMPLETED, "Destination was successfully reached"))
+        if timed_out:
+            ends.append((ROUTE_TIMEOUT, "Route timeout."))
+        if deviated:
+            ends.append((ROUTE_DEV, f"Agent deviated from the route at {_at(x, y)}"))
+        if blocked:
+            ends.append((VEHICLE_BLOCKED, f"Agent got blocked at {_at(x, y)}"))
+        if ends:
+            self._end(ends, events)
         if events:
             self.events.extend(events)
         return events
 
-    def _end(self, reason: str, message: str, events: list[CriteriaEvent]) -> None:
+    def _end(self, ends: list[tuple[str, str]], events: list[CriteriaEvent]) -> None:
         self.done = True
-        self.reason = reason
-        events.append(CriteriaEvent(reason, message, self.time, self._x, self._y))
+        self.reasons = [reason for reason, _ in ends]
+        self.reason = ROUTE_COMPLETED if self.progress.completed else self.reasons[-1]
+        for reason, message in ends:
+            events.append(CriteriaEvent(reason, message, self.time, self._x, self._y))
         self._finish_into(events)
 
     def finish(self) -> list[CriteriaEvent]:

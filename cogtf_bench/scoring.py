@@ -1,6 +1,6 @@
 """CARLA leaderboard 1.0 scoring: route records, global aggregation and the results file.
 
-Per route (DESIGN.md §5)::
+Per route (docs/design.md §5)::
 
     R  = route completion, percent (100 when completed)
     P  = prod_j p_j ** n_j * (1 - outside_route_lanes_percentage / 100)
@@ -8,13 +8,16 @@ Per route (DESIGN.md §5)::
 
 with p = 0.50 pedestrian, 0.60 vehicle, 0.65 layout collision, 0.70 red light, 0.80 stop sign.
 Over routes x repetitions the global DS, RC and IP are plain means (global DS != RC * IP), with
-sample standard deviations, and infractions per km are total counts over total km driven.
+sample standard deviations; the global ``infractions`` are the leaderboard's (per route, count per
+completed km, summed over routes), ``infractions_per_km_driven`` the report's (total counts over
+total odometer km). docs/conventions.md lists where this module departs from leaderboard 1.0.
 
 The results file is the leaderboard 1.0 checkpoint JSON (``statistics_manager.py`` /
 ``checkpoint_tools.py``), so existing leaderboard tools read it::
 
     {"_checkpoint": {"global_record": {...}, "progress": [done, total], "records": [...]},
-     "entry_status": "Started" | "Finished" | "Crashed", "eligible": bool,
+     "entry_status": "Started" | "Finished" | "Finished with agent errors" | "Crashed" | ...,
+     "eligible": bool,
      "sensors": [...], "values": ["%.3f", ...], "labels": [...]}
 """
 
@@ -62,6 +65,7 @@ STATUS_BLOCKED = "Failed - Agent got blocked"
 STATUS_TIMED_OUT = "Failed - Agent timed out"
 STATUS_SIMULATION_CRASHED = "Failed - Simulation crashed"
 STATUS_AGENT_CRASHED = "Failed - Agent crashed"
+STATUS_AGENT_SETUP = "Failed - Agent couldn't be set up"
 STATUSES = (
     STATUS_COMPLETED,
     STATUS_FAILED,
@@ -70,17 +74,19 @@ STATUSES = (
     STATUS_TIMED_OUT,
     STATUS_SIMULATION_CRASHED,
     STATUS_AGENT_CRASHED,
+    STATUS_AGENT_SETUP,
 )
-CRASH_STATUSES = (STATUS_SIMULATION_CRASHED, STATUS_AGENT_CRASHED)
+CRASH_STATUSES = (STATUS_SIMULATION_CRASHED, STATUS_AGENT_CRASHED, STATUS_AGENT_SETUP)
 
-ENTRY_STATUSES = ("Started", "Finished", "Crashed")
-# What leaderboard 1.0 itself may also write; accepted when loading a file.
-_KNOWN_ENTRY_STATUSES = ENTRY_STATUSES + (
-    "Finished with missing data",
+ENTRY_STATUSES = (
+    "Started",
+    "Finished",
     "Finished with agent errors",
-    "Rejected",
-    "Invalid",
+    "Finished with missing data",
+    "Crashed",
 )
+# What leaderboard 1.0 itself may also write; accepted when loading a file.
+_KNOWN_ENTRY_STATUSES = ENTRY_STATUSES + ("Rejected", "Invalid")
 
 LABELS = [
     "Avg. driving score",
@@ -97,8 +103,7 @@ LABELS = [
     "Agent blocked",
 ]
 
-# The leaderboard clamps a route's km to 1 m so that a route with no progress does not divide
-# by zero; the same floor is applied to the total here.
+# The per-km-driven rates divide by at least 1 m (a run that never moved has no rate).
 _MIN_KM = 0.001
 
 
@@ -146,9 +151,9 @@ def route_record(
     Args:
         route_id: the route's id (the leaderboard writes e.g. ``"RouteScenario_3"``).
         index: position of this run in the route x repetition list (unique per run).
-        status: one of :data:`STATUSES`. A crashed route (:data:`CRASH_STATUSES`) scores
-            R = 0 and DS = 0; its P is computed from the infractions it had (1.0 when none), as
-            the leaderboard does for a simulation crash.
+        status: one of :data:`STATUSES`. A route whose agent or simulation crashed mid-run
+            keeps the R and P it had reached, as ``compute_route_statistics`` reads the
+            criteria then (:func:`crashed_record` is for runs that never started).
         infractions: message lists per infraction key (missing keys are empty).
         route_completion: R in percent.
         route_length: metres, written to ``meta.route_length``.
@@ -168,7 +173,7 @@ def route_record(
     lists = {key: [str(m) for m in infractions.get(key, ())] for key in INFRACTION_KEYS}
     counts = {key: len(messages) for key, messages in lists.items()}
     penalty = infraction_penalty(counts, outside_lanes_percentage)
-    score_route = 0.0 if status in CRASH_STATUSES else float(route_completion)
+    score_route = float(route_completion)
     meta: dict[str, Any] = {
         "route_length": float(route_length),
         "duration_game": float(duration_game),
@@ -202,8 +207,10 @@ def crashed_record(
     duration_system: float = 0.0,
     infractions: Mapping[str, Sequence[str]] | None = None,
 ) -> dict:
-    """The record of a route whose simulation or agent crashed: R = 0, DS = 0, recorded so that
-    the evaluation goes on and the mean counts it."""
+    """The record of a route run that never started (the agent could not be set up, the
+    simulation could not load the route): R = 0, P = 1, DS = 0, as the leaderboard records it
+    when no scenario was running; recorded so that the evaluation goes on and the mean counts
+    it. ``route_length`` is the keypoint length (:func:`keypoint_route_length`)."""
     if status not in CRASH_STATUSES:
         raise ValueError(f"crashed_record status must be one of {list(CRASH_STATUSES)}")
     return route_record(
@@ -218,6 +225,15 @@ def crashed_record(
         0.0,
         0.0,
     )
+
+
+def keypoint_route_length(keypoints: Sequence[Sequence[float]]) -> float:
+    """``compute_route_length``: the polyline length through the route's keypoints, metres
+    (world x, y; the towns are flat, so z adds nothing)."""
+    total = 0.0
+    for (x0, y0, *_), (x1, y1, *_) in zip(keypoints[:-1], keypoints[1:], strict=True):
+        total += math.hypot(x1 - x0, y1 - y0)
+    return total
 
 
 def record_distance_km(record: Mapping[str, Any]) -> float:
@@ -248,20 +264,36 @@ def _sample_std(values: Sequence[float]) -> float:
     return math.sqrt(sum((v - mean) ** 2 for v in values) / (len(values) - 1))
 
 
+def leaderboard_infractions(records: Sequence[Mapping[str, Any]]) -> dict[str, float]:
+    """``compute_global_statistics``' infractions: per key, the sum over routes of
+    ``count / (score_route / 100 * route_length / 1000)``, routes with R = 0 skipped (the
+    leaderboard's "the vehicle hasn't moved" rule)."""
+    out = dict.fromkeys(INFRACTION_KEYS, 0.0)
+    for r in records:
+        completed_km = float(r["scores"]["score_route"]) / 100 * float(r["meta"]["route_length"])
+        completed_km /= 1000.0
+        if completed_km <= 0:  # R = 0 (or a zero-length route, where the leaderboard divides by 0)
+            continue
+        for key in INFRACTION_KEYS:
+            out[key] += len(r["infractions"][key]) / completed_km
+    return out
+
+
 def global_record(records: Sequence[Mapping[str, Any]]) -> dict:
     """The leaderboard 1.0 ``global_record`` over route records (routes x repetitions).
 
     - ``scores``: plain means of score_route (RC), score_penalty (IP), score_composed (DS) over
-      the records given (so DS != RC * IP); ``scores_std_dev``: their sample standard deviations.
-    - ``infractions``: per infraction key, *total count over total km driven*. Leaderboard 1.0
-      summed per-route rates instead (and TransFuser's copy was off by 100x); that over-weights
-      short routes with little progress. Km per route come from :func:`record_distance_km`;
-      the total is floored at 1 m.
-    - extras: ``infractions_total`` (counts), ``infractions_per_route`` (mean count per record:
-      the paper's red-light column is ``infractions_per_route["red_light"]`` with
-      ``infractions["red_light"]`` per km in brackets), ``meta.distance_driven_km``,
-      ``meta.num_records`` and ``meta.exceptions`` ([route_id, index, status] of every record not
-      completed, as the leaderboard).
+      the records given (so DS != RC * IP); ``scores_std_dev``: their sample standard deviations
+      (0.0 for one record, where the leaderboard writes "NaN").
+    - ``infractions``: the leaderboard's figures (:func:`leaderboard_infractions`).
+    - ``meta``: ``total_length`` (sum of route_length), ``duration_game``, ``duration_system``
+      (sums), ``exceptions`` ([route_id, index, status] of every record not completed, present
+      only when there is one, as the leaderboard), plus ``distance_driven_km`` and
+      ``num_records``.
+    - extras: ``infractions_per_km_driven`` (per key, total count over total odometer km from
+      :func:`record_distance_km`, floored at 1 m: the report's rate), ``infractions_total``
+      (counts) and ``infractions_per_route`` (mean count per record: the paper's red-light
+      column is ``infractions_per_route["red_light"]``).
     """
     count = len(records)
     columns = {key: [float(r["scores"][key]) for r in records] for key in SCORE_KEYS}
@@ -270,17 +302,25 @@ def global_record(records: Sequence[Mapping[str, Any]]) -> dict:
     exceptions = [
         [r["route_id"], r["index"], r["status"]] for r in records if r["status"] != STATUS_COMPLETED
     ]
+    meta: dict[str, Any] = {
+        "total_length": sum(float(r["meta"]["route_length"]) for r in records),
+        "duration_game": sum(float(r["meta"].get("duration_game", 0.0)) for r in records),
+        "duration_system": sum(float(r["meta"].get("duration_system", 0.0)) for r in records),
+        "distance_driven_km": km,
+        "num_records": count,
+    }
+    if exceptions:
+        meta["exceptions"] = exceptions
     return {
         "index": -1,
         "route_id": -1,
         "status": STATUS_FAILED if exceptions else STATUS_COMPLETED,
-        "infractions": {key: totals[key] / max(km, _MIN_KM) for key in INFRACTION_KEYS},
+        "infractions": leaderboard_infractions(records),
         "scores": {key: _mean(columns[key]) for key in SCORE_KEYS},
         "scores_std_dev": {key: _sample_std(columns[key]) for key in SCORE_KEYS},
-        "meta": {
-            "exceptions": exceptions,
-            "distance_driven_km": km,
-            "num_records": count,
+        "meta": meta,
+        "infractions_per_km_driven": {
+            key: totals[key] / max(km, _MIN_KM) for key in INFRACTION_KEYS
         },
         "infractions_total": totals,
         "infractions_per_route": {
@@ -326,13 +366,19 @@ def build_results(
 ) -> dict:
     """The full checkpoint JSON for ``records`` out of ``total`` planned route runs.
 
-    Records are sorted by index. ``entry_status`` defaults to "Finished" when every planned run
-    has a record and "Started" otherwise; pass "Crashed" when the evaluation itself died.
-    ``eligible`` is true only for a finished entry.
+    Records are sorted by index. ``entry_status`` defaults, once every planned run has a record,
+    to ``save_global_record``'s: "Finished with agent errors" when a route status names the agent
+    (any "Failed - Agent ..."), else "Finished"; before that "Started". Pass "Crashed" when the
+    evaluation itself died. ``eligible`` is true for the two finished states, as there.
     """
     records = sorted((dict(r) for r in records), key=_sort_key)
     if entry_status is None:
-        entry_status = "Finished" if len(records) >= total else "Started"
+        if len(records) < total:
+            entry_status = "Started"
+        elif any("Agent" in str(r["status"]) for r in records):
+            entry_status = "Finished with agent errors"
+        else:
+            entry_status = "Finished"
     if entry_status not in ENTRY_STATUSES:
         raise ValueError(
             f"entry_status must be one of {list(ENTRY_STATUSES)}, got {entry_status!r}"
@@ -346,7 +392,7 @@ def build_results(
         results["values"] = _values(g)
         results["labels"] = list(LABELS)
     results["entry_status"] = entry_status
-    results["eligible"] = entry_status == "Finished"
+    results["eligible"] = entry_status in ("Finished", "Finished with agent errors")
     return results
 
 

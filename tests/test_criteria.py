@@ -83,10 +83,10 @@ def test_completion_needs_to_be_within_10_m_of_the_end():
 
 
 def test_route_shorter_window_loses_track_of_a_teleporting_ego():
-    # The completion window (4 points) cannot jump 10 m in one step: the index stays near.
+    # The completion window (2 points, as the leaderboard) cannot jump 10 m in one step.
     crit = straight(100)
     crit.step(0.05, 10.5, 0.0, 10.0)
-    assert crit.route_index == 4
+    assert crit.route_index == 2
 
 
 # -- early ends -------------------------------------------------------------------------------
@@ -143,15 +143,49 @@ def test_moving_resets_the_blocked_clock():
 
 def test_timeout_is_0_8_s_per_metre_plus_5_s():
     crit = straight(100)
-    assert crit.timeout_s == pytest.approx(0.8 * 100 + 5)  # 85 s
-    t, _ = drive_to(crit, 10.5, 0.0)
-    assert crit.step(85.0, 10.5, 0.0, 1.0) == []
-    events = crit.step(85.05, 10.5, 0.0, 1.0)
+    assert crit.timeout_s == 85  # int(0.8 * 100 + 5)
+    t, _ = drive_to(crit, 10.5, 0.0)  # first step at t = 0.05: elapsed 0 there
+    assert crit.step(85.05, 10.5, 0.0, 1.0) == []  # elapsed 85.0, not > 85
+    events = crit.step(85.1, 10.5, 0.0, 1.0)
     assert [e.kind for e in events] == ["route_timeout"]
     assert events[0].message == "Route timeout."
-    record = crit.record("r", 3, 85.05, 2.0)
+    record = crit.record("r", 3, 85.1, 2.0)
     assert record["status"] == "Failed - Agent timed out"
     assert record["scores"]["score_route"] == pytest.approx(10.0)
+    assert record["infractions"]["route_timeout"] == ["Route timeout."]
+
+
+def test_timeout_truncates_like_estimate_route_timeout():
+    # A 100.99 m dense route: int(0.8 * 100.99 + 5) = int(85.792) = 85 s, counted from the
+    # first step (the leaderboard's TimeOut takes its start time on the tree's first tick).
+    xs = np.arange(101, dtype=float)
+    xs[-1] = 100.99
+    points = np.stack([xs, np.zeros_like(xs)], axis=1)
+    crit = C.RouteCriteria(points, xs.copy())
+    assert crit.progress.total == pytest.approx(100.99)
+    assert crit.timeout_s == 85
+    assert crit.step(1.0, 0.5, 0.0, 1.0) == []  # the first step: elapsed 0
+    assert crit.step(85.95, 0.5, 0.0, 1.0) == []  # elapsed 84.95
+    assert [e.kind for e in crit.step(86.05, 0.5, 0.0, 1.0)] == ["route_timeout"]  # 85.05
+
+
+def test_route_ending_criteria_on_the_same_step_are_all_recorded():
+    # Timeout and deviation fire on one step: both recorded, the status is the deviation
+    # (compute_route_statistics sets "timed out" first, the criteria's events then override).
+    crit = straight(100, seconds_per_metre=0.1, timeout_offset_s=0.0)  # 10 s
+    crit.step(0.05, 0.5, 0.0, 5.0)
+    events = crit.step(10.1, 0.5, 40.0, 5.0)
+    assert [e.kind for e in events] == ["route_timeout", "route_dev"]
+    record = crit.record("r", 0, 10.1, 1.0)
+    assert record["status"] == "Failed - Agent deviated from the route"
+    assert record["infractions"]["route_timeout"] == ["Route timeout."]
+    assert len(record["infractions"]["route_dev"]) == 1
+    # Completion and timeout on one step: completed, and the timeout is in the record too.
+    crit = straight(20, seconds_per_metre=0.1, timeout_offset_s=0.0)  # 2 s
+    drive_to(crit, 18.5, 0.0)  # 37 steps: t = 1.85
+    assert [e.kind for e in crit.step(2.1, 20.2, 0.0, 5.0)] == ["route_completed", "route_timeout"]
+    record = crit.record("r", 0, 2.1, 1.0)
+    assert record["status"] == "Completed" and record["scores"]["score_route"] == 100.0
     assert record["infractions"]["route_timeout"] == ["Route timeout."]
 
 
@@ -232,6 +266,30 @@ def test_collision_area_is_forgotten_beyond_5_m():
     assert len(mon.step(5.0, 1.0, 0.0, [("veh2", "vehicle", 1, 0)])) == 1
 
 
+def test_layout_hits_are_deduplicated_by_distance_only():
+    # Scraping a wall for 4 s at 5 m/s (0.25 m per step, contact every step): the wall is one
+    # map object (id 0 in CARLA, never remembered), so a new collision counts each time the ego
+    # is more than 3 m from every registered spot: at x = 0, 3.25, 6.5, ..., 19.5 -> 7.
+    mon = C.CollisionMonitor()
+    times = [e.time for k in range(80) for e in mon.step(
+        0.05 * (k + 1), 0.25 * k, 0.0, [("wall_3", "layout", 0.25 * k, 1.0)])]  # fmt: skip
+    assert len(times) == 7
+    assert times[1] == pytest.approx(0.05 * 14)  # x = 3.25 m
+
+
+def test_a_pole_does_not_make_the_vehicle_met_before_count_again():
+    mon = C.CollisionMonitor()
+    assert len(mon.step(1.0, 0.0, 0.0, [("veh1", "vehicle", 0, 0)])) == 1
+    assert len(mon.step(2.0, 4.0, 0.0, [("pole_9", "layout", 4, 1)])) == 1
+    # veh1 again 4 m on (> 3 m from both spots), 1 s after the pole: still the last id.
+    assert mon.step(3.0, 8.0, 0.0, [("veh1", "vehicle", 8, 0)]) == []
+    # The pole hit restarted the 5 s clock: at t = 6.5 (5.5 s after veh1, 4.5 s after the
+    # pole) veh1 is still remembered; at t = 7.05 it is forgotten and counts.
+    assert mon.step(6.5, 12.0, 0.0, [("veh1", "vehicle", 12, 0)]) == []
+    assert len(mon.step(7.05, 12.0, 0.0, [("veh1", "vehicle", 12, 0)])) == 1
+    assert mon.count == 3
+
+
 def test_collisions_do_not_end_the_route():
     crit = straight(100)
     events = crit.step(0.05, 5.5, 0.0, 5.0, contacts=[("veh1", "vehicle", 6.0, 0.0)])
@@ -242,21 +300,34 @@ def test_collisions_do_not_end_the_route():
 # -- red lights and stop signs ----------------------------------------------------------------
 
 
-def test_red_light_states_and_one_count_per_passage():
+def test_red_light_counts_red_only_and_skips_the_last_light_run():
     crit = straight(200)
     t, ev = drive_to(crit, 10.5, 0.0, red_light_crossings=())
-    assert crit.step(t, 11.0, 0, 5, red_light_crossings=[("tls_1", "e1_0", "y", 12.0, 3.5)]) == []
-    assert crit.step(t, 11.5, 0, 5, red_light_crossings=[("tls_1", "e1_0", "G", 12.0, 3.5)]) == []
-    assert crit.step(t, 12.0, 0, 5, red_light_crossings=[("tls_1", "e1_0", "s", 12.0, 3.5)]) == []
-    events = crit.step(t, 12.5, 0, 5, red_light_crossings=[("tls_3", "e3_0", "r", 12.0, 3.5)])
-    assert [e.message for e in events] == ["Agent ran a red light tls_3 at (x=12.0, y=3.5, z=0.0)"]
-    # The second stop line of the same light in the same passage: not counted again.
-    assert crit.step(t, 13.0, 0, 5, red_light_crossings=[("tls_3", "e3_1", "r", 12, 3.5)]) == []
-    # Red-yellow ('u') of another light counts.
-    assert len(crit.step(t, 13.5, 0, 5, red_light_crossings=[("tls_4", "e4_0", "u", 1, 1)])) == 1
-    # tls_3 again after > 50 m of progress (a loop back through the junction): counts again.
+    assert (
+        crit.step(t, 11.0, 0, 5, red_light_crossings=[("tls_1:e1", "e1_0", "y", 12.0, 3.5)]) == []
+    )
+    assert (
+        crit.step(t, 11.5, 0, 5, red_light_crossings=[("tls_1:e1", "e1_0", "G", 12.0, 3.5)]) == []
+    )
+    assert (
+        crit.step(t, 12.0, 0, 5, red_light_crossings=[("tls_1:e1", "e1_0", "s", 12.0, 3.5)]) == []
+    )
+    events = crit.step(t, 12.5, 0, 5, red_light_crossings=[("tls_3:e3", "e3_0", "r", 12.0, 3.5)])
+    assert [e.message for e in events] == [
+        "Agent ran a red light tls_3:e3 at (x=12.0, y=3.5, z=0.0)"
+    ]
+    # The same light while the tail is still on its line, or on its next lane: not again.
+    assert crit.step(t, 13.0, 0, 5, red_light_crossings=[("tls_3:e3", "e3_1", "r", 12, 3.5)]) == []
+    # Red-yellow ('u', red in CARLA's cycle) of another light counts.
+    assert len(crit.step(t, 13.5, 0, 5, red_light_crossings=[("tls_4:e4", "e4_0", "u", 1, 1)])) == 1
+    # tls_3 again once another light was run last: counts again (only the last id is skipped).
     t, _ = drive_to(crit, 70.5, t)
-    assert len(crit.step(t, 71.0, 0, 5, red_light_crossings=[("tls_3", "e3_0", "r", 12, 3.5)])) == 1
+    assert (
+        len(crit.step(t, 71.0, 0, 5, red_light_crossings=[("tls_3:e3", "e3_0", "r", 12, 3)])) == 1
+    )
+    assert (
+        len(crit.step(t, 90.0, 0, 5, red_light_crossings=[("tls_3:e3", "e3_0", "r", 12, 3)])) == 0
+    )
     assert crit.red_lights.count == 3
 
 
@@ -308,6 +379,43 @@ def test_outside_lanes_percentage_of_the_completed_route_with_infractions():
     assert len(record["infractions"]["outside_route_lanes"]) == 1
 
 
+def lane(lane_id, yaw_deg, outside=False, junction=False):
+    return C.LanePosition(lane_id, junction, math.radians(yaw_deg), outside)
+
+
+def test_outside_lanes_wrong_lane_toggles_like_the_leaderboard():
+    # 1 m of progress per step along +x. Steps 0-4 on e1_0 (east, the ego heads east), 5-9 on
+    # the opposite lane -e1_0 (west: a 180 deg jump toggles "wrong" on), 10-14 back on e1_0
+    # (toggles off), 15-19 on the same-direction lane e1_1 of an edge off the route (a lane
+    # change, not wrong), 20-24 a junction, 25-29 a westbound lane entered from the junction
+    # while heading east (more than 120 deg: wrong), 30-34 off the road (outside).
+    crit = straight(100)
+    plan = (
+        [lane("e1_0", 0)] * 5 + [lane("-e1_0", 180)] * 5 + [lane("e1_0", 0)] * 5
+        + [lane("e1_1", 2)] * 5 + [lane("", 0, junction=True)] * 5 + [lane("e2_0", 175)] * 5
+        + [lane("e3_0", 0, outside=True)] * 5 + [lane("e3_0", 0)] * 6
+    )  # fmt: skip
+    t = 0.0
+    wrong = []
+    for k, position in enumerate(plan):
+        t += 0.05
+        crit.step(t, k + 0.5, 0.0, 10.0, distance=1.0, outside_lanes=position, yaw=0.0)
+        wrong.append(crit.outside_lanes.wrong_lane_active or crit.outside_lanes.outside_active)
+    assert [k for k, w in enumerate(wrong) if w] == [*range(5, 10), *range(25, 35)]
+    # 15 steps of 1 m outside over 40 m of route completed (points 0..40): 37.5 %.
+    assert crit.outside_lanes.percentage == pytest.approx(15 / 40 * 100)
+
+
+def test_outside_lanes_index_follows_its_own_window_of_3_points():
+    crit = straight(100)
+    crit.step(0.05, 0.5, 0.0, 1.0, outside_lanes=lane("e_0", 0, outside=True))
+    crit.step(0.10, 10.5, 0.0, 1.0, outside_lanes=lane("e_0", 0, outside=True))
+    # From index 0 the window reaches points 1..3 only: 3 m counted (RouteCompletionTest's
+    # window of 2 moved its own index to 2).
+    assert crit.outside_lanes.outside_m == pytest.approx(3.0)
+    assert crit.route_index == 2
+
+
 def test_record_with_several_infractions_on_a_completed_route():
     # 2 vehicle + 1 pedestrian collision + 1 red light, completed: P = 0.6^2 * 0.5 * 0.7 = 0.126
     crit = straight(100)
@@ -349,13 +457,19 @@ def test_record_with_several_infractions_on_a_completed_route():
     }
 
 
-def test_crashed_route_records_zero():
+def test_a_crashed_route_keeps_the_completion_it_reached():
+    # Crash at RC 60 % after one vehicle collision: R 60, IP 0.6, DS 36 (the leaderboard's
+    # compute_route_statistics reads the criteria as they stood when the agent crashed).
     crit = straight(100)
-    drive_to(crit, 40.5, 0.0, contacts=())
-    record = crit.record("r", 0, 2.0, 3.0, status_override="Failed - Agent crashed")
-    assert record["status"] == "Failed - Agent crashed"
-    assert record["scores"]["score_route"] == 0.0
-    assert record["scores"]["score_composed"] == 0.0
+    drive_to(crit, 20.5, 0.0)
+    crit.step(1.0, 21.0, 0.0, 5.0, contacts=[("veh7", "vehicle", 22.0, 0.0)])
+    drive_to(crit, 60.5, 1.0)
+    for status in ("Failed - Agent crashed", "Failed - Simulation crashed"):
+        record = crit.record("r", 0, 3.0, 3.0, status_override=status)
+        assert record["status"] == status
+        assert record["scores"] == pytest.approx(
+            {"score_route": 60.0, "score_penalty": 0.6, "score_composed": 36.0}
+        )
 
 
 def test_repeated_route_points_and_curves_are_handled():

@@ -68,14 +68,17 @@ def test_route_record_format_and_scores():
         S.route_record("r", 0, "Failed", {"collisions_car": []}, 10.0, 100.0, 0.0, 0.0)
 
 
-def test_crashed_route_scores_zero_and_is_recorded():
+def test_a_run_that_never_started_scores_zero_and_a_crash_mid_run_keeps_its_rc():
     r = S.crashed_record("RouteScenario_4", 4, 321.0)
     assert r["status"] == "Failed - Simulation crashed"
     assert r["scores"] == {"score_route": 0.0, "score_penalty": 1.0, "score_composed": 0.0}
     assert r["meta"]["route_length"] == 321.0
+    setup = S.crashed_record("r", 5, 10.0, status="Failed - Agent couldn't be set up")
+    assert setup["scores"]["score_composed"] == 0.0
     r = S.route_record("r", 1, "Failed - Agent crashed", infr(red_light=1), 60.0, 100, 5, 5)
-    assert r["scores"]["score_route"] == 0.0 and r["scores"]["score_composed"] == 0.0
-    assert r["scores"]["score_penalty"] == pytest.approx(0.7)
+    assert r["scores"] == pytest.approx(
+        {"score_route": 60.0, "score_penalty": 0.7, "score_composed": 42.0}
+    )
     with pytest.raises(ValueError):
         S.crashed_record("r", 0, 10.0, status="Failed")
 
@@ -113,9 +116,11 @@ def test_global_means_and_sample_std():
     assert one["status"] == "Completed"
 
 
-def test_infractions_per_km_are_totals_over_total_km():
-    # Route A: 1.0 km driven (odometer), 2 vehicle collisions, 1 red light.
-    # Route B: no odometer -> 500 m * 60 % = 0.3 km, 1 vehicle collision, 1 red light.
+def test_infractions_per_completed_km_summed_over_routes_and_per_km_driven():
+    # Route A: 1000 m, RC 100 (1.0 km completed; odometer 1.0 km), 2 vehicle collisions, 1 red
+    # light. Route B: 500 m, RC 60 (0.3 km completed; no odometer: the same 0.3 km),
+    # 1 vehicle collision, 1 red light. Route C: RC 0 with a collision: skipped by the
+    # leaderboard ("the vehicle hasn't moved"), counted in the totals.
     a = record(
         0,
         100.0,
@@ -126,14 +131,36 @@ def test_infractions_per_km_are_totals_over_total_km():
         red_light=1,
     )
     b = record(1, 60.0, route_length=500.0, collisions_vehicle=1, red_light=1)
-    g = S.global_record([a, b])
-    assert g["meta"]["distance_driven_km"] == pytest.approx(1.3)
-    assert g["infractions"]["collisions_vehicle"] == pytest.approx(3 / 1.3)  # 2.308, not 2 + 3.33
-    assert g["infractions"]["red_light"] == pytest.approx(2 / 1.3)
+    c = record(2, 0.0, route_length=400.0, distance=0.0, collisions_vehicle=1)
+    g = S.global_record([a, b, c])
+    # Leaderboard 1.0: sum over routes of count / completed km: 2/1 + 1/0.3.
+    assert g["infractions"]["collisions_vehicle"] == pytest.approx(2 + 1 / 0.3)  # 5.333
+    assert g["infractions"]["red_light"] == pytest.approx(1 + 1 / 0.3)
     assert g["infractions"]["collisions_layout"] == 0.0
-    assert g["infractions_total"]["collisions_vehicle"] == 3
-    # The paper's red-light column: mean count per route (per-km rate in brackets).
-    assert g["infractions_per_route"]["red_light"] == pytest.approx(1.0)
+    # The report's rate: total counts over total km driven.
+    assert g["meta"]["distance_driven_km"] == pytest.approx(1.3)
+    assert g["infractions_per_km_driven"]["collisions_vehicle"] == pytest.approx(4 / 1.3)
+    assert g["infractions_per_km_driven"]["red_light"] == pytest.approx(2 / 1.3)
+    assert g["infractions_total"]["collisions_vehicle"] == 4
+    # The paper's red-light column: mean count per route.
+    assert g["infractions_per_route"]["red_light"] == pytest.approx(2 / 3)
+    # The checkpoint's values are the leaderboard's figures, "%.3f".
+    values = S.build_results([a, b, c], total=3)["values"]
+    assert values[4] == "5.333" and values[6] == "4.333"
+    assert g["meta"]["total_length"] == pytest.approx(1900.0)
+    assert g["meta"]["duration_game"] == pytest.approx(30.0)
+    assert g["meta"]["duration_system"] == pytest.approx(3.0)
+
+
+def test_exceptions_are_listed_only_when_a_route_failed():
+    g = S.global_record([record(0, 100.0, status="Completed")])
+    assert "exceptions" not in g["meta"] and g["status"] == "Completed"
+    g = S.global_record([record(0, 100.0, status="Completed"), record(1, 5.0)])
+    assert g["meta"]["exceptions"] == [["RouteScenario_1", 1, "Failed"]]
+
+
+def test_keypoint_route_length():
+    assert S.keypoint_route_length([(0, 0, 0.0), (3, 4, 1.0), (3, 10, 0.0)]) == pytest.approx(11)
 
 
 def test_zero_distance_does_not_divide_by_zero():
@@ -160,6 +187,10 @@ def test_checkpoint_layout_progress_and_entry_status():
     assert partial["values"][:3] == ["65.000", "75.000", "0.800"]
     done = S.build_results(records + [record(2, 10.0)], total=3)
     assert done["entry_status"] == "Finished" and done["eligible"] is True
+    # save_global_record: a route status naming the agent -> "Finished with agent errors".
+    timed_out = record(2, 10.0, status="Failed - Agent timed out")
+    errors = S.build_results(records + [timed_out], total=3)
+    assert errors["entry_status"] == "Finished with agent errors" and errors["eligible"] is True
     crashed = S.build_results(records, total=3, entry_status="Crashed")
     assert crashed["entry_status"] == "Crashed" and crashed["eligible"] is False
     with pytest.raises(ValueError):
