@@ -78,6 +78,8 @@ STATUS_TIMED_OUT = scoring.STATUS_TIMED_OUT
 STATUS_SIMULATION_CRASHED = scoring.STATUS_SIMULATION_CRASHED
 STATUS_AGENT_CRASHED = scoring.STATUS_AGENT_CRASHED
 
+keypoint_route_length = scoring.keypoint_route_length  # the record's meta.route_length
+
 # Route end reason -> the leaderboard's status string ("Failed - " + failure).
 END_STATUS = {
     ROUTE_DEV: STATUS_DEVIATED,

@@ -40,7 +40,7 @@ from gymnasium import spaces
 
 from cogtf_bench import criteria as crit
 from cogtf_bench.env_config import EnvConfig, make_env_config
-from cogtf_bench.geometry import boxes_overlap, point_to_ego, segments_intersect
+from cogtf_bench.geometry import boxes_overlap, point_to_ego
 from cogtf_bench.planning.dense_route import DenseRoute, plan_route
 from cogtf_bench.planning.road_option import RoadOption
 from cogtf_bench.planning.route_files import RouteDefinition, load_route_set
@@ -48,7 +48,7 @@ from cogtf_bench.sensors.scene import StaticScene
 from cogtf_bench.sensors.suite import SensorSuite, choose_weather
 from cogtf_bench.world.ego import EgoState, KinematicBicycle
 from cogtf_bench.world.layout import StaticLayout
-from cogtf_bench.world.road_network import JUNCTION, OFF_ROAD, RoadNetwork
+from cogtf_bench.world.road_network import RoadNetwork
 from cogtf_bench.world.scenarios import ScenarioPlayer, scenario_definitions
 from cogtf_bench.world.simulation import (
     KIND_PEDESTRIAN,
@@ -112,6 +112,7 @@ class CogTFEnv(gym.Env):
                                   tuple(cfg.sumo_args))  # fmt: skip
         self._dense_routes: dict[str, DenseRoute] = {}
         self._next_route = 0
+        self._red_lights = crit.RedLightGeometry(self.network, cfg.criteria.red_light_distance_m)
 
         self.action_space = spaces.Box(
             low=np.array([-1.0, 0.0, 0.0], dtype=np.float32),
@@ -219,12 +220,12 @@ class CogTFEnv(gym.Env):
             self.sim.close()
             raise
         self._time_offset = self.sim.time
-        self.criteria = crit.RouteCriteria(route.points, route.cumulative, config=cfg.criteria)
+        self.criteria = crit.RouteCriteria(route.points, route.cumulative, config=cfg.criteria,
+            route_length=crit.keypoint_route_length(self._route_by_id[route_id].keypoints))  # fmt: skip
         self.scenarios = ScenarioPlayer(
             self.sim, self._scenarios.get(route_id, []), world_rng, self.network
         )
         self._route_link = {lane_id: link for _, _, link, lane_id in route.stop_lines}
-        self._front = self._front_of(self.ego)
         self._actors = self.sim.nearby_actors()
         self._wall_start = time.perf_counter()
         self._episode_active = True
@@ -262,7 +263,7 @@ class CogTFEnv(gym.Env):
             t, ego.x, ego.y, ego.speed, distance,
             outside_lanes=self._outside_route_lanes(),
             contacts=self._contacts(actors),
-            red_light_crossings=crossings,
+            red_light_crossings=crossings, yaw=ego.yaw,
         )  # fmt: skip
         terminated = self.criteria.completed
         truncated = self.criteria.ended_early
@@ -332,10 +333,6 @@ class CogTFEnv(gym.Env):
         return self._record()
 
     # ------------------------------------------------------------------------------- facts
-    def _front_of(self, ego: EgoState) -> tuple[float, float]:
-        half = 0.5 * self.config.ego.length
-        return ego.x + half * math.cos(ego.yaw), ego.y + half * math.sin(ego.yaw)
-
     def _contacts(self, actors: ActorSnapshot) -> list[crit.Contact]:
         box = self.bicycle.box(self.ego)
         ex, ey = box[0], box[1]
@@ -356,37 +353,13 @@ class CogTFEnv(gym.Env):
             contacts.append((self.layout.ids[index], "layout", float(x), float(y)))
         return contacts
 
-    def _outside_route_lanes(self) -> bool:
-        lane = self.network.lane_at(self.ego.x, self.ego.y)
-        if lane == OFF_ROAD:
-            return True
-        if lane == JUNCTION:
-            return False
-        return self.network.lanes[lane].id not in self.route.route_lane_ids
+    def _outside_route_lanes(self) -> crit.LanePosition:
+        return crit.lane_position(self.network, self.ego.x, self.ego.y, self.config.criteria.outside_allowed_m)  # fmt: skip
 
     def _stop_line_crossings(self) -> list[crit.Crossing]:
-        front = self._front_of(self.ego)
-        previous, self._front = self._front, front
-        if previous == front:
-            return []
-        crossings: list[crit.Crossing] = []
-        heading_x, heading_y = math.cos(self.ego.yaw), math.sin(self.ego.yaw)
-        for line in self.network.stop_lines_near(front[0], front[1], 10.0):
-            if heading_x * math.cos(line.yaw) + heading_y * math.sin(line.yaw) <= 0.0:
-                continue  # crossing it backwards or from the side is not a passage
-            if not segments_intersect(previous, front, line.p0, line.p1):
-                continue
-            state = self.sim.traffic_light_state(line.tls_id)
-            link = self._route_link.get(line.lane_id)
-            if link is not None:
-                signal = state[link]
-            else:
-                # Off its route the ego may take any of the lane's links: red only if all are.
-                signals = [state[i] for i in line.link_indices]
-                signal = next((s for s in signals if s not in crit.RED_STATES), signals[0])
-            cx, cy = line.centre
-            crossings.append((line.tls_id, line.lane_id, signal, cx, cy))
-        return crossings
+        ego = self.ego
+        return self._red_lights.crossings(ego.x, ego.y, ego.yaw, 0.5 * self.config.ego.length,
+                                          self.sim.traffic_light_state, self._route_link)  # fmt: skip
 
     def _traffic_light_ahead(self) -> dict[str, Any]:
         route = self.route

@@ -129,20 +129,78 @@ def test_driving_off_the_road_into_a_building(env):
         cy - (max(hl, hw) + 6.0) * math.sin(heading),
         heading,
     )
-    env._front = env._front_of(env.ego)
     hold(env, [0.0, 0.5, 0.0], 80)
     record = env.current_record()
     assert len(record["infractions"]["collisions_layout"]) >= 1, record["infractions"]
     assert "building" in record["infractions"]["collisions_layout"][0]
 
 
-def test_driving_against_traffic_counts_as_outside_route_lanes(env):
+def test_moving_onto_the_opposite_lane_counts_as_outside_route_lanes(env):
+    # From the eastbound route lane straight onto the westbound lane g2_2_g1_2_1 (y = 225.25):
+    # the lane direction jumps by 180 deg, the leaderboard's wrong-lane toggle switches on.
     env.reset(seed=0)
-    env.ego.y = 208.25  # the westbound lane, driving east
-    hold(env, [0.0, 0.5, 0.0], 120)
+    hold(env, [0.0, 0.5, 0.0], 10)
+    env.ego.y = 225.25
+    hold(env, [0.0, 0.5, 0.0], 110)
     record = env.current_record()
     assert record["meta"]["outside_route_lanes_percentage"] > 50.0
     assert len(record["infractions"]["outside_route_lanes"]) == 1
+
+
+def test_outside_means_more_than_half_a_lane_plus_1_3_m_from_a_driving_lane(env):
+    # Lane g1_2_g2_2_1: centre y = 214.75, 3.5 m wide, south border 213.0 (then the sidewalk).
+    from cogtf_bench.criteria import lane_position
+
+    assert not lane_position(env.network, 170.0, 214.75 - 1.75 - 1.25).outside  # 3.00 m
+    assert lane_position(env.network, 170.0, 214.75 - 1.75 - 1.35).outside  # 3.10 m
+    # Driving with the centre 1 m beyond the lane border (on the sidewalk): not outside.
+    env.reset(seed=0)
+    env.ego.y = 212.0
+    hold(env, [0.0, 0.5, 0.0], 60)
+    assert env.current_record()["infractions"]["outside_route_lanes"] == []
+
+
+def creep(env, speed, until_front_x, signal_hook=None):
+    """Follow the route at about ``speed`` m/s until the front bumper passes ``until_front_x``."""
+    from cogtf_bench.control.pure_pursuit import PurePursuitFollower
+
+    follower = PurePursuitFollower(env.route, env.config.ego)
+    half = 0.5 * env.config.ego.length
+    while env.ego.x + half < until_front_x:
+        ego = env.ego
+        steer = follower.act(ego.x, ego.y, ego.yaw, ego.speed)[0]
+        throttle = 0.4 if ego.speed < speed else 0.0
+        _, _, terminated, truncated, info = env.step(np.array([steer, throttle, 0.0]))
+        assert not (terminated or truncated)
+        if signal_hook:
+            signal_hook(env.ego.x + half)
+
+
+def test_front_crosses_on_yellow_tail_on_red_counts(env):
+    # The leaderboard judges the tail (-0.8 to -(extent + 1 m) behind the centre): the front
+    # passes the stop line (x = 229) on yellow, the light turns red 0.5 s later while the tail
+    # is still short of the line -> counted.
+    env.reset(seed=0)
+    set_signals(env, "y")
+    creep(env, 5.0, 229.0)
+    hold(env, [0.0, 0.3, 0.0], 10)  # 0.5 s
+    assert env.ego.x - 0.8 * 2.45 < 229.0  # the tail has not reached the line yet
+    set_signals(env, "r")
+    record = drive_route_from_here(env)
+    assert len(record["infractions"]["red_light"]) == 1, record["infractions"]
+    assert "g2_2:g1_2_g2_2" in record["infractions"]["red_light"][0]
+
+
+def test_creeping_1_m_past_the_line_on_red_then_leaving_on_green_is_not_counted(env):
+    env.reset(seed=0)
+    set_signals(env, "r")
+    creep(env, 6.0, 215.0)
+    creep(env, 1.0, 230.0)  # the front bumper 1 m past the stop line, on red
+    hold(env, [0.0, 0.0, 1.0], 40)
+    assert env.ego.speed == 0.0 and env.ego.x + 2.45 >= 230.0
+    set_signals(env, "G")
+    record = drive_route_from_here(env)
+    assert record["infractions"]["red_light"] == [], record["infractions"]
 
 
 def test_leaving_the_route_by_30_m_ends_it_as_a_deviation(env):
@@ -158,8 +216,11 @@ def test_standing_still_times_out_after_0_8_s_per_metre_plus_5_s(env):
     info = hold(env, [0.0, 0.0, 1.0], 10_000)
     record = info["route_record"]
     assert record["status"] == "Failed - Agent timed out"
-    expected = 0.8 * env.route.length + 5.0
-    assert record["meta"]["duration_game"] == pytest.approx(expected, abs=0.06)
+    # int(0.8 s/m * dense length + 5 s) of elapsed time, 0 at the first step (t = 0.05): the
+    # route ends at the first step beyond it.
+    timeout = int(0.8 * env.route.length + 5.0)
+    assert env.criteria.timeout_s == timeout
+    assert record["meta"]["duration_game"] == pytest.approx(timeout + 0.1, abs=0.01)
 
 
 def test_standing_still_for_180_s_is_blocked(tmp_path):
