@@ -14,6 +14,7 @@ import argparse
 import json
 import sys
 import time
+import traceback
 from pathlib import Path
 
 
@@ -242,6 +243,7 @@ def build_parser() -> argparse.ArgumentParser:
     """The argument parser of `cogtf-bench` (one sub-command per task)."""
     parser = argparse.ArgumentParser(prog="cogtf-bench", description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)  # fmt: skip
+    parser.add_argument("--debug", action="store_true", help="show tracebacks of input errors")
     sub = parser.add_subparsers(dest="command", required=True)
 
     p = sub.add_parser("build-towns", help="regenerate envs/<Town>/ from the town specs")
@@ -357,14 +359,41 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _is_input_error(error: BaseException) -> bool:
+    """Bad input rather than a bug: the project's config/results/dataset errors, --config JSON,
+    and ValueError/FileNotFoundError that cogtf-bench itself raised about its arguments (a
+    ValueError from inside a library is a bug and keeps its traceback)."""
+    from cogtf_bench.configuration import ConfigError
+    from cogtf_bench.data.format import DatasetError
+    from cogtf_bench.scoring import ResultsError
+
+    if isinstance(error, ConfigError | ResultsError | DatasetError | json.JSONDecodeError):
+        return True
+    if not isinstance(error, ValueError | FileNotFoundError) or error.__traceback__ is None:
+        return False
+    origin = traceback.extract_tb(error.__traceback__)[-1].filename
+    return Path(origin).resolve().is_relative_to(Path(__file__).resolve().parent)
+
+
 def main(argv: list[str] | None = None) -> int:
-    """Entry point of the `cogtf-bench` console script."""
+    """Entry point of the `cogtf-bench` console script: input errors print one line
+    (``cogtf-bench <command>: ...``) and exit 2; ``--debug`` shows their traceback."""
     args = build_parser().parse_args(argv)
     try:
         return int(args.func(args) or 0)
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)
         return 130
+    except Exception as error:
+        if args.debug or not _is_input_error(error):
+            raise
+        text = (
+            f"--config is not valid JSON ({error})"
+            if isinstance(error, json.JSONDecodeError)
+            else error
+        )
+        print(f"cogtf-bench {args.command}: {text}", file=sys.stderr)
+        return 2
 
 
 if __name__ == "__main__":

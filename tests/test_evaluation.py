@@ -27,6 +27,16 @@ class PeekingAgent(Agent):
         return np.array([0.0, 0.3, 0.0])
 
 
+class BrokenAgent(Agent):
+    sensors = ("speed",)
+
+    def __init__(self):
+        raise RuntimeError("no weights here")
+
+    def run_step(self, observation, privileged=None):
+        return np.zeros(3)
+
+
 class CrashingAgent(Agent):
     sensors = ("speed",)
 
@@ -50,7 +60,7 @@ def user_agents(tmp_path, monkeypatch):
     peek.write_text("name: Peeking agent\nclass: user_agents:PeekingAgent\n")
     crash = tmp_path / "crash.yaml"
     crash.write_text(
-        "name: Crashing agent\nclass: user_agents:CrashingAgent\nparams: {crash_after: 20}\n"
+        "name: Crashing agent\nclass: user_agents:CrashingAgent\nparams: {crash_after: 60}\n"
     )
     yield peek, crash
     sys.modules.pop("user_agents", None)
@@ -102,7 +112,13 @@ def test_an_interrupted_run_continues_where_it_stopped(tmp_path):
         ("1", 0),
         ("1", 1),
     ]
-    assert sorted(r["index"] for r in records) == [0, 1, 2, 3]
+    # The leaderboard's RouteIndexer order: route position * repetitions + repetition.
+    assert {(r["route_id"], r["repetition"]): r["index"] for r in records} == {
+        ("0", 0): 0,
+        ("0", 1): 1,
+        ("1", 0): 2,
+        ("1", 1): 3,
+    }
     assert {r["seed"] for r in records if r["repetition"] == 1} == {1}
     assert records[0] == partial["_checkpoint"]["records"][0]  # kept, not rerun
 
@@ -116,7 +132,32 @@ def test_agent_crash_is_recorded_and_the_run_goes_on(tmp_path, user_agents):
     records = results["_checkpoint"]["records"]
     assert [r["status"] for r in records] == ["Failed - Agent crashed"] * 2
     assert all("agent bug" in r["error"] for r in records)
-    assert all(r["scores"]["score_composed"] == 0.0 for r in records)
+    # The leaderboard keeps the route completion reached before the crash (3 s of driving).
+    for r in records:
+        s = r["scores"]
+        assert 0.0 < s["score_route"] < 100.0
+        assert s["score_composed"] == pytest.approx(s["score_route"] * s["score_penalty"])
+    assert results["entry_status"] == "Finished with agent errors"
+
+
+def test_an_agent_that_cannot_be_set_up_scores_zero_and_the_run_goes_on(tmp_path, user_agents):
+    from cogtf_bench.planning.route_files import load_route_set
+
+    config = tmp_path / "broken.yaml"
+    config.write_text("name: Broken agent\nclass: user_agents:BrokenAgent\n")
+    out = tmp_path / "broken.json"
+    results = runner.evaluate(config, out, routes=["0"], env_overrides=QUIET, log=lambda *_: None)
+    (record,) = results["_checkpoint"]["records"]
+    assert record["status"] == "Failed - Agent couldn't be set up"
+    assert record["scores"] == {"score_route": 0.0, "score_penalty": 1.0, "score_composed": 0.0}
+    assert "no weights here" in record["error"] and record["agent"] == "Broken agent"
+    route = next(r for r in load_route_set("town05_short") if r.id == "0")
+    assert record["meta"]["route_length"] == pytest.approx(
+        scoring.keypoint_route_length(route.keypoints)
+    )
+    assert results["entry_status"] == "Finished with agent errors"
+    # The file is its own: a rerun resumes it instead of refusing it.
+    runner.evaluate(config, out, routes=["0"], env_overrides=QUIET, log=lambda *_: None)
 
 
 def test_a_learned_agent_sees_only_what_it_declared(tmp_path, user_agents):

@@ -31,12 +31,13 @@ SENSORS_BY_ARCHITECTURE = {
 
 
 def load_checkpoint(path: str | Path, device: str | torch.device = "cpu") -> dict[str, Any]:
-    """A checkpoint written by the trainer, with errors naming the file and the fix."""
+    """A checkpoint written by the trainer; :class:`ConfigError` naming the file and the fix
+    when it is missing, empty, truncated or not a trainer checkpoint."""
     path = Path(path)
     if not path.is_file():
-        raise FileNotFoundError(
-            f"checkpoint {path} does not exist; train it with `cogtf-bench train`"
-        )
+        raise ConfigError(f"checkpoint {path} does not exist; train it with `cogtf-bench train`")
+    if path.stat().st_size == 0:
+        raise ConfigError(f"checkpoint {path} is empty; retrain it or pick another file")
     try:
         checkpoint = torch.load(path, map_location=device, weights_only=False)
     except Exception as error:
@@ -50,6 +51,26 @@ def load_checkpoint(path: str | Path, device: str | torch.device = "cpu") -> dic
     ):
         raise ConfigError(f"{path} is not a cogtf-bench checkpoint (no model / model_config)")
     return checkpoint
+
+
+# The knobs that make a model row what it is (sizes may differ between profiles).
+ROW_KEYS = ("architecture", "ss_fusion", "tl_fusion", "aux_heads")
+
+
+def checkpoint_row_problem(state: dict[str, Any], agent_config: str | Path) -> str:
+    """How a loaded checkpoint's model differs from the model row of ``agent_config`` ("" when
+    it is that row's): the architecture and Cognitive TransFuser knobs are compared."""
+    from cogtf_bench.models.registry import read_model_file
+
+    _, data = read_model_file(agent_config)
+    wanted = {"architecture": "transfuser", **dict(data["model"])}
+    found = state["model_config"]
+    for key in ROW_KEYS:
+        have = found.get(key, "none" if key != "architecture" else "transfuser")
+        want = wanted.get(key, "none" if key != "architecture" else "transfuser")
+        if have != want:
+            return f"its {key} is {have!r}, the row's is {want!r}"
+    return ""
 
 
 def preprocess(

@@ -3,9 +3,17 @@
 Each (route, repetition) is an independent job dispatched by an executor (a local process pool by
 default; one SUMO per worker). Repetition r uses traffic seed ``seed + r``. After every finished
 route the results file (the leaderboard 1.0 checkpoint JSON, cogtf_bench/scoring.py) is
-rewritten atomically, so a rerun resumes from it, skipping what is recorded. A route whose
-simulation crashes is recorded as "Failed - Simulation crashed", one whose agent raises as
-"Failed - Agent crashed", and the run goes on.
+rewritten atomically, so a rerun resumes from it, skipping what is recorded; a file of another
+agent or route selection is refused, never overwritten. A route whose simulation crashes is
+recorded as "Failed - Simulation crashed", one whose agent raises as "Failed - Agent crashed"
+(both keep the route completion reached, as the leaderboard), one whose agent cannot be built as
+"Failed - Agent couldn't be set up" (R = 0), and the run goes on. Bad input (a learned agent
+without a usable checkpoint of its own row, a results file that cannot be resumed) fails before
+any route runs, with a :class:`~cogtf_bench.configuration.ConfigError` or
+:class:`~cogtf_bench.scoring.ResultsError` naming the fix.
+
+The record index is the leaderboard's ``RouteIndexer`` index: route position * repetitions +
+repetition.
 
 Records carry extra fields beside the leaderboard's: ``repetition``, ``seed``, ``weather``,
 ``agent``, ``inference_ms`` (mean wall time of the agent's ``run_step``), ``red_lights_per_km``.
@@ -24,7 +32,8 @@ import numpy as np
 
 from cogtf_bench import scoring
 from cogtf_bench.agent_api import OBSERVATION_KEYS, validate_sensors
-from cogtf_bench.agent_config import AgentSpec, build_agent, load_agent_spec
+from cogtf_bench.agent_config import MODEL_AGENT_CLASS, AgentSpec, build_agent, load_agent_spec
+from cogtf_bench.configuration import ConfigError
 from cogtf_bench.executor import make_executor, threads_per_worker
 from cogtf_bench.planning.route_files import load_route_set
 
@@ -41,7 +50,7 @@ class EvaluationJob:
     env_id: str
     route_set: str
     route_id: str
-    index: int  # the record's leaderboard index: repetition * routes + route position
+    index: int  # the record's leaderboard index: route position * repetitions + repetition
     repetition: int
     seed: int
     weather: str
@@ -90,8 +99,8 @@ def evaluate_route(job: EvaluationJob) -> dict[str, Any]:
     """Run one job; always returns a record (crashes are recorded, not raised)."""
     try:
         env, agent, spec = _worker_env_and_agent(job)
-    except Exception as error:  # the agent or env could not even be built: an agent crash
-        return _failed_record(job, scoring.STATUS_AGENT_CRASHED, f"{type(error).__name__}: {error}")
+    except Exception as error:  # the agent or env could not even be built
+        return _failed_record(job, scoring.STATUS_AGENT_SETUP, f"{type(error).__name__}: {error}")
     keys = tuple(agent.sensors)
     wall = time.perf_counter()
     try:
@@ -148,12 +157,15 @@ def _extras(job: EvaluationJob, agent_name: str) -> dict[str, Any]:
 
 def _failed_record(job: EvaluationJob, status: str, message: str) -> dict[str, Any]:
     route = next(r for r in load_route_set(job.route_set) if r.id == job.route_id)
-    points = np.asarray([k[:2] for k in route.keypoints])
-    length = float(np.hypot(*np.diff(points, axis=0).T).sum()) if len(points) > 1 else 0.0
+    length = scoring.keypoint_route_length(route.keypoints)
     record = scoring.crashed_record(
         route_id=job.route_id, index=job.index, route_length=length, status=status
     )
-    record.update(_extras(job, job.agent))
+    try:
+        name = load_agent_spec(job.agent).name
+    except ConfigError:
+        name = job.agent
+    record.update(_extras(job, name))  # the name a resumed run compares with
     record["inference_ms"] = 0.0
     record["red_lights_per_km"] = 0.0
     record["error"] = message
@@ -184,10 +196,64 @@ def plan_evaluation(
     overrides = tuple(sorted((env_overrides or {}).items()))
     return [
         EvaluationJob(str(spec.path), checkpoint, profile, env_id, route_set, route_id,
-                      repetition * len(chosen) + position, repetition, seed + repetition, weather, overrides)
+                      position * repetitions + repetition, repetition, seed + repetition, weather, overrides)
         for repetition in range(repetitions)
         for position, route_id in enumerate(chosen)
     ]  # fmt: skip
+
+
+def check_checkpoint(spec: AgentSpec, checkpoint: str | None) -> None:
+    """A learned agent's checkpoint must exist, load, and be of the agent's own row (same
+    architecture and Cognitive TransFuser knobs); raises :class:`ConfigError` naming the fix."""
+    if not spec.is_model and spec.class_path != MODEL_AGENT_CLASS:
+        return
+    from cogtf_bench.evaluation.model_agent import checkpoint_row_problem, load_checkpoint
+
+    train = f"train one with `cogtf-bench train {spec.key}`"
+    if checkpoint is None:
+        raise ConfigError(
+            f"{spec.key} is a learned agent: pass --checkpoint runs/<profile>/{spec.key}/best.pt "
+            f"({train})"
+        )
+    state = load_checkpoint(checkpoint)
+    problem = checkpoint_row_problem(state, spec.path)
+    if problem:
+        raise ConfigError(
+            f"checkpoint {checkpoint} is not a {spec.key} checkpoint ({problem}); pass the "
+            f"checkpoint of {spec.key} or {train}"
+        )
+
+
+def _resumable_results(
+    out: Path, spec: AgentSpec, route_set: str, jobs: list[EvaluationJob]
+) -> dict:
+    """The results to resume from ``out`` (fresh ones when it does not exist), their records
+    re-indexed to this plan; a file that is unreadable, or holds another agent's runs or runs
+    outside this plan, raises :class:`scoring.ResultsError` (it is never overwritten)."""
+    if not out.exists():
+        return scoring.empty_results(len(jobs))
+    fix = "pass another --out, or delete the file to start over"
+    try:
+        results = scoring.load_results(out)
+    except scoring.ResultsError as error:
+        raise scoring.ResultsError(f"{error}; {fix}") from None
+    index = {(job.route_id, job.repetition): job.index for job in jobs}
+    for record in results["_checkpoint"]["records"]:
+        agent, where = record.get("agent"), record.get("route_set")
+        if agent != spec.name or where != route_set:
+            raise scoring.ResultsError(
+                f"{out} holds runs of {agent!r} on {where!r}, not of {spec.name!r} on "
+                f"{route_set!r}; {fix}"
+            )
+        key = (record["route_id"], record.get("repetition", 0))
+        if key not in index:
+            raise scoring.ResultsError(
+                f"{out} holds route {key[0]} repetition {key[1]}, which this evaluation does "
+                f"not plan (other --routes or --repetitions); {fix}"
+            )
+        record["index"] = index[key]
+    results["_checkpoint"]["progress"][1] = len(jobs)
+    return results  # fmt: skip
 
 
 @dataclass(frozen=True)
@@ -249,9 +315,9 @@ def evaluate_many(
             )
         jobs = plan_evaluation(spec, task.env_id, route_set, task.repetitions, task.seed, task.weather,
                                task.checkpoint, profile, task.routes, task.env_overrides)  # fmt: skip
+        check_checkpoint(spec, task.checkpoint)
         out = Path(task.out)
-        results = scoring.load_results(out) if out.is_file() else scoring.empty_results(len(jobs))
-        results["_checkpoint"]["progress"][1] = len(jobs)
+        results = _resumable_results(out, spec, route_set, jobs)
         done = {(r["route_id"], r.get("repetition", 0)) for r in results["_checkpoint"]["records"]}
         todo = [job for job in jobs if (job.route_id, job.repetition) not in done]
         log(

@@ -108,7 +108,7 @@ class Summary:
 
     def per_km(self, key: str) -> float | None:
         """Total count of an infraction key over total km driven."""
-        return float(self.global_record["infractions"][key]) if self.records else None
+        return float(self.global_record["infractions_per_km_driven"][key]) if self.records else None
 
     def per_route(self, key: str) -> float | None:
         """Mean count of an infraction key per route run (the paper's red-light column)."""
