@@ -18,16 +18,17 @@ monitor                    scenario_runner criterion                   ends the 
 :class:`RouteProgress`     ``RouteCompletionTest``                     yes, when completed
 :class:`InRouteMonitor`    ``InRouteTest``                             yes (route_dev)
 :class:`BlockedMonitor`    ``ActorSpeedAboveThresholdTest``            yes (vehicle_blocked)
-:class:`TimeoutMonitor`    the route's ``Timeout`` behaviour           yes (route_timeout)
+:class:`TimeoutMonitor`    the route's ``TimeOut`` behaviour           yes (route_timeout)
 =========================  ==========================================  =======================
 
 Frames and units: world frame x/y in metres (docs/conventions.md), time in simulated seconds since
 the route started, speed in m/s. Messages use the leaderboard's wording, coordinates rounded to
 3 decimals, z always 0.0 (the stand-in towns are flat).
 
-Where this file departs from scenario_runner, or where its behaviour was ambiguous, the docstring
-of the monitor says so. The per-step path uses plain floats and lists (no numpy): about
-7 µs per step when nothing happens, 11 µs with a contact (measured on the dev machine).
+:class:`RedLightGeometry` and :func:`lane_position` compute, from the SUMO road network, the facts
+CARLA's map queries give those criteria. Where this file departs from scenario_runner the
+docstring says so; docs/conventions.md lists every departure with its reason. The monitors'
+per-step path uses plain floats and lists (no numpy).
 """
 
 from __future__ import annotations
@@ -978,7 +979,8 @@ class RouteCriteria:
         """The leaderboard 1.0 route record of this run (see :func:`scoring.route_record`).
 
         ``status_override`` replaces the status, e.g. ``"Failed - Agent crashed"`` or
-        ``"Failed - Simulation crashed"`` (crashed routes score 0, see :mod:`scoring`).
+        ``"Failed - Simulation crashed"`` (the route keeps the R and P it reached, as in the
+        leaderboard).
         It may be called before the route ends (a snapshot of the run so far); it does not end
         the route or issue the outside-lanes event.
         """
