@@ -125,7 +125,8 @@ def test_highway_env_config_keys_are_honoured():
         _, _, terminated, truncated, info = env.step(np.array([0.0, 0.0, 1.0]))
         steps += 1
         assert not terminated
-    assert steps == 61 and info["route_record"]["status"] == STATUS_TIMED_OUT
+    # duration 3 s of elapsed time, 0 at the first step (the leaderboard's TimeOut): 62 steps.
+    assert steps == 62 and info["route_record"]["status"] == STATUS_TIMED_OUT
     with pytest.raises(ConfigError, match="no_such_key"):
         make(INTERSECTION, no_such_key=1)
     with pytest.raises(ConfigError, match="belongs to the roundabout"):
