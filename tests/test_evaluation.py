@@ -75,7 +75,13 @@ def test_results_file_is_leaderboard_format_and_resumes(tmp_path, monkeypatch):
     assert results["entry_status"] == "Finished" and results["_checkpoint"]["progress"] == [2, 2]
     records = results["_checkpoint"]["records"]
     assert [r["route_id"] for r in records] == ["0", "1"]
+    from cogtf_bench.planning.route_files import load_route_set
+
+    keypoints = {r.id: r.keypoints for r in load_route_set("town05_short")}
     for record in records:
+        # compute_route_length: the keypoint polyline, not the dense route.
+        length = scoring.keypoint_route_length(keypoints[record["route_id"]])
+        assert record["meta"]["route_length"] == pytest.approx(length)
         assert set(record["infractions"]) == set(scoring.INFRACTION_KEYS)
         assert set(record["scores"]) == {"score_route", "score_penalty", "score_composed"}
         assert {"route_length", "duration_game", "duration_system"} <= set(record["meta"])
