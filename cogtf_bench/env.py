@@ -29,7 +29,6 @@ progress this step, minus 10 per infraction event at this step and minus 50 on a
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable
 from typing import Any
 
@@ -45,13 +44,11 @@ from cogtf_bench.env_core import (
     RouteDrivingEnv,
     check_render_mode,
 )
-from cogtf_bench.geometry import segments_intersect
 from cogtf_bench.planning.dense_route import DenseRoute, plan_route
 from cogtf_bench.planning.route_files import load_route_set, load_scenarios
 from cogtf_bench.sensors.scene import StaticScene
-from cogtf_bench.world.ego import EgoState
 from cogtf_bench.world.layout import StaticLayout
-from cogtf_bench.world.road_network import JUNCTION, OFF_ROAD, RoadNetwork
+from cogtf_bench.world.road_network import RoadNetwork
 from cogtf_bench.world.scenarios import ScenarioPlayer, scenario_definitions
 from cogtf_bench.world.simulation import ActorSnapshot, SimulationError, SumoSimulation
 from cogtf_bench.world.town_spec import load_town_spec
@@ -105,6 +102,7 @@ class CogTFEnv(RouteDrivingEnv):
         self.sim = SumoSimulation(cfg.net_path, cfg.step_length, cfg.backend, cfg.context_radius,
                                   tuple(cfg.sumo_args))  # fmt: skip
         self._time_offset = 0.0
+        self._red_lights = crit.RedLightGeometry(self.network, cfg.criteria.red_light_distance_m)
 
     # ------------------------------------------------------------------------------- world
     def _plan_route(self, route_id: str) -> DenseRoute:
@@ -137,7 +135,6 @@ class CogTFEnv(RouteDrivingEnv):
             self.sim, self._scenarios.get(self.route_id, []), world_rng, self.network
         )
         self._route_link = {lane_id: link for _, _, link, lane_id in route.stop_lines}
-        self._front = self._front_of(ego)
         return self.sim.nearby_actors()
 
     def _advance_world(self) -> tuple[ActorSnapshot, list[crit.Crossing]]:
@@ -168,44 +165,25 @@ class CogTFEnv(RouteDrivingEnv):
             record["scenario_failures"] = list(self.scenarios.failed)
 
     # ------------------------------------------------------------------------------- facts
-    def _front_of(self, ego: EgoState) -> tuple[float, float]:
-        half = 0.5 * self.config.ego.length
-        return ego.x + half * math.cos(ego.yaw), ego.y + half * math.sin(ego.yaw)
-
     def _static_objects(self) -> StaticLayout:
         return self.layout
 
-    def _outside_route_lanes(self) -> bool:
-        lane = self.network.lane_at(self.ego.x, self.ego.y)
-        if lane == OFF_ROAD:
-            return True
-        if lane == JUNCTION:
-            return False
-        return self.network.lanes[lane].id not in self.route.route_lane_ids
+    def _outside_route_lanes(self) -> crit.LanePosition:
+        ego = self.ego
+        return crit.lane_position(
+            self.network, ego.x, ego.y, self.config.criteria.outside_allowed_m
+        )
 
     def _stop_line_crossings(self) -> list[crit.Crossing]:
-        front = self._front_of(self.ego)
-        previous, self._front = self._front, front
-        if previous == front:
-            return []
-        crossings: list[crit.Crossing] = []
-        heading_x, heading_y = math.cos(self.ego.yaw), math.sin(self.ego.yaw)
-        for line in self.network.stop_lines_near(front[0], front[1], 10.0):
-            if heading_x * math.cos(line.yaw) + heading_y * math.sin(line.yaw) <= 0.0:
-                continue  # crossing it backwards or from the side is not a passage
-            if not segments_intersect(previous, front, line.p0, line.p1):
-                continue
-            state = self.sim.traffic_light_state(line.tls_id)
-            link = self._route_link.get(line.lane_id)
-            if link is not None:
-                signal = state[link]
-            else:
-                # Off its route the ego may take any of the lane's links: red only if all are.
-                signals = [state[i] for i in line.link_indices]
-                signal = next((s for s in signals if s not in crit.RED_STATES), signals[0])
-            cx, cy = line.centre
-            crossings.append((line.tls_id, line.lane_id, signal, cx, cy))
-        return crossings
+        ego = self.ego
+        return self._red_lights.crossings(ego.x, ego.y, ego.yaw, 0.5 * self.config.ego.length,
+                                          self.sim.traffic_light_state, self._route_link)  # fmt: skip
+
+    def _make_criteria(self, route: DenseRoute) -> crit.RouteCriteria:
+        # The leaderboard's route length is the keypoint polyline (compute_route_length).
+        keypoints = self._route_by_id[self.route_id].keypoints
+        return crit.RouteCriteria(route.points, route.cumulative, config=self.config.criteria,
+                                  route_length=crit.keypoint_route_length(keypoints))  # fmt: skip
 
     def _traffic_light_ahead(self) -> dict[str, Any]:
         route = self.route

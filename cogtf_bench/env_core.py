@@ -332,6 +332,7 @@ class RouteDrivingEnv(gym.Env):
         facts: dict[str, Any] = {
             "outside_lanes": self._outside_route_lanes(),
             "contacts": self._contacts(actors),
+            "yaw": ego.yaw,
         }
         if crossings is not None:
             facts["red_light_crossings"] = crossings
