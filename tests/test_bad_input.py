@@ -130,3 +130,16 @@ def test_an_existing_results_file_that_cannot_be_resumed_is_refused_untouched(tm
     with pytest.raises(scoring.ResultsError, match="route 0 repetition 0"):
         runner.evaluate("pure_pursuit", subset, routes=["1"], log=log)
     assert json.loads(subset.read_text()) == json.loads(text)
+
+
+def test_a_checkpoint_of_the_row_itself_passes_the_check(tmp_path):
+    # model_config as the trainer writes it (to_mapping of the row's config at its profile).
+    from cogtf_bench.configuration import ConfigError, to_mapping
+    from cogtf_bench.models.registry import load_model_config
+
+    for row, other in (("cogtf", "transfuser"), ("aim", "cilrs"), ("transfuser", "cogtf")):
+        path = tmp_path / f"{row}.pt"
+        write_checkpoint(path, to_mapping(load_model_config(row, "quick")))
+        runner.check_checkpoint(runner.load_agent_spec(row), str(path))
+        with pytest.raises(ConfigError, match=f"is not a {other} checkpoint"):
+            runner.check_checkpoint(runner.load_agent_spec(other), str(path))
