@@ -8,9 +8,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from cogtf_bench.geometry import boxes_overlap
 from cogtf_bench.sensors.camera import Camera, CameraConfig
 from cogtf_bench.sensors.scene import (
     BUILDING,
+    BUS,
     CAR,
     LAMP_RED,
     SKY,
@@ -103,6 +105,32 @@ def test_something_behind_a_building_is_not_drawn(scene, full):
     fx, fy = ahead(pose, d_out - b[4] - 3.0)
     shown = full.render(*pose, box(fx, fy, yaw_in, 1.0, 2.0, 0.0, 3.0, TRAIN))
     assert (shown.semantic == TRAIN).sum() > 100
+
+
+def test_a_car_beside_a_long_bus_at_a_steep_angle_stays_in_front(scene, full):
+    # A 12 m bus crossing the view at 45°, its near end about 10 m from the camera and its far
+    # end 19 m; a car in the next lane between the camera and the bus's middle. The bus's
+    # nearest point is nearer than the car's, so an order by nearest distance (the painter's
+    # algorithm this camera used before its z-buffer) drew the bus over the car.
+    pose = open_pose(scene)
+    yaw = pose[2] + math.radians(45.0)
+    bus_xy, car_xy = ahead(pose, 16.0), ahead(pose, 14.2, 1.63)
+    bus = (*bus_xy, yaw, 6.0, 1.25)
+    car = (*car_xy, yaw, 2.25, 0.95)
+    assert not boxes_overlap(bus, car)
+    alone = full.render(*pose, box(*car, 0.2, 1.5, CAR), depth=True)
+    both = full.render(*pose, SceneBoxes.concat([box(*bus, 0.3, 3.2, BUS), box(*car, 0.2, 1.5, CAR)]),
+                       depth=True)  # fmt: skip
+    car_alone = alone.semantic == CAR
+    assert car_alone.sum() > 1000
+    assert ((both.semantic == CAR) == car_alone).all()  # nothing of the car is hidden
+    assert np.allclose(both.depth[car_alone], alone.depth[car_alone], rtol=1e-4)
+    # Where the car covers the bus, the bus alone is farther there: the car hides it rightly.
+    bus_alone = full.render(*pose, box(*bus, 0.3, 3.2, BUS), depth=True)
+    overlap = car_alone & (bus_alone.semantic == BUS)
+    assert overlap.sum() > 500
+    assert (bus_alone.depth[overlap] > alone.depth[overlap]).all()
+    assert (both.semantic == BUS).sum() > 2000
 
 
 def test_ground_labels_follow_the_material_map(scene, full):

@@ -1,0 +1,211 @@
+"""Per-pixel depth (a z-buffer) for upright boxes seen by a level pinhole camera.
+
+Every object of the scene is an upright box (cogtf_bench/sensors/scene.py) and the camera is level
+(pitch 0, no roll), so each image column is a vertical plane through the camera. In that plane a
+box is the rectangle [X_in, X_out] × [z0, z1] (X = depth along the optical axis; X_in/X_out from a
+2-D slab test of the column's ray against the footprint, as the LiDAR does per azimuth), and the
+rows that see it are one run of at most three spans:
+
+* the side face the ray enters by, at the same depth X_in for every row (with a glass span inside
+  it on glazed boxes: car cabins, the upper band of buses and trucks);
+* the top face above it (a box below the camera), depth ``(z1 − h) / slope(row)``;
+* the bottom face below it (a lifted box above the camera), depth ``(z0 − h) / slope(row)``.
+
+Every pixel of every span is a fragment with the key ``float32 bits of its depth << 32 | code``
+(positive floats order like their bits); one ``np.minimum.at`` over the z-buffer keeps the nearest
+fragment of each pixel, so occlusion is exact per pixel whatever the sizes and angles of the boxes.
+Fragments are generated column by column, so the z-buffer is column-major (cache-friendly) and the
+result is returned as its transposed (rows, cols) view.
+
+Codes: ``box * FACE_CODES + face``, faces 0–3 the sides (footprint edge j from corner j to j + 1 of
+the corners (+l, +w), (−l, +w), (−l, −w), (+l, −w): +y, −x, −y, +x), 4 top, 5 bottom, 6–9 glass on
+sides 0–3.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+FACE_CODES = 10
+TOP, BOTTOM, GLASS = 4, 5, 6
+NO_HIT = np.int64(0x7FFFFFFFFFFFFFFF)
+_CODE_MASK = np.int64(0xFFFFFFFF)
+_SX = np.array([1.0, -1.0, -1.0, 1.0])  # footprint corners (+l, +w), (−l, +w), (−l, −w), (+l, −w)
+_SY = np.array([1.0, 1.0, -1.0, -1.0])
+_NEXT = np.array([1, 2, 3, 0])
+
+
+class ColumnRaster:
+    """The z-buffer of one camera: ``width`` × ``height`` px, focal ``fx``, ``fy`` px, principal
+    point ``cx``, ``cy`` px (pixel centres at integer coordinates), near plane ``near`` m, the
+    camera ``mount_z`` m above the flat ground."""
+
+    def __init__(self, width: int, height: int, fx: float, fy: float, cx: float, cy: float,
+                 near: float, mount_z: float) -> None:  # fmt: skip
+        self.width, self.height = width, height
+        self.fx, self.fy, self.cx, self.cy, self.near = fx, fy, cx, cy, near
+        self.column_slope = -(np.arange(width) - cx) / fx  # Y / X of each column's ray
+        slope = (cy - np.arange(height)) / fy  # z / X of each row's ray
+        with np.errstate(divide="ignore"):
+            # Depth per metre of height below/above the camera, per row (caps: X = dz · this).
+            self.depth_per_dz = (1.0 / slope).astype(np.float32)
+        self._zbuffer = np.empty(width * height, np.int64)
+        self.fragments = 0  # of the last render (for the benchmark)
+        self._wall_z0 = 0.05 - mount_z  # boxes standing on the ground start below this
+
+    # ----------------------------------------------------------------------------- public
+    def render(self, boxes: np.ndarray, glass: np.ndarray | None = None) -> np.ndarray:
+        """The z-buffer keys (height, width) int64 of ``boxes`` (B, 8) in the camera frame:
+        X (forward), Y (left) of the centre m, cos and sin of the yaw relative to the optical
+        axis, half length, half width m, z0 and z1 m relative to the camera height.
+        ``glass`` (B, 3): glass band bottom and top (relative heights, m) and the inset fraction
+        at each end of a side, NaN rows for boxes without glass. ``NO_HIT`` where no box is seen;
+        decode with :func:`key_codes` and :func:`key_depths`."""
+        zb = self._zbuffer
+        zb.fill(NO_HIT)
+        self.fragments = 0
+        boxes = np.asarray(boxes, np.float64).reshape(-1, 8)
+        if len(boxes):
+            pairs = self._pairs(boxes)
+            if len(pairs[0]):
+                self._draw(zb, boxes, glass, *pairs)
+        return zb.reshape(self.height, self.width)
+
+    # ----------------------------------------------------------------------------- pairs
+    def _column_ranges(self, boxes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """First and last column (inclusive) whose ray centre sees each footprint's part in front
+        of the near plane (last < first: none)."""
+        x, y, c, s, hl, hw = (boxes[:, i : i + 1] for i in range(6))
+        px = x + c * (_SX * hl) - s * (_SY * hw)  # (B, 4) footprint corners, counter-clockwise
+        py = y + s * (_SX * hl) + c * (_SY * hw)
+        near = self.near
+        qx, qy = px[:, _NEXT], py[:, _NEXT]
+        cross = (px - near) * (qx - near) < 0  # the edge crosses the near plane
+        with np.errstate(divide="ignore", invalid="ignore"):
+            u_corner = np.where(px >= near, self.cx - self.fx * py / px, np.nan)
+            cut_y = py + (near - px) / (qx - px) * (qy - py)
+            u_cut = np.where(cross, self.cx - (self.fx / near) * cut_y, np.nan)
+        u = np.concatenate([u_corner, u_cut], 1)
+        first = np.ceil(np.clip(np.fmin.reduce(u, 1), -1.0, self.width))
+        last = np.floor(np.clip(np.fmax.reduce(u, 1), -1.0, self.width))
+        first = np.maximum(np.nan_to_num(first, nan=self.width), 0).astype(np.int64)
+        last = np.minimum(np.nan_to_num(last, nan=-1), self.width - 1).astype(np.int64)
+        return first, last
+
+    def _pairs(self, boxes: np.ndarray):
+        """(column, box) pairs whose ray meets the footprint in front of the near plane: column,
+        box, X_in, X_out, entry side (0–3), the entry point's fraction along that side, and the
+        last row not hidden behind the column's nearest wall (a ground-standing box taller than
+        the camera, whose far side lies nearer than this pair's entry)."""
+        first, last = self._column_ranges(boxes)
+        count = np.maximum(last - first + 1, 0)
+        box = np.repeat(np.arange(len(boxes)), count)
+        start = np.cumsum(count) - count
+        column = np.repeat(first - start, count) + np.arange(len(box))
+        x, y, c, s, hl, hw = boxes[box, :6].T
+        k = self.column_slope[column]
+        ox, oy = -(c * x + s * y), s * x - c * y  # the camera in the box frame
+        dx, dy = c + s * k, c * k - s  # the ray (1, k) per metre of X, in the box frame
+        with np.errstate(divide="ignore", invalid="ignore"):
+            inv_x, inv_y = 1.0 / dx, 1.0 / dy
+            ax, bx = (-hl - ox) * inv_x, (hl - ox) * inv_x
+            ay, by = (-hw - oy) * inv_y, (hw - oy) * inv_y
+            near_x, near_y = np.minimum(ax, bx), np.minimum(ay, by)
+            x_in = np.maximum(near_x, near_y)
+            x_out = np.minimum(np.maximum(ax, bx), np.maximum(ay, by))
+        m = np.flatnonzero((x_in <= x_out) & (x_out >= self.near))
+        column, box, x_in, x_out = column[m], box[m], np.maximum(x_in[m], self.near), x_out[m]
+        by_x = near_x[m] >= near_y[m]  # entered through an end (±x face)
+        dx, dy = dx[m], dy[m]
+        side = np.where(by_x, np.where(dx > 0, 1, 3), np.where(dy > 0, 2, 0))
+        ex, ey = ox[m] + x_in * dx, oy[m] + x_in * dy  # entry point, box frame
+        frac = np.where(by_x, (ey + hw[m]) / (2 * hw[m]), (ex + hl[m]) / (2 * hl[m]))
+
+        # Occlusion cull (saves fragments, changes no pixel): rays that reach past a wall went
+        # over its top edge, so rows below that edge cannot see anything behind it.
+        z0, z1 = boxes[box, 6], boxes[box, 7]
+        limit = np.full(len(box), self.height - 1, np.int64)
+        wall = np.flatnonzero((z1 >= 0) & (z0 <= self._wall_z0))
+        if len(wall):
+            nearest = np.full(self.width, NO_HIT)
+            key = (x_out[wall].astype(np.float32).view(np.int32).astype(np.int64) << 32) | wall
+            np.minimum.at(nearest, column[wall], key)
+            has = nearest != NO_HIT
+            pair = (nearest[has] & _CODE_MASK).astype(np.int64)
+            occ_x = np.full(self.width, np.inf)
+            occ_x[has] = x_out[pair]
+            occ_top = np.zeros(self.width, np.int64)
+            occ_top[has] = np.ceil(self.cy - self.fy * z1[pair] / x_in[pair]) - 1
+            behind = x_in > occ_x[column]
+            limit[behind] = occ_top[column[behind]]
+        return column, box, x_in, x_out, side, frac, z0, z1, limit
+
+    # ----------------------------------------------------------------------------- spans
+    def _draw(self, zb, boxes, glass, column, box, x_in, x_out, side, frac, z0, z1, limit):
+        """Every fragment of every pair into the z-buffer (nearest key wins)."""
+        cy, fy = self.cy, self.fy
+        first = np.ceil(cy - fy * z1 / x_in)  # the side face's rows, unclipped
+        last = np.floor(cy - fy * z0 / x_in)
+        code = box * FACE_CODES
+        # Constant-depth spans: the side face, split around its glass band where it has one.
+        if glass is None:
+            r0, r1, span_code, span_x, cols, lim = first, last, code + side, x_in, column, limit
+        else:
+            g = glass[box]
+            glazed = (frac >= g[:, 2]) & (frac <= 1.0 - g[:, 2])  # NaN rows: never
+            g0 = np.where(glazed, np.ceil(cy - fy * g[:, 1] / x_in), last + 1)
+            g1 = np.where(glazed, np.floor(cy - fy * g[:, 0] / x_in), last)
+            r0 = np.concatenate([first, np.maximum(first, g0), np.maximum(first, g1 + 1)])
+            r1 = np.concatenate([np.minimum(last, g0 - 1), np.minimum(last, g1), last])
+            span_code = np.concatenate([code + side, code + GLASS + side, code + side])
+            span_x = np.concatenate([x_in, x_in, x_in])
+            cols = np.concatenate([column, column, column])
+            lim = np.concatenate([limit, limit, limit])
+        key = (span_x.astype(np.float32).view(np.int32).astype(np.int64) << 32) | span_code
+        pixel, count, _ = self._spans(cols, r0, np.minimum(r1, lim))
+        np.minimum.at(zb, pixel, np.repeat(key, count))
+        self.fragments = len(pixel)
+
+        # Caps: the top of a box below the camera, the bottom of one above it.
+        top = np.flatnonzero(z1 < 0)
+        bottom = np.flatnonzero(z0 > 0)
+        if len(top) + len(bottom) == 0:
+            return
+        r0 = np.concatenate([np.ceil(cy - fy * z1[top] / x_out[top]), last[bottom] + 1])
+        r1 = np.concatenate([first[top] - 1, np.floor(cy - fy * z0[bottom] / x_out[bottom])])
+        sel = np.concatenate([top, bottom])
+        dz = np.concatenate([z1[top], z0[bottom]]).astype(np.float32)
+        cap_code = np.concatenate([code[top] + TOP, code[bottom] + BOTTOM])
+        pixel, count, rows = self._spans(column[sel], r0, np.minimum(r1, limit[sel]))
+        depth = np.repeat(dz, count) * self.depth_per_dz[rows]
+        key = (depth.view(np.int32).astype(np.int64) << 32) | np.repeat(cap_code, count)
+        np.minimum.at(zb, pixel, key)
+        self.fragments += len(pixel)
+
+    def _spans(self, column, r0, r1):
+        """Row-major pixel indices of rows r0…r1 (clipped to the image) of each span in
+        ``column``, the clipped row count of each span, and each pixel's row."""
+        r0 = np.maximum(r0, 0).astype(np.int64)
+        r1 = np.minimum(r1, self.height - 1).astype(np.int64)
+        count = np.maximum(r1 - r0 + 1, 0)
+        start = np.cumsum(count) - count
+        rows = np.repeat(r0 - start, count) + np.arange(
+            int(start[-1] + count[-1]) if len(count) else 0
+        )
+        pixel = rows * self.width + np.repeat(column, count)
+        return pixel, count, rows
+
+
+def key_codes(keys: np.ndarray) -> np.ndarray:
+    """The code (box · FACE_CODES + face) of z-buffer keys, int32; −1 where nothing was hit."""
+    codes = (keys & _CODE_MASK).astype(np.int32)
+    codes[keys == NO_HIT] = -1
+    return codes
+
+
+def key_depths(keys: np.ndarray) -> np.ndarray:
+    """The depth (m along the optical axis, float32) of z-buffer keys; inf where nothing was
+    hit."""
+    depth = (keys >> 32).astype(np.int32).view(np.float32)
+    depth[keys == NO_HIT] = np.inf
+    return depth
