@@ -8,6 +8,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from cogtf_bench.benchmarks.sensor_bench import bench_camera
 from cogtf_bench.geometry import boxes_overlap
 from cogtf_bench.sensors.camera import Camera, CameraConfig
 from cogtf_bench.sensors.scene import (
@@ -183,3 +184,11 @@ def test_weather_presets():
     assert weather_preset("ClearSunset").sun_altitude_angle == 15.0
     with pytest.raises(ValueError):
         weather_preset("Nope")
+
+
+def test_bench_camera_reports_per_part_timings():
+    result = bench_camera(steps=3, n_actors=10)
+    for key in ("ground_ms", "cull_ms", "boxes_ms", "colour_ms", "total_ms"):
+        assert result[key] > 0
+    assert result["total_ms"] >= result["boxes_ms"]
+    assert result["fragments"] > 1000 and result["boxes_in_view"] > 10

@@ -8,8 +8,9 @@ from dataclasses import dataclass
 import numpy as np
 import pytest
 
+from cogtf_bench.benchmarks.sensor_bench import bench_lidar
 from cogtf_bench.resources import envs_dir
-from cogtf_bench.sensors.lidar import Lidar, LidarConfig, bench_lidar, bev_histogram
+from cogtf_bench.sensors.lidar import Lidar, LidarConfig, bev_histogram
 from cogtf_bench.sensors.scene import (
     BUILDING,
     BUS,

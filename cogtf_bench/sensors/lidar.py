@@ -12,7 +12,8 @@ y left, z = height above the flat ground) as float32 ``(N, 4)``: x, y, z, Citysc
 what was hit (ground points take the id of the ground material under them: road, sidewalk or
 terrain).
 
-How it is fast (≈2 ms per BEV step on one loaded core, see ``bench_lidar``): the ground is flat
+How it is fast (≈2 ms per BEV step on one loaded core, see
+``cogtf_bench.benchmarks.sensor_bench.bench_lidar``): the ground is flat
 and the sensor fixed on the ego, so ground hits and their histogram are constant tables in the ego
 frame. Only rays that meet a box need work, found by structure rather than brute force: each box
 covers an azimuth interval seen from the sensor; for each (azimuth column, box) pair a 2-D
@@ -25,7 +26,6 @@ tops and bottoms alike); the first hit per ray is one integer minimum over packe
 from __future__ import annotations
 
 import math
-import time
 from dataclasses import dataclass
 from typing import Protocol
 
@@ -515,136 +515,3 @@ def bev_histogram(points: np.ndarray, config: LidarConfig | None = None) -> np.n
     counts = np.bincount(cells[cells >= 0], minlength=math.prod(c.bev_shape))
     hist = np.minimum(counts, c.bev_max_count).astype(np.float32) / np.float32(c.bev_max_count)
     return hist.reshape(c.bev_shape)
-
-
-# --------------------------------------------------------------------------------- benchmark
-def bench_lidar(
-    town: str = "Town05",
-    steps: int = 200,
-    n_actors: int = 30,
-    seed: int = 0,
-    config: LidarConfig | None = None,
-) -> dict[str, float]:
-    """Time the LiDAR on ``steps`` random ego poses on ``town``'s driving lanes, each with
-    ``n_actors`` vehicles and pedestrians placed on lanes and sidewalks within 40 m.
-
-    Returns median milliseconds per step: the observation path (``bev_cast_ms`` = ``cast`` in
-    BEV-only mode, ``bev_hist_ms`` = ``histogram_of``, ``bev_total_ms``) and the raw point cloud
-    (``full_cast_ms`` = ``sweep(full=True)`` with labels, ``full_hist_ms`` = ``bev_histogram`` of
-    it, ``full_total_ms``), the two totals' means (``*_total_mean_ms``), the mean number of
-    points of a full sweep, of static boxes within range and of actor boxes, and ``steps``.
-    """
-    from cogtf_bench.resources import envs_dir
-    from cogtf_bench.sensors.scene import StaticScene, dynamic_boxes
-
-    folder = envs_dir() / town
-    scene = StaticScene.for_town(folder / f"{town}.net.xml", folder / "layout.json")
-    lidar = Lidar(config or LidarConfig(), scene)
-    rng = np.random.default_rng(seed)
-    lanes = [lane for lane in scene.network.lanes if lane.allows_passenger and lane.function == ""]
-    road, walk = _lane_samples(lanes), _lane_samples(scene.network.sidewalk_lanes)
-    cases = []
-    for _ in range(steps):
-        ego_x, ego_y, ego_yaw = road[rng.integers(len(road))]
-        actors = _random_actors(rng, road, walk, ego_x, ego_y, n_actors)
-        cases.append((float(ego_x), float(ego_y), float(ego_yaw), dynamic_boxes(actors)))
-
-    parts: dict[str, list[float]] = {
-        "bev_cast_ms": [], "bev_hist_ms": [], "full_cast_ms": [], "full_hist_ms": []
-    }  # fmt: skip
-    sizes: dict[str, list[float]] = {"full_points": [], "static_boxes_in_range": [],
-                                     "dynamic_boxes": []}  # fmt: skip
-    g = scene.boxes.geometry
-    for ego_x, ego_y, ego_yaw, dynamic in cases:
-        t0 = time.perf_counter()
-        hits = lidar.cast(ego_x, ego_y, ego_yaw, dynamic, full=False)
-        t1 = time.perf_counter()
-        lidar.histogram_of(hits)
-        t2 = time.perf_counter()
-        points = lidar.sweep(ego_x, ego_y, ego_yaw, dynamic, full=True)
-        t3 = time.perf_counter()
-        bev_histogram(points, lidar.config)
-        t4 = time.perf_counter()
-        for key, seconds in zip(parts, (t1 - t0, t2 - t1, t3 - t2, t4 - t3), strict=True):
-            parts[key].append(seconds * 1e3)
-        sizes["full_points"].append(len(points))
-        near = np.hypot(g[:, 0] - ego_x, g[:, 1] - ego_y) <= lidar.config.range_m
-        sizes["static_boxes_in_range"].append(float(near.sum()))
-        sizes["dynamic_boxes"].append(len(dynamic))
-    # Medians: robust to other processes on a shared machine; means alongside.
-    result = {key: float(np.median(values)) for key, values in parts.items()}
-    result["bev_total_ms"] = float(np.median(np.add(parts["bev_cast_ms"], parts["bev_hist_ms"])))
-    result["full_total_ms"] = float(np.median(np.add(parts["full_cast_ms"], parts["full_hist_ms"])))
-    result["bev_total_mean_ms"] = float(np.mean(np.add(parts["bev_cast_ms"], parts["bev_hist_ms"])))
-    result["full_total_mean_ms"] = float(
-        np.mean(np.add(parts["full_cast_ms"], parts["full_hist_ms"]))
-    )
-    result.update({key: float(np.mean(values)) for key, values in sizes.items()})
-    result["steps"] = float(steps)
-    return result
-
-
-def _lane_samples(lanes: list, spacing: float = 5.0) -> np.ndarray:
-    """(M, 3) points x, y, heading every ``spacing`` m along the lanes' centre lines."""
-    rows = []
-    for lane in lanes:
-        shape = np.asarray(lane.shape, dtype=np.float64)
-        for p, q in zip(shape[:-1], shape[1:], strict=True):
-            length = float(np.hypot(*(q - p)))
-            if length < 1e-6:
-                continue
-            yaw = math.atan2(q[1] - p[1], q[0] - p[0])
-            for f in np.arange(0.0, length, spacing) / length:
-                rows.append((*(p + f * (q - p)), yaw))
-    return np.asarray(rows, dtype=np.float64).reshape(-1, 3)
-
-
-def _random_actors(rng, road: np.ndarray, walk: np.ndarray, x: float, y: float, n: int):
-    """An ActorSnapshot of ``n`` actors (≈80 % vehicles on lanes, the rest pedestrians on
-    sidewalks) within 40 m of (x, y), none on top of the ego."""
-    from cogtf_bench.world.simulation import (
-        KIND_BICYCLE,
-        KIND_PEDESTRIAN,
-        KIND_VEHICLE,
-        PEDESTRIAN_HEIGHT,
-        PEDESTRIAN_LENGTH,
-        PEDESTRIAN_WIDTH,
-        VEHICLE_TYPES,
-        ActorSnapshot,
-    )
-
-    def near(samples: np.ndarray) -> np.ndarray:
-        if len(samples) == 0:
-            return samples
-        d = np.hypot(samples[:, 0] - x, samples[:, 1] - y)
-        return samples[(d < 40) & (d > 6)]
-
-    road_near, walk_near = near(road), near(walk)
-    ids, types, kinds, boxes, heights = [], [], [], [], []
-    for i in range(n):
-        pedestrian = len(walk_near) and (rng.random() < 0.2 or not len(road_near))
-        pool = walk_near if pedestrian else road_near
-        if not len(pool):
-            break
-        px, py, yaw = pool[rng.integers(len(pool))]
-        if pedestrian:
-            spec_name, kind = "pedestrian", KIND_PEDESTRIAN
-            hl, hw, h = PEDESTRIAN_LENGTH / 2, PEDESTRIAN_WIDTH / 2, PEDESTRIAN_HEIGHT
-        else:
-            spec = VEHICLE_TYPES[rng.integers(len(VEHICLE_TYPES))]
-            spec_name = spec.name
-            kind = KIND_BICYCLE if spec.vclass == "bicycle" else KIND_VEHICLE
-            hl, hw, h = spec.length / 2, spec.width / 2, spec.height
-        ids.append(f"a{i}")
-        types.append(spec_name)
-        kinds.append(kind)
-        boxes.append((px, py, yaw, hl, hw))
-        heights.append(h)
-    return ActorSnapshot(
-        ids,
-        types,
-        np.asarray(kinds, np.int8),
-        np.asarray(boxes, np.float64).reshape(-1, 5),
-        np.zeros(len(ids)),
-        np.asarray(heights, np.float64),
-    )
