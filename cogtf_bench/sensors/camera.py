@@ -274,7 +274,7 @@ class Camera:
         coarse = cv2.GaussianBlur(tiled, (0, 0), 6)[256:512, 256:512]
         coarse = (coarse - coarse.mean()) / (coarse.std() + 1e-9)
         tex = 0.55 * fine + 0.45 * np.clip(0.5 + 0.18 * coarse, 0, 1)
-        self._noise = np.clip(tex * NOISE_LEVELS, 0, NOISE_LEVELS - 1).astype(np.uint8)
+        self._noise_flat = np.clip(tex * NOISE_LEVELS, 0, NOISE_LEVELS - 1).astype(np.uint8).ravel()
         self._frame = 0
         self._init_lamps()
 
@@ -389,9 +389,8 @@ class Camera:
 
         view = self._in_view(cam_x, cam_y, ego_yaw, dynamic)
         t2 = time.perf_counter()
-        keys = self.raster.render(view.boxes, view.glass)
-        box_code = key_codes(keys)
-        np.copyto(code, box_code + 1, where=box_code >= 0)
+        keys = self.raster.render(view.boxes, view.glass, code)
+        code = key_codes(keys)
         self._box_colours(view, c, s)
         self._draw_lamps(code, view, cam_x, cam_y, c, s, lamps)
         t3 = time.perf_counter()
@@ -447,10 +446,15 @@ class Camera:
         map_y = s * self._gx + c * self._gy + oy
         material = cv2.remap(ground.material, map_x, map_y, cv2.INTER_NEAREST,
                              borderMode=cv2.BORDER_REPLICATE)  # fmt: skip
-        noise = cv2.remap(self._noise, map_x, map_y, cv2.INTER_NEAREST,
-                          borderMode=cv2.BORDER_WRAP)  # fmt: skip
+        # The texture tiles every 256 cells (a wrap that remap does slower than a take).
+        col = (map_x + 0.5).astype(np.int32)
+        row = (map_y + 0.5).astype(np.int32)
+        np.bitwise_and(col, 255, out=col)
+        np.bitwise_and(row, 255, out=row)
+        np.left_shift(row, 8, out=row)
+        np.bitwise_or(row, col, out=row)
         np.left_shift(material, 4, out=material)  # × NOISE_LEVELS (≤ 6 · 16 + 15 fits uint8)
-        material += noise
+        material += self._noise_flat.take(row)
         code = self._code_base.copy()
         code[self.horizon_row :] += material
         return code
@@ -627,7 +631,7 @@ class Camera:
         depth = np.empty((h, w), np.float32)
         depth[:hz] = np.inf
         depth[hz:] = self.ground_depth[:, None]
-        np.copyto(depth, box_depth, where=box_depth < np.inf)
+        np.copyto(depth, box_depth, where=box_depth < np.inf)  # the background is at inf
         return depth
 
 

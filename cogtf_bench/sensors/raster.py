@@ -17,7 +17,9 @@ fragment of each pixel, so occlusion is exact per pixel whatever the sizes and a
 Fragments are generated column by column, so the z-buffer is column-major (cache-friendly) and the
 result is returned as its transposed (rows, cols) view.
 
-Codes: ``box * FACE_CODES + face``, faces 0–3 the sides (footprint edge j from corner j to j + 1 of
+The z-buffer starts from a background code image (the ground and sky) at infinite depth, so after
+the minimum the low 32 bits of every key are the pixel's final code. Box codes:
+``box_code_base + box * FACE_CODES + face``, faces 0–3 the sides (footprint edge j from corner j to j + 1 of
 the corners (+l, +w), (−l, +w), (−l, −w), (+l, −w): +y, −x, −y, +x), 4 top, 5 bottom, 6–9 glass on
 sides 0–3.
 """
@@ -28,7 +30,8 @@ import numpy as np
 
 FACE_CODES = 10
 TOP, BOTTOM, GLASS = 4, 5, 6
-NO_HIT = np.int64(0x7FFFFFFFFFFFFFFF)
+NO_HIT = np.int64(0x7FFFFFFFFFFFFFFF)  # per column, for the wall search
+_FAR = np.int64(np.float32(np.inf).view(np.int32)) << 32  # the background's depth: inf
 _CODE_MASK = np.int64(0xFFFFFFFF)
 _SX = np.array([1.0, -1.0, -1.0, 1.0])  # footprint corners (+l, +w), (−l, +w), (−l, −w), (+l, −w)
 _SY = np.array([1.0, 1.0, -1.0, -1.0])
@@ -51,24 +54,32 @@ class ColumnRaster:
             self.depth_per_dz = (1.0 / slope).astype(np.float32)
         self._zbuffer = np.empty(width * height, np.int64)
         self.fragments = 0  # of the last render (for the benchmark)
+        self._ramp = np.arange(1 << 16, dtype=np.int64)
         self._wall_z0 = 0.05 - mount_z  # boxes standing on the ground start below this
 
     # ----------------------------------------------------------------------------- public
-    def render(self, boxes: np.ndarray, glass: np.ndarray | None = None) -> np.ndarray:
+    def render(
+        self,
+        boxes: np.ndarray,
+        glass: np.ndarray | None,
+        background: np.ndarray,
+        box_code_base: int = 1,
+    ) -> np.ndarray:
         """The z-buffer keys (height, width) int64 of ``boxes`` (B, 8) in the camera frame:
         X (forward), Y (left) of the centre m, cos and sin of the yaw relative to the optical
-        axis, half length, half width m, z0 and z1 m relative to the camera height.
+        axis, half length, half width m, z0 and z1 m relative to the camera height, in front of
+        ``background`` (height, width) int32 codes at infinite depth.
         ``glass`` (B, 3): glass band bottom and top (relative heights, m) and the inset fraction
-        at each end of a side, NaN rows for boxes without glass. ``NO_HIT`` where no box is seen;
-        decode with :func:`key_codes` and :func:`key_depths`."""
+        at each end of a side, NaN rows for boxes without glass (None: no glass at all).
+        Decode with :func:`key_codes` (every pixel's code) and :func:`key_depths`."""
         zb = self._zbuffer
-        zb.fill(NO_HIT)
+        np.bitwise_or(background.reshape(-1), _FAR, out=zb)
         self.fragments = 0
         boxes = np.asarray(boxes, np.float64).reshape(-1, 8)
         if len(boxes):
             pairs = self._pairs(boxes)
             if len(pairs[0]):
-                self._draw(zb, boxes, glass, *pairs)
+                self._draw(zb, boxes, glass, box_code_base, *pairs)
         return zb.reshape(self.height, self.width)
 
     # ----------------------------------------------------------------------------- pairs
@@ -141,28 +152,33 @@ class ColumnRaster:
         return column, box, x_in, x_out, side, frac, z0, z1, limit
 
     # ----------------------------------------------------------------------------- spans
-    def _draw(self, zb, boxes, glass, column, box, x_in, x_out, side, frac, z0, z1, limit):
+    def _draw(self, zb, boxes, glass, code_base, column, box, x_in, x_out, side, frac, z0, z1,
+              limit):  # fmt: skip
         """Every fragment of every pair into the z-buffer (nearest key wins)."""
         cy, fy = self.cy, self.fy
         first = np.ceil(cy - fy * z1 / x_in)  # the side face's rows, unclipped
         last = np.floor(cy - fy * z0 / x_in)
-        code = box * FACE_CODES
-        # Constant-depth spans: the side face, split around its glass band where it has one.
-        if glass is None:
-            r0, r1, span_code, span_x, cols, lim = first, last, code + side, x_in, column, limit
-        else:
+        code = box * FACE_CODES + code_base
+        # Constant-depth spans: the side face (split around its glass band where it has one).
+        r0, r1, span_code, pair = first, np.minimum(last, limit), code + side, None
+        if glass is not None:
             g = glass[box]
-            glazed = (frac >= g[:, 2]) & (frac <= 1.0 - g[:, 2])  # NaN rows: never
-            g0 = np.where(glazed, np.ceil(cy - fy * g[:, 1] / x_in), last + 1)
-            g1 = np.where(glazed, np.floor(cy - fy * g[:, 0] / x_in), last)
-            r0 = np.concatenate([first, np.maximum(first, g0), np.maximum(first, g1 + 1)])
-            r1 = np.concatenate([np.minimum(last, g0 - 1), np.minimum(last, g1), last])
-            span_code = np.concatenate([code + side, code + GLASS + side, code + side])
-            span_x = np.concatenate([x_in, x_in, x_in])
-            cols = np.concatenate([column, column, column])
-            lim = np.concatenate([limit, limit, limit])
+            glazed = np.flatnonzero((frac >= g[:, 2]) & (frac <= 1.0 - g[:, 2]))  # NaN: never
+            if len(glazed):
+                g0 = np.ceil(cy - fy * g[glazed, 1] / x_in[glazed])
+                g1 = np.floor(cy - fy * g[glazed, 0] / x_in[glazed])
+                upper = r1.copy()
+                upper[glazed] = np.minimum(upper[glazed], g0 - 1)
+                f, r = first[glazed], r1[glazed]
+                r0 = np.concatenate([first, np.maximum(f, g0), np.maximum(f, g1 + 1)])
+                r1 = np.concatenate([upper, np.minimum(r, g1), r])
+                c, sg = code[glazed], side[glazed]
+                span_code = np.concatenate([span_code, c + GLASS + sg, c + sg])
+                pair = np.concatenate([np.arange(len(box)), glazed, glazed])
+        span_x = x_in if pair is None else x_in[pair]
+        cols = column if pair is None else column[pair]
         key = (span_x.astype(np.float32).view(np.int32).astype(np.int64) << 32) | span_code
-        pixel, count, _ = self._spans(cols, r0, np.minimum(r1, lim))
+        pixel, count, _ = self._spans(cols, r0, r1)
         np.minimum.at(zb, pixel, np.repeat(key, count))
         self.fragments = len(pixel)
 
@@ -176,36 +192,35 @@ class ColumnRaster:
         sel = np.concatenate([top, bottom])
         dz = np.concatenate([z1[top], z0[bottom]]).astype(np.float32)
         cap_code = np.concatenate([code[top] + TOP, code[bottom] + BOTTOM])
-        pixel, count, rows = self._spans(column[sel], r0, np.minimum(r1, limit[sel]))
+        pixel, count, rows = self._spans(column[sel], r0, np.minimum(r1, limit[sel]), rows=True)
         depth = np.repeat(dz, count) * self.depth_per_dz[rows]
         key = (depth.view(np.int32).astype(np.int64) << 32) | np.repeat(cap_code, count)
         np.minimum.at(zb, pixel, key)
         self.fragments += len(pixel)
 
-    def _spans(self, column, r0, r1):
+    def _spans(self, column, r0, r1, rows: bool = False):
         """Row-major pixel indices of rows r0…r1 (clipped to the image) of each span in
-        ``column``, the clipped row count of each span, and each pixel's row."""
+        ``column``, the clipped row count of each span, and (``rows``) each pixel's row."""
+        w = self.width
         r0 = np.maximum(r0, 0).astype(np.int64)
-        r1 = np.minimum(r1, self.height - 1).astype(np.int64)
-        count = np.maximum(r1 - r0 + 1, 0)
+        count = np.minimum(r1, self.height - 1).astype(np.int64) - r0 + 1
+        np.maximum(count, 0, out=count)
         start = np.cumsum(count) - count
-        rows = np.repeat(r0 - start, count) + np.arange(
-            int(start[-1] + count[-1]) if len(count) else 0
-        )
-        pixel = rows * self.width + np.repeat(column, count)
-        return pixel, count, rows
+        total = int(start[-1] + count[-1]) if len(count) else 0
+        if total > len(self._ramp):
+            self._ramp = np.arange(2 * total, dtype=np.int64)
+        ramp = self._ramp[:total]  # 0, 1, 2, … within the concatenated spans
+        if not rows:  # pixel = (r0 + i) · w + column, i counting from each span's start
+            return np.repeat((r0 - start) * w + column, count) + ramp * w, count, None
+        row = np.repeat(r0 - start, count) + ramp
+        return row * w + np.repeat(column, count), count, row
 
 
 def key_codes(keys: np.ndarray) -> np.ndarray:
-    """The code (box · FACE_CODES + face) of z-buffer keys, int32; −1 where nothing was hit."""
-    codes = (keys & _CODE_MASK).astype(np.int32)
-    codes[keys == NO_HIT] = -1
-    return codes
+    """The code of every pixel of a z-buffer (int32: the keys' low 32 bits)."""
+    return keys.astype(np.int32)  # an int64 → int32 cast keeps the low 32 bits
 
 
 def key_depths(keys: np.ndarray) -> np.ndarray:
-    """The depth (m along the optical axis, float32) of z-buffer keys; inf where nothing was
-    hit."""
-    depth = (keys >> 32).astype(np.int32).view(np.float32)
-    depth[keys == NO_HIT] = np.inf
-    return depth
+    """The depth of every pixel (m along the optical axis, float32; inf on the background)."""
+    return (keys >> 32).astype(np.int32).view(np.float32)
