@@ -12,18 +12,23 @@ from cogtf_bench.benchmarks.sensor_bench import bench_camera
 from cogtf_bench.geometry import boxes_overlap
 from cogtf_bench.sensors.camera import Camera, CameraConfig
 from cogtf_bench.sensors.scene import (
+    BICYCLE,
     BUILDING,
     BUS,
     CAR,
     LAMP_RED,
+    PERSON,
+    RIDER,
     SKY,
     TERRAIN,
     TRAFFIC_LIGHT,
     TRAIN,
     SceneBoxes,
     StaticScene,
+    dynamic_boxes,
 )
 from cogtf_bench.sensors.weather import TRAINING_WEATHERS, weather_preset
+from cogtf_bench.world.simulation import KIND_BICYCLE, KIND_PEDESTRIAN, ActorSnapshot
 
 TOWN = str(Path(__file__).resolve().parents[1] / "envs" / "Town05")
 
@@ -192,3 +197,42 @@ def test_bench_camera_reports_per_part_timings():
         assert result[key] > 0
     assert result["total_ms"] >= result["boxes_ms"]
     assert result["fragments"] > 1000 and result["boxes_in_view"] > 10
+
+
+def _runs(mask_row: np.ndarray) -> int:
+    """Number of separate runs of True in a 1-D mask."""
+    padded = np.concatenate([[False], mask_row, [False]]).astype(np.int8)
+    return int((np.diff(padded) == 1).sum())
+
+
+def test_people_and_bicycles_have_their_shape(scene, full):
+    pose = open_pose(scene)
+    yaw = pose[2]
+    person_xy, bike_xy = ahead(pose, 5.3), ahead(pose, 9.3)
+    actors = ActorSnapshot(
+        ["ped", "bike"], ["pedestrian", "bicycle"], np.array([KIND_PEDESTRIAN, KIND_BICYCLE], np.int8),
+        np.array([[*person_xy, yaw + math.pi, 0.25, 0.3], [*bike_xy, yaw + math.pi / 2, 0.9, 0.325]]),
+        np.zeros(2), np.array([1.75, 1.7]),
+    )  # fmt: skip
+    person_only = full.render(*pose, dynamic_boxes(_one(actors, 0)))
+    bike_only = full.render(*pose, dynamic_boxes(_one(actors, 1)))
+
+    def row_at(xy, z):
+        u, v = full.project(*pose, np.array([[*xy, z]]))[0][0]
+        return int(round(v)), int(round(u))
+
+    person = person_only.semantic == PERSON
+    knee, centre = row_at(person_xy, 0.25)
+    assert _runs(person[knee]) == 2 and not person[knee, centre]  # two legs, a gap between
+    head, _ = row_at(person_xy, 1.65)
+    chest, _ = row_at(person_xy, 1.2)
+    assert 0 < person[head].sum() < 0.5 * person[chest].sum()  # a head narrower than shoulders
+    bike = bike_only.semantic == BICYCLE
+    low, centre = row_at(bike_xy, 0.2)
+    assert _runs(bike[low]) == 2 and not bike[low, centre]  # two wheels, nothing between
+    assert (bike_only.semantic == RIDER).sum() > 100  # and its rider
+
+
+def _one(actors: ActorSnapshot, i: int) -> ActorSnapshot:
+    return ActorSnapshot([actors.ids[i]], [actors.types[i]], actors.kinds[i : i + 1],
+                         actors.boxes[i : i + 1], actors.speeds[i : i + 1], actors.heights[i : i + 1])  # fmt: skip

@@ -144,6 +144,22 @@ def test_dynamic_boxes_occlude_and_are_hit():
     assert (hidden[:, 3] == PERSON).sum() == 0  # a bus taller than the mount hides it fully
 
 
+def test_a_pedestrian_returns_a_person_shape():
+    # Facing the sensor 6 m ahead: the head's points are narrower than the shoulders', and at
+    # knee height there are two legs with a gap between them.
+    ped = ActorSnapshot(["ped"], ["pedestrian"], np.array([KIND_PEDESTRIAN]),
+                        np.array([world_box(7.3, 0.0, 0.0, yaw=math.pi, hl=0.25, hw=0.3)[:5]]), np.zeros(1),
+                        np.array([1.75]))  # fmt: skip
+    points = lidar_of().sweep(*EGO, dynamic_boxes(ped), full=True)
+    person = points[points[:, 3] == PERSON]
+    head = person[person[:, 2] > 1.55]
+    chest = person[(person[:, 2] > 1.0) & (person[:, 2] < 1.35)]
+    assert len(head) and len(chest)
+    assert np.ptp(head[:, 1]) < 0.5 * np.ptp(chest[:, 1])
+    knees = np.sort(person[(person[:, 2] > 0.15) & (person[:, 2] < 0.6), 1])
+    assert knees[0] < -0.05 and knees[-1] > 0.05 and not (np.abs(knees) < 0.02).any()
+
+
 def test_box_tops_and_bottoms_are_hit():
     low = world_box(6.0, -4.0, 0.0, semantic=BUILDING, hl=1.5, hw=1.5, z1=0.3)  # a low block
     overhead = world_box(1.3, 0.0, 0.0, semantic=POLE, hl=12.0, hw=12.0, z0=4.0, z1=4.5)

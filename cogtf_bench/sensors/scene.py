@@ -312,27 +312,22 @@ _VCLASS_SEMANTIC = {
 
 
 def dynamic_boxes(actors: ActorSnapshot) -> SceneBoxes:
-    """Boxes of the simulated actors: cars (body + cabin), trucks/buses, two-wheelers with their
-    rider, pedestrians (legs + torso)."""
+    """Boxes of the simulated actors: cars (body + cabin), trucks/buses, pedestrians (legs in
+    stride, torso, arms, head) and two-wheelers (wheels, frame, handlebar) with their rider."""
     rows: list[tuple] = []
     for i, actor_id in enumerate(actors.ids):
         cx, cy, yaw, hl, hw = actors.boxes[i]
         height = float(actors.heights[i])
         kind = int(actors.kinds[i])
         if kind == KIND_PEDESTRIAN:
-            shirt = _hash_colour(actor_id, CLOTHES_PALETTE)
-            trousers = _hash_colour(actor_id + "legs", CLOTHES_PALETTE)
-            rows.append((cx, cy, yaw, 0.15, 0.2, 0.0, 0.45 * height, PERSON, *trousers, -1))
-            rows.append((cx, cy, yaw, 0.15, 0.25, 0.45 * height, height, PERSON, *shirt, -1))
+            rows.extend(_pedestrian_rows(actor_id, cx, cy, yaw, height))
             continue
         spec = VEHICLE_TYPE_BY_NAME.get(actors.types[i])
         vclass = spec.vclass if spec else "passenger"
         colour = _hash_colour(actor_id, VEHICLE_PALETTE)
         if kind == KIND_BICYCLE or vclass == "motorcycle":
-            semantic = BICYCLE if kind == KIND_BICYCLE else MOTORCYCLE
-            rows.append((cx, cy, yaw, hl, min(hw, 0.3), 0.0, 1.0, semantic, *colour, -1))
-            rider = _hash_colour(actor_id + "rider", CLOTHES_PALETTE)
-            rows.append((cx, cy, yaw, 0.25, 0.25, 1.0, max(height, 1.6), RIDER, *rider, -1))
+            rows.extend(_two_wheeler_rows(actor_id, cx, cy, yaw, hl, height, kind == KIND_BICYCLE,
+                                          colour))  # fmt: skip
         elif vclass in ("truck", "bus"):
             semantic = _VCLASS_SEMANTIC[vclass]
             rows.append((cx, cy, yaw, hl, hw, 0.3, height, semantic, *colour, -1))
@@ -341,6 +336,82 @@ def dynamic_boxes(actors: ActorSnapshot) -> SceneBoxes:
                 _car_rows(cx, cy, yaw, hl, hw, height, _VCLASS_SEMANTIC.get(vclass, CAR), colour)
             )
     return SceneBoxes.from_rows(rows)
+
+
+SKIN_PALETTE = np.array([[224, 172, 135], [198, 134, 94], [141, 85, 54], [241, 194, 160]],
+                        dtype=np.uint8)  # fmt: skip
+
+
+def _parts(cx, cy, yaw, parts, semantic) -> list[tuple]:
+    """Rows of boxes given in the actor's frame: (ahead, left, half length, half width, z0, z1,
+    colour) each, placed at (cx, cy) facing yaw."""
+    c, s = math.cos(yaw), math.sin(yaw)
+    return [
+        (cx + c * ax - s * ay, cy + s * ax + c * ay, yaw, hl, hw, z0, z1, semantic, *colour, -1)
+        for ax, ay, hl, hw, z0, z1, colour in parts
+    ]
+
+
+def _pedestrian_rows(actor_id: str, cx, cy, yaw, height) -> list[tuple]:
+    """A walking person of ``height`` m: two legs a stride apart, torso, arms swinging against
+    the legs, head (body proportions: legs 47 %, torso to 82 %, head from 87 %)."""
+    shirt = _hash_colour(actor_id, CLOTHES_PALETTE)
+    trousers = _hash_colour(actor_id + "legs", CLOTHES_PALETTE)
+    skin = _hash_colour(actor_id + "skin", SKIN_PALETTE)
+    h = height
+    stride = 0.12 if zlib.crc32(actor_id.encode()) % 2 else -0.12  # which leg is ahead
+    parts = [
+        (stride, 0.1, 0.08, 0.07, 0.0, 0.47 * h, trousers),
+        (-stride, -0.1, 0.08, 0.07, 0.0, 0.47 * h, trousers),
+        (0.0, 0.0, 0.11, 0.18, 0.47 * h, 0.82 * h, shirt),
+        (-0.6 * stride, 0.23, 0.06, 0.05, 0.5 * h, 0.8 * h, shirt),
+        (0.6 * stride, -0.23, 0.06, 0.05, 0.5 * h, 0.8 * h, shirt),
+        (0.0, 0.0, 0.09, 0.08, 0.87 * h, h, skin),
+    ]
+    return _parts(cx, cy, yaw, parts, PERSON)
+
+
+def _two_wheeler_rows(actor_id, cx, cy, yaw, hl, height, bicycle: bool, colour) -> list[tuple]:
+    """A bicycle (thin frame) or a motorcycle (a body between the wheels) ``2·hl`` m long, and
+    its seated rider (head at ``height``, at least 1.6 m). Wheels are stepped discs (three
+    slices) in the vertical plane of the frame."""
+    tyre = (30, 30, 32)
+    radius = 0.34 if bicycle else 0.31
+    width = 0.025 if bicycle else 0.06
+    axle = max(hl - radius, 0.3)  # wheel centres ahead of and behind the box centre
+    parts = []
+    for ax in (axle, -axle):
+        for z0, z1, half in ((0.0, 0.3, 0.62), (0.3, 0.7, 1.0), (0.7, 1.0, 0.62)):
+            parts.append((ax, 0.0, radius * half, width, 2 * radius * z0, 2 * radius * z1, tyre))
+    top = 2 * radius + 0.05
+    if bicycle:
+        parts += [
+            (0.0, 0.0, axle * 0.75, 0.02, top - 0.06, top, colour),  # top tube
+            (-0.2, 0.0, 0.025, 0.02, radius, top + 0.1, colour),  # seat post
+            (axle - 0.1, 0.0, 0.025, 0.02, radius, top + 0.2, colour),  # head tube
+            (axle - 0.1, 0.0, 0.025, 0.25, top + 0.2, top + 0.24, (40, 40, 40)),  # handlebar
+        ]
+        two = BICYCLE
+    else:
+        parts += [
+            (0.0, 0.0, axle * 0.8, 0.2, radius, top + 0.25, colour),  # tank, engine, seat
+            (axle - 0.15, 0.0, 0.03, 0.3, top + 0.3, top + 0.34, (40, 40, 40)),  # handlebar
+        ]
+        two = MOTORCYCLE
+    head = max(height, 1.6)
+    seat = top + 0.12
+    rider = _hash_colour(actor_id + "rider", CLOTHES_PALETTE)
+    trousers = _hash_colour(actor_id + "legs", CLOTHES_PALETTE)
+    skin = _hash_colour(actor_id + "skin", SKIN_PALETTE)
+    body = [
+        (-0.05, 0.12, 0.09, 0.07, radius * 0.6, seat, trousers),  # legs down to the pedals
+        (-0.05, -0.12, 0.09, 0.07, radius * 0.6, seat, trousers),
+        (-0.1, 0.0, 0.13, 0.18, seat, head - 0.28, rider),  # torso
+        (0.15, 0.2, 0.2, 0.05, head - 0.55, head - 0.45, rider),  # arms to the handlebar
+        (0.15, -0.2, 0.2, 0.05, head - 0.55, head - 0.45, rider),
+        (-0.05, 0.0, 0.09, 0.08, head - 0.24, head, skin),
+    ]
+    return _parts(cx, cy, yaw, parts, two) + _parts(cx, cy, yaw, body, RIDER)
 
 
 # ---------------------------------------------------------------------------------- ground
