@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from cogtf_bench.benchmarks.sensor_bench import bench_camera
+from cogtf_bench.benchmarks.sensor_bench import bench_camera, run_sensor_bench
 from cogtf_bench.geometry import boxes_overlap
 from cogtf_bench.sensors.camera import Camera, CameraConfig
 from cogtf_bench.sensors.scene import (
@@ -236,3 +236,13 @@ def test_people_and_bicycles_have_their_shape(scene, full):
 def _one(actors: ActorSnapshot, i: int) -> ActorSnapshot:
     return ActorSnapshot([actors.ids[i]], [actors.types[i]], actors.kinds[i : i + 1],
                          actors.boxes[i : i + 1], actors.speeds[i : i + 1], actors.heights[i : i + 1])  # fmt: skip
+
+
+@pytest.mark.slow
+def test_bench_sensors_reports_every_part():
+    result = run_sensor_bench(routes=1, steps=5)
+    assert result.sensor_env_steps_per_s > 0 and result.env_steps_per_s > 0
+    assert result.parts_ms["camera rgb + semantic + TL boxes"] > 0
+    assert result.parts_cpu_ms["lidar BEV histogram"] > 0
+    text = "\n".join(result.lines())
+    assert "camera parts per step" in text and "boxes" in text

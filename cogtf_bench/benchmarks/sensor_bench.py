@@ -40,6 +40,7 @@ from cogtf_bench.world.simulation import (
 )
 
 CAMERA_PARTS = ("ground", "cull", "boxes", "colour", "weather", "lights")
+SENSOR_PARTS = ("actor boxes", "camera rgb + semantic + TL boxes", "lidar BEV histogram")
 
 
 @dataclass
@@ -53,17 +54,21 @@ class SensorBenchResult:
     env_steps_per_s: float
     sensor_env_steps_per_s: float
     parts_ms: dict[str, float] = field(default_factory=dict)
+    # CPU time of this thread in the sensor parts: what they cost when other processes share
+    # the core (wall time then counts the time the process waited for it).
+    parts_cpu_ms: dict[str, float] = field(default_factory=dict)
 
     def lines(self) -> list[str]:
         lines = [
             f"preset {self.preset}: {self.routes} routes x {self.steps} steps, one process, one core",
             f"bare SUMO steps/s:                      {self.sumo_steps_per_s:9.1f}",
             f"environment steps/s, no sensors:        {self.env_steps_per_s:9.1f}",
-            f"environment steps/s, all sensors:       {self.sensor_env_steps_per_s:9.1f}  (target >= 100, aim 300)",
-            "per step, all sensors (ms):",
+            f"environment steps/s, all sensors:       {self.sensor_env_steps_per_s:9.1f}  (goal >= 300)",
+            "per step, all sensors (ms):                wall      cpu",
         ]
-        lines += [f"  {name:34s} {ms:7.2f}" for name, ms in self.parts_ms.items()
-                  if not name.startswith("camera: ")]  # fmt: skip
+        lines += [f"  {name:34s} {ms:7.2f}" + (f"  {self.parts_cpu_ms[name]:7.2f}"
+                                                if name in self.parts_cpu_ms else "")
+                  for name, ms in self.parts_ms.items() if not name.startswith("camera: ")]  # fmt: skip
         lines.append("camera parts per step (ms):")
         lines += [f"  {name[8:]:34s} {ms:7.2f}" for name, ms in self.parts_ms.items()
                   if name.startswith("camera: ")]  # fmt: skip
@@ -79,6 +84,7 @@ def run_sensor_bench(
     parts = {"env.step (world, criteria)": 0.0, "actor boxes": 0.0, "camera rgb + semantic + TL boxes": 0.0,
              "lidar BEV histogram": 0.0}  # fmt: skip
     camera_parts = dict.fromkeys(CAMERA_PARTS, 0.0)
+    cpu_parts = dict.fromkeys(SENSOR_PARTS, 0.0)
     try:
         route_ids = env.route_ids[:routes]
         suite = env.sensors  # built before timing: the scene and face tables are per-town setup
@@ -93,9 +99,9 @@ def run_sensor_bench(
             totals["env"] += timed_drive(env, route, seed, steps, lambda: None)
 
             def sensors() -> None:
-                t0 = time.perf_counter()
+                c0, t0 = time.thread_time(), time.perf_counter()
                 dynamic = dynamic_boxes(env._actors)
-                t1 = time.perf_counter()
+                c1, t1 = time.thread_time(), time.perf_counter()
                 lamps = suite.scene.head_lamps(
                     {t: env.sim.traffic_light_state(t) for t in suite.tls_ids}
                 )
@@ -104,12 +110,13 @@ def run_sensor_bench(
                 )
                 for name in CAMERA_PARTS:
                     camera_parts[name] += frame.timings[name]
-                t2 = time.perf_counter()
+                c2, t2 = time.thread_time(), time.perf_counter()
                 suite.lidar.histogram(env.ego.x, env.ego.y, env.ego.yaw, dynamic)
-                t3 = time.perf_counter()
-                parts["actor boxes"] += t1 - t0
-                parts["camera rgb + semantic + TL boxes"] += t2 - t1
-                parts["lidar BEV histogram"] += t3 - t2
+                c3, t3 = time.thread_time(), time.perf_counter()
+                for name, wall, cpu in zip(SENSOR_PARTS, (t1 - t0, t2 - t1, t3 - t2),
+                                           (c1 - c0, c2 - c1, c3 - c2), strict=True):  # fmt: skip
+                    parts[name] += wall
+                    cpu_parts[name] += cpu
 
             totals["sensor_env"] += timed_drive(env, route, seed, steps, sensors)
     finally:
@@ -122,6 +129,7 @@ def run_sensor_bench(
         preset, len(route_ids), steps,
         count / totals["sumo"], count / totals["env"], count / totals["sensor_env"],
         {name: 1000.0 * value / count for name, value in parts.items()},
+        {name: 1000.0 * value / count for name, value in cpu_parts.items()},
     )  # fmt: skip
 
 
