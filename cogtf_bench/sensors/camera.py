@@ -174,15 +174,19 @@ def glass_bands(boxes: SceneBoxes) -> np.ndarray:
     trucks (from the ground, taller than 2.2 m) along their upper band, 55–85 %."""
     g = boxes.geometry
     z0, z1 = g[:, 5], g[:, 6]
-    is_vehicle = np.isin(boxes.semantic, VEHICLE_CLASSES)
+    is_vehicle = _IS_VEHICLE[boxes.semantic]
     cabin = is_vehicle & (z0 > 0.5)
     bus_like = is_vehicle & (z0 <= 0.5) & (z1 > 2.2)
-    out = np.full((len(g), 3), np.nan)
-    for mask, lo, hi, inset in ((cabin, 0.12, 0.88, 0.1), (bus_like, 0.55, 0.85, 0.06)):
-        out[mask, 0] = z0[mask] + (z1[mask] - z0[mask]) * lo
-        out[mask, 1] = z0[mask] + (z1[mask] - z0[mask]) * hi
-        out[mask, 2] = inset
+    lo = np.where(cabin, 0.12, np.where(bus_like, 0.55, np.nan))
+    hi = np.where(cabin, 0.88, 0.85)
+    out = np.empty((len(g), 3))
+    out[:, 0] = z0 + (z1 - z0) * lo
+    out[:, 1] = z0 + (z1 - z0) * hi
+    out[:, 2] = np.where(cabin, 0.1, np.where(bus_like, 0.06, np.nan))
     return out
+
+
+_IS_VEHICLE = np.isin(np.arange(256), VEHICLE_CLASSES)
 
 
 @dataclass
@@ -244,7 +248,6 @@ class Camera:
         self._gy = (gy / res).astype(np.float32)
         self.ground_depth = t[:, 0].astype(np.float32)  # per ground row (constant along a row)
         self._sky_dirs = ray[:hz]
-        self._mount_xy = (cfg.mount_x, cfg.mount_y)
 
         # Code layout: 0 unused | boxes (slot × faces) | lamps | sky pixels | ground
         # (row band × material × noise).
@@ -540,7 +543,14 @@ class Camera:
         """Three discs per head in view, drawn only where its front face is what the pixel
         sees (so whatever hides the face hides its lamps)."""
         h, w = self.shape
-        for slot in np.flatnonzero(view.instance >= 0).tolist():
+        slots = np.flatnonzero(view.instance >= 0)
+        heads = view.instance[slots]
+        # A head's lamps face along its yaw: those turned away from the camera show none.
+        lamp = self._lamps_world[heads, 1]
+        toward = (cam_x - lamp[:, 0]) * np.cos(view.yaw[slots]) + (cam_y - lamp[:, 1]) * np.sin(
+            view.yaw[slots]
+        )
+        for slot in slots[toward > 0].tolist():
             head = int(view.instance[slot])
             xc, yc, zc = self._to_camera(self._lamps_world[head], cam_x, cam_y, c, s)
             if (xc < self.config.near).any():
@@ -577,8 +587,10 @@ class Camera:
         h, w = self.shape
         slots = np.flatnonzero(view.instance >= 0)
         slots = slots[np.argsort(view.instance[slots], kind="stable")]
+        # Heads beyond the range are never reported (the exact tests follow per head).
+        near = np.hypot(view.boxes[slots, 0], view.boxes[slots, 1]) < cfg.traffic_light_range + 2
         result = []
-        for slot in slots.tolist():
+        for slot in slots[near].tolist():
             index = int(view.instance[slot])
             info = self.scene.heads[index]
             dx, dy = cam_x - info.x, cam_y - info.y

@@ -14,14 +14,14 @@ rows that see it are one run of at most three spans:
 Every pixel of every span is a fragment with the key ``float32 bits of its depth << 32 | code``
 (positive floats order like their bits); one ``np.minimum.at`` over the z-buffer keeps the nearest
 fragment of each pixel, so occlusion is exact per pixel whatever the sizes and angles of the boxes.
-Fragments are generated column by column, so the z-buffer is column-major (cache-friendly) and the
-result is returned as its transposed (rows, cols) view.
+Fragments behind a column's nearest wall (a ground-standing box taller than the camera) and below
+its top edge are never generated: they could not win.
 
 The z-buffer starts from a background code image (the ground and sky) at infinite depth, so after
 the minimum the low 32 bits of every key are the pixel's final code. Box codes:
-``box_code_base + box * FACE_CODES + face``, faces 0–3 the sides (footprint edge j from corner j to j + 1 of
-the corners (+l, +w), (−l, +w), (−l, −w), (+l, −w): +y, −x, −y, +x), 4 top, 5 bottom, 6–9 glass on
-sides 0–3.
+``box_code_base + box * FACE_CODES + face``, faces 0–3 the sides (footprint edge j from corner j
+to j + 1 of the corners (+l, +w), (−l, +w), (−l, −w), (+l, −w): the +y, −x, −y and +x faces),
+4 top, 5 bottom, 6–9 glass on sides 0–3.
 """
 
 from __future__ import annotations
@@ -90,18 +90,26 @@ class ColumnRaster:
         px = x + c * (_SX * hl) - s * (_SY * hw)  # (B, 4) footprint corners, counter-clockwise
         py = y + s * (_SX * hl) + c * (_SY * hw)
         near = self.near
-        qx, qy = px[:, _NEXT], py[:, _NEXT]
-        cross = (px - near) * (qx - near) < 0  # the edge crosses the near plane
-        with np.errstate(divide="ignore", invalid="ignore"):
-            u_corner = np.where(px >= near, self.cx - self.fx * py / px, np.nan)
-            cut_y = py + (near - px) / (qx - px) * (qy - py)
-            u_cut = np.where(cross, self.cx - (self.fx / near) * cut_y, np.nan)
-        u = np.concatenate([u_corner, u_cut], 1)
-        first = np.ceil(np.clip(np.fmin.reduce(u, 1), -1.0, self.width))
-        last = np.floor(np.clip(np.fmax.reduce(u, 1), -1.0, self.width))
-        first = np.maximum(np.nan_to_num(first, nan=self.width), 0).astype(np.int64)
-        last = np.minimum(np.nan_to_num(last, nan=-1), self.width - 1).astype(np.int64)
-        return first, last
+        ahead = px.min(1) >= near
+        u_min, u_max = np.empty(len(boxes)), np.empty(len(boxes))
+        u = self.cx - self.fx * py[ahead] / px[ahead]  # the common case: wholly in front
+        u_min[ahead], u_max[ahead] = u.min(1), u.max(1)
+        cut = np.flatnonzero(~ahead)
+        if len(cut):  # the corners in front and the edges' crossings of the near plane
+            px, py = px[cut], py[cut]
+            qx, qy = px[:, _NEXT], py[:, _NEXT]
+            cross = (px - near) * (qx - near) < 0
+            with np.errstate(divide="ignore", invalid="ignore"):
+                u_corner = np.where(px >= near, self.cx - self.fx * py / px, np.nan)
+                cut_y = py + (near - px) / (qx - px) * (qy - py)
+                u_cut = np.where(cross, self.cx - (self.fx / near) * cut_y, np.nan)
+            u = np.concatenate([u_corner, u_cut], 1)
+            seen = ~np.isnan(u).all(1)
+            u_min[cut] = np.where(seen, np.fmin.reduce(u, 1), np.inf)
+            u_max[cut] = np.where(seen, np.fmax.reduce(u, 1), -np.inf)
+        first = np.ceil(np.clip(u_min, -1.0, self.width)).astype(np.int64)
+        last = np.floor(np.clip(u_max, -1.0, self.width)).astype(np.int64)
+        return np.maximum(first, 0), np.minimum(last, self.width - 1)
 
     def _pairs(self, boxes: np.ndarray):
         """(column, box) pairs whose ray meets the footprint in front of the near plane: column,
