@@ -54,7 +54,8 @@ class ColumnRaster:
             self.depth_per_dz = (1.0 / slope).astype(np.float32)
         self._zbuffer = np.empty(width * height, np.int64)
         self.fragments = 0  # of the last render (for the benchmark)
-        self._ramp = np.arange(1 << 16, dtype=np.int64)
+        self._ramp = np.arange(1 << 16, dtype=np.int32)  # 0, 1, 2, … (grown on demand)
+        self._ramp_rows = self._ramp * np.int32(width)  # … and as row offsets in the buffer
         self._wall_z0 = 0.05 - mount_z  # boxes standing on the ground start below this
 
     # ----------------------------------------------------------------------------- public
@@ -207,21 +208,22 @@ class ColumnRaster:
         self.fragments += len(pixel)
 
     def _spans(self, column, r0, r1, rows: bool = False):
-        """Row-major pixel indices of rows r0…r1 (clipped to the image) of each span in
+        """Row-major pixel indices (int32) of rows r0…r1 (clipped to the image) of each span in
         ``column``, the clipped row count of each span, and (``rows``) each pixel's row."""
         w = self.width
-        r0 = np.maximum(r0, 0).astype(np.int64)
-        count = np.minimum(r1, self.height - 1).astype(np.int64) - r0 + 1
+        r0 = np.maximum(r0, 0).astype(np.int32)
+        count = np.minimum(r1, self.height - 1).astype(np.int32) - r0 + 1
         np.maximum(count, 0, out=count)
-        start = np.cumsum(count) - count
+        start = np.cumsum(count, dtype=np.int32) - count
         total = int(start[-1] + count[-1]) if len(count) else 0
         if total > len(self._ramp):
-            self._ramp = np.arange(2 * total, dtype=np.int64)
-        ramp = self._ramp[:total]  # 0, 1, 2, … within the concatenated spans
+            self._ramp = np.arange(2 * total, dtype=np.int32)
+            self._ramp_rows = self._ramp * np.int32(w)
         if not rows:  # pixel = (r0 + i) · w + column, i counting from each span's start
-            return np.repeat((r0 - start) * w + column, count) + ramp * w, count, None
-        row = np.repeat(r0 - start, count) + ramp
-        return row * w + np.repeat(column, count), count, row
+            base = (r0 - start) * np.int32(w) + column.astype(np.int32)
+            return np.repeat(base, count) + self._ramp_rows[:total], count, None
+        row = np.repeat(r0 - start, count) + self._ramp[:total]
+        return row * np.int32(w) + np.repeat(column.astype(np.int32), count), count, row
 
 
 def key_codes(keys: np.ndarray) -> np.ndarray:
