@@ -244,6 +244,11 @@ class Camera:
         gx = cfg.mount_x + t * ray[hz:, :, 0]  # ego frame ground hit
         gy = cfg.mount_y + t * ray[hz:, :, 1]
         res = scene.ground.resolution
+        if max(scene.ground.material.shape) >= 32767:  # cv2.remap's limit on its source
+            raise ValueError(
+                f"the ground map is {scene.ground.material.shape} cells, more than the camera's "
+                "32766 per side; build the town's scene at a coarser ground resolution"
+            )
         self._gx = (gx / res).astype(np.float32)  # in ground cells, for one affine per frame
         self._gy = (gy / res).astype(np.float32)
         self.ground_depth = t[:, 0].astype(np.float32)  # per ground row (constant along a row)
