@@ -12,7 +12,7 @@ rows that see it are one run of at most three spans:
 * the bottom face below it (a lifted box above the camera), depth ``(z0 − h) / slope(row)``.
 
 Every pixel of every span is a fragment with the key ``float32 bits of its depth << 32 | code``
-(positive floats order like their bits); one ``np.minimum.at`` over the z-buffer keeps the nearest
+(positive floats order like their bits); ``np.minimum.at`` over the z-buffer keeps the nearest
 fragment of each pixel, so occlusion is exact per pixel whatever the sizes and angles of the boxes.
 Fragments behind a column's nearest wall (a ground-standing box taller than the camera) and below
 its top edge are never generated: they could not win.
