@@ -231,6 +231,7 @@ class Camera:
         # Boxes whose bounding circle meets the view cone |Y| <= tan · X (plus its radius).
         self._cone = float(np.abs(self.raster.column_slope).max())
         self._cone_pad = math.hypot(1.0, self._cone)
+        self._abs_slope = np.abs(self.raster.column_slope).astype(np.float32)  # |Y| / X per column
 
         # Pixel rays in the ego-aligned frame (x forward, y left, z up).
         u, v = np.meshgrid(np.arange(w, dtype=np.float64), np.arange(h, dtype=np.float64))
@@ -272,7 +273,8 @@ class Camera:
         self._sem_lut[self._sky_base : self._ground_base] = SKY
         ground_sem = np.repeat(MATERIAL_SEMANTIC, NOISE_LEVELS)
         self._sem_lut[self._ground_base :] = np.tile(ground_sem, self._ground_rows)
-        self._base_lut = np.zeros((1 + MAX_BOXES * FACE_CODES, 3), np.float32)  # unlit faces
+        self._base_lut4 = np.zeros((n_codes, 4), np.uint8)  # unlit box faces (RGBA rows)
+        self._base_lut32 = self._base_lut4.view(np.uint32).reshape(n_codes)
         self._weather_key: tuple | None = None
 
         # Tiling asphalt texture, 25.6 m at the ground resolution: fine grain + soft patches.
@@ -520,7 +522,7 @@ class Camera:
         base[:, GLASS:] = GLASS_COLOUR * (0.8 + 0.5 * lam[:, :4, None])
         end = 1 + n * FACE_CODES
         if self._per_pixel:  # light and fog per pixel (_light_by_depth)
-            self._base_lut[1:end] = base.reshape(-1, 3)
+            self._base_lut4[1:end, :3] = np.clip(base, 0, 255).astype(np.uint8).reshape(-1, 3)
             colour = base * self._light
         else:
             haze = fog_factor(self._weather, np.maximum(view.boxes[:, 0], 0.0))[:, None, None]
@@ -530,19 +532,26 @@ class Camera:
 
     def _light_by_depth(self, rgb: np.ndarray, code: np.ndarray, depth: np.ndarray) -> None:
         """Night headlights and fog on box pixels, per pixel by depth (the ground has both in
-        its table already)."""
-        w = self.shape[1]
-        flat = np.flatnonzero(code < self._lamp_base)
-        d = depth.reshape(-1)[flat]
-        base = self._base_lut[code.reshape(-1)[flat]]
-        colour = base * self._light.astype(np.float32)
-        if self._weather.is_night:
-            lateral = np.abs(self.raster.column_slope[flat % w]).astype(np.float32) * d
-            beam = 1.1 * np.exp(-d / 18.0) * (lateral < 0.5 * d + 2)
-            colour += base * (0.85 * beam[:, None])
-        f = fog_factor(self._weather, d)[:, None]
-        colour = colour * (1 - f) + self._fog_rgb.astype(np.float32) * f
-        rgb.reshape(-1, 3)[flat] = np.clip(colour, 0, 255).astype(np.uint8)
+        its table already), channel by channel over the whole image (2-D float32 passes)."""
+        h, w = self.shape
+        box = code < self._lamp_base
+        d = np.where(box, depth, np.float32(0.0))
+        night = self._weather.is_night
+        if night:
+            base = self._base_lut32.take(code).view(np.uint8).reshape(h, w, 4)
+            beam = np.exp(d * np.float32(-1.0 / 18.0)) * np.float32(1.1 * 0.85)
+            beam *= self._abs_slope * d < 0.5 * d + 2  # inside the beam's cone
+        f = fog_factor(self._weather, d)
+        keep = 1.0 - f
+        for ch in range(3):
+            if night:
+                colour = base[..., ch] * (beam + np.float32(self._light[ch]))
+            else:
+                colour = rgb[..., ch].astype(np.float32)
+            colour *= keep
+            colour += np.float32(self._fog_rgb[ch]) * f
+            np.clip(colour, 0, 255, out=colour)
+            np.copyto(rgb[..., ch], colour, casting="unsafe", where=box)
 
     def _draw_lamps(self, code, view: _View, cam_x, cam_y, c, s, lamps) -> None:
         """Three discs per head in view, drawn only where its front face is what the pixel
