@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 from cogtf_bench.benchmarks.sensor_bench import bench_camera, run_sensor_bench
+from cogtf_bench.configuration import ConfigError, from_mapping
 from cogtf_bench.geometry import boxes_overlap
 from cogtf_bench.sensors.camera import Camera, CameraConfig
 from cogtf_bench.sensors.scene import (
@@ -246,3 +247,10 @@ def test_bench_sensors_reports_every_part():
     assert result.parts_cpu_ms["lidar BEV histogram"] > 0
     text = "\n".join(result.lines())
     assert "camera parts per step" in text and "boxes" in text
+
+
+def test_a_tilted_camera_is_refused_with_the_key_named(scene):
+    with pytest.raises(ConfigError, match="pitch"):
+        Camera(CameraConfig(pitch=5.0), scene)
+    with pytest.raises(ConfigError, match=r"camera: pitch 5\.0 is not supported"):
+        from_mapping(CameraConfig, {"pitch": 5.0}, where="camera")

@@ -40,6 +40,7 @@ from functools import lru_cache
 import cv2
 import numpy as np
 
+from cogtf_bench.configuration import ConfigError
 from cogtf_bench.sensors.raster import FACE_CODES, GLASS, ColumnRaster, key_codes, key_depths
 from cogtf_bench.sensors.scene import (
     BUS,
@@ -119,11 +120,13 @@ class CameraConfig:
     traffic_light_facing: float = 60.0  # deg: heads facing the camera within this angle
     seed: int = 0  # textures, clouds and rain
 
-    def __post_init__(self) -> None:
+    def validate(self) -> None:
+        """Raise ConfigError for what the renderer cannot draw (read by config loading and by
+        ``Camera``)."""
         if self.pitch != 0.0:
-            raise ValueError(
-                f"camera pitch {self.pitch} is not supported: the renderer draws a level camera "
-                "(docs/sensors.md); set camera.pitch to 0"
+            raise ConfigError(
+                f"pitch {self.pitch} is not supported: the renderer draws a level camera "
+                "(docs/sensors.md); set it to 0"
             )
 
     @property
@@ -221,6 +224,7 @@ class Camera:
         if scene is None:
             raise ValueError("Camera needs the town's StaticScene")
         self.config = cfg = config or CameraConfig()
+        cfg.validate()
         self.scene = scene
         self._static = _static_table(id(scene), scene)
         h, w = cfg.size
