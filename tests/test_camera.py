@@ -8,19 +8,28 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from cogtf_bench.benchmarks.sensor_bench import bench_camera, run_sensor_bench
+from cogtf_bench.configuration import ConfigError, from_mapping
+from cogtf_bench.geometry import boxes_overlap
 from cogtf_bench.sensors.camera import Camera, CameraConfig
 from cogtf_bench.sensors.scene import (
+    BICYCLE,
     BUILDING,
+    BUS,
     CAR,
     LAMP_RED,
+    PERSON,
+    RIDER,
     SKY,
     TERRAIN,
     TRAFFIC_LIGHT,
     TRAIN,
     SceneBoxes,
     StaticScene,
+    dynamic_boxes,
 )
 from cogtf_bench.sensors.weather import TRAINING_WEATHERS, weather_preset
+from cogtf_bench.world.simulation import KIND_BICYCLE, KIND_PEDESTRIAN, ActorSnapshot
 
 TOWN = str(Path(__file__).resolve().parents[1] / "envs" / "Town05")
 
@@ -105,6 +114,32 @@ def test_something_behind_a_building_is_not_drawn(scene, full):
     assert (shown.semantic == TRAIN).sum() > 100
 
 
+def test_a_car_beside_a_long_bus_at_a_steep_angle_stays_in_front(scene, full):
+    # A 12 m bus crossing the view at 45°, its near end about 10 m from the camera and its far
+    # end 19 m; a car in the next lane between the camera and the bus's middle. The bus's
+    # nearest point is nearer than the car's, so an order by nearest distance (the painter's
+    # algorithm this camera used before its z-buffer) drew the bus over the car.
+    pose = open_pose(scene)
+    yaw = pose[2] + math.radians(45.0)
+    bus_xy, car_xy = ahead(pose, 16.0), ahead(pose, 14.2, 1.63)
+    bus = (*bus_xy, yaw, 6.0, 1.25)
+    car = (*car_xy, yaw, 2.25, 0.95)
+    assert not boxes_overlap(bus, car)
+    alone = full.render(*pose, box(*car, 0.2, 1.5, CAR), depth=True)
+    both = full.render(*pose, SceneBoxes.concat([box(*bus, 0.3, 3.2, BUS), box(*car, 0.2, 1.5, CAR)]),
+                       depth=True)  # fmt: skip
+    car_alone = alone.semantic == CAR
+    assert car_alone.sum() > 1000
+    assert ((both.semantic == CAR) == car_alone).all()  # nothing of the car is hidden
+    assert np.allclose(both.depth[car_alone], alone.depth[car_alone], rtol=1e-4)
+    # Where the car covers the bus, the bus alone is farther there: the car hides it rightly.
+    bus_alone = full.render(*pose, box(*bus, 0.3, 3.2, BUS), depth=True)
+    overlap = car_alone & (bus_alone.semantic == BUS)
+    assert overlap.sum() > 500
+    assert (bus_alone.depth[overlap] > alone.depth[overlap]).all()
+    assert (both.semantic == BUS).sum() > 2000
+
+
 def test_ground_labels_follow_the_material_map(scene, full):
     head = scene.heads[0]
     pose = (head.x + 25 * math.cos(head.yaw), head.y + 25 * math.sin(head.yaw), head.yaw + math.pi)
@@ -155,3 +190,67 @@ def test_weather_presets():
     assert weather_preset("ClearSunset").sun_altitude_angle == 15.0
     with pytest.raises(ValueError):
         weather_preset("Nope")
+
+
+def test_bench_camera_reports_per_part_timings():
+    result = bench_camera(steps=3, n_actors=10)
+    for key in ("ground_ms", "cull_ms", "boxes_ms", "colour_ms", "total_ms"):
+        assert result[key] > 0
+    assert result["total_ms"] >= result["boxes_ms"]
+    assert result["fragments"] > 1000 and result["boxes_in_view"] > 10
+
+
+def _runs(mask_row: np.ndarray) -> int:
+    """Number of separate runs of True in a 1-D mask."""
+    padded = np.concatenate([[False], mask_row, [False]]).astype(np.int8)
+    return int((np.diff(padded) == 1).sum())
+
+
+def test_people_and_bicycles_have_their_shape(scene, full):
+    pose = open_pose(scene)
+    yaw = pose[2]
+    person_xy, bike_xy = ahead(pose, 5.3), ahead(pose, 9.3)
+    actors = ActorSnapshot(
+        ["ped", "bike"], ["pedestrian", "bicycle"], np.array([KIND_PEDESTRIAN, KIND_BICYCLE], np.int8),
+        np.array([[*person_xy, yaw + math.pi, 0.25, 0.3], [*bike_xy, yaw + math.pi / 2, 0.9, 0.325]]),
+        np.zeros(2), np.array([1.75, 1.7]),
+    )  # fmt: skip
+    person_only = full.render(*pose, dynamic_boxes(_one(actors, 0)))
+    bike_only = full.render(*pose, dynamic_boxes(_one(actors, 1)))
+
+    def row_at(xy, z):
+        u, v = full.project(*pose, np.array([[*xy, z]]))[0][0]
+        return int(round(v)), int(round(u))
+
+    person = person_only.semantic == PERSON
+    knee, centre = row_at(person_xy, 0.25)
+    assert _runs(person[knee]) == 2 and not person[knee, centre]  # two legs, a gap between
+    head, _ = row_at(person_xy, 1.65)
+    chest, _ = row_at(person_xy, 1.2)
+    assert 0 < person[head].sum() < 0.5 * person[chest].sum()  # a head narrower than shoulders
+    bike = bike_only.semantic == BICYCLE
+    low, centre = row_at(bike_xy, 0.2)
+    assert _runs(bike[low]) == 2 and not bike[low, centre]  # two wheels, nothing between
+    assert (bike_only.semantic == RIDER).sum() > 100  # and its rider
+
+
+def _one(actors: ActorSnapshot, i: int) -> ActorSnapshot:
+    return ActorSnapshot([actors.ids[i]], [actors.types[i]], actors.kinds[i : i + 1],
+                         actors.boxes[i : i + 1], actors.speeds[i : i + 1], actors.heights[i : i + 1])  # fmt: skip
+
+
+@pytest.mark.slow
+def test_bench_sensors_reports_every_part():
+    result = run_sensor_bench(routes=1, steps=5)
+    assert result.sensor_env_steps_per_s > 0 and result.env_steps_per_s > 0
+    assert result.parts_ms["camera rgb + semantic + TL boxes"] > 0
+    assert result.parts_cpu_ms["lidar BEV histogram"] > 0
+    text = "\n".join(result.lines())
+    assert "camera parts per step" in text and "boxes" in text
+
+
+def test_a_tilted_camera_is_refused_with_the_key_named(scene):
+    with pytest.raises(ConfigError, match="pitch"):
+        Camera(CameraConfig(pitch=5.0), scene)
+    with pytest.raises(ConfigError, match=r"camera: pitch 5\.0 is not supported"):
+        from_mapping(CameraConfig, {"pitch": 5.0}, where="camera")

@@ -8,8 +8,9 @@ from dataclasses import dataclass
 import numpy as np
 import pytest
 
+from cogtf_bench.benchmarks.sensor_bench import bench_lidar
 from cogtf_bench.resources import envs_dir
-from cogtf_bench.sensors.lidar import Lidar, LidarConfig, bench_lidar, bev_histogram
+from cogtf_bench.sensors.lidar import Lidar, LidarConfig, bev_histogram
 from cogtf_bench.sensors.scene import (
     BUILDING,
     BUS,
@@ -141,6 +142,22 @@ def test_dynamic_boxes_occlude_and_are_hit():
     hidden = lidar.sweep(*EGO, actors(True), full=True)
     assert (hidden[:, 3] == BUS).sum() > 500
     assert (hidden[:, 3] == PERSON).sum() == 0  # a bus taller than the mount hides it fully
+
+
+def test_a_pedestrian_returns_a_person_shape():
+    # Facing the sensor 6 m ahead: the head's points are narrower than the shoulders', and at
+    # knee height there are two legs with a gap between them.
+    ped = ActorSnapshot(["ped"], ["pedestrian"], np.array([KIND_PEDESTRIAN]),
+                        np.array([world_box(7.3, 0.0, 0.0, yaw=math.pi, hl=0.25, hw=0.3)[:5]]), np.zeros(1),
+                        np.array([1.75]))  # fmt: skip
+    points = lidar_of().sweep(*EGO, dynamic_boxes(ped), full=True)
+    person = points[points[:, 3] == PERSON]
+    head = person[person[:, 2] > 1.55]
+    chest = person[(person[:, 2] > 1.0) & (person[:, 2] < 1.35)]
+    assert len(head) and len(chest)
+    assert np.ptp(head[:, 1]) < 0.5 * np.ptp(chest[:, 1])
+    knees = np.sort(person[(person[:, 2] > 0.15) & (person[:, 2] < 0.6), 1])
+    assert knees[0] < -0.05 and knees[-1] > 0.05 and not (np.abs(knees) < 0.02).any()
 
 
 def test_box_tops_and_bottoms_are_hit():
