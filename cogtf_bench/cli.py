@@ -156,7 +156,8 @@ def _cmd_evaluate(args: argparse.Namespace) -> int:
     overrides = json.loads(args.config) if args.config else None
     routes = args.routes.split(",") if args.routes else None
     results = evaluate(args.agent, Path(args.out), args.env, args.route_set, args.repetitions, args.seed,
-                       args.weather, args.checkpoint, args.profile, args.workers, routes, overrides)  # fmt: skip
+                       args.weather, args.checkpoint, args.profile, args.workers, routes, overrides,
+                       executor=args.executor, address=args.address)  # fmt: skip
     g = results["_checkpoint"]["global_record"]
     if g:
         s, sd = g["scores"], g["scores_std_dev"]
@@ -169,8 +170,11 @@ def _cmd_evaluate(args: argparse.Namespace) -> int:
 
 def _cmd_train(args: argparse.Namespace) -> int:
     from cogtf_bench.training import train
+    from cogtf_bench.training.distributed import launch_if_asked
 
     out = Path(args.out) if args.out else Path("runs") / args.profile / Path(args.agent).stem
+    if (code := launch_if_asked(args.nproc, args.argv, out)) is not None:
+        return code
     result = train(args.agent, Path(args.data), out, profile=args.profile, device=args.device,
                    resume=not args.no_resume, epochs=args.epochs, seed=args.seed, workers=args.workers,
                    batch_size=args.batch_size, aux_dir=args.aux_dir, training_config=args.training_config)  # fmt: skip
@@ -212,9 +216,14 @@ def _cmd_report(args: argparse.Namespace) -> int:
 
 
 def _cmd_collect(args: argparse.Namespace) -> int:
-    from cogtf_bench.data.collection import collect
+    from cogtf_bench.data.collection import collect, load_collection_profile
 
-    collect(args.profile, Path(args.out), workers=args.workers)
+    profile = args.profile
+    if args.profiles:  # a user's profiles file instead of envs/collection.yaml
+        profile = load_collection_profile(args.profile, Path(args.profiles))
+    collect(
+        profile, Path(args.out), workers=args.workers, executor=args.executor, address=args.address
+    )
     return 0
 
 
@@ -235,7 +244,18 @@ def _cmd_verify_data(args: argparse.Namespace) -> int:
 def _cmd_benchmark(args: argparse.Namespace) -> int:
     from cogtf_bench.benchmarks.study import run_study
 
-    return run_study(args.profile)
+    return run_study(args.profile, executor=args.executor, address=args.address)
+
+
+def _add_executor_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument(
+        "--executor",
+        default="local",
+        choices=["local", "ray"],
+        help="where route runs go: local processes or a Ray cluster (docs/cluster.md)",
+    )
+    p.add_argument("--address", help="ray: auto or HOST:PORT of a running cluster (default: "
+                   "start a local Ray)")  # fmt: skip
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -296,6 +316,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--workers", type=int, default=1, help="worker processes (one SUMO each)")
     p.add_argument("--config", help="EnvConfig overrides as JSON")
     p.add_argument("--out", required=True, help="results file (leaderboard 1.0 JSON)")
+    _add_executor_arguments(p)
     p.set_defaults(func=_cmd_evaluate)
 
     p = sub.add_parser(
@@ -306,6 +327,8 @@ def build_parser() -> argparse.ArgumentParser:
         "--aux-dir", help="folder with ss/ss_net.pt and tl/tl_net.pt (default: <out>/../aux)"
     )
     _add_training_arguments(p)
+    p.add_argument("--nproc", type=int, default=1,
+                   help="DistributedDataParallel processes (torchrun; gloo on CPU, nccl on GPUs)")  # fmt: skip
     p.set_defaults(func=_cmd_train)
 
     p = sub.add_parser(
@@ -333,6 +356,8 @@ def build_parser() -> argparse.ArgumentParser:
     )
     p.add_argument("--out", default="data/quick", help="dataset folder")
     p.add_argument("--workers", type=int, default=2, help="worker processes (one SUMO each)")
+    p.add_argument("--profiles", help="a profiles YAML instead of envs/collection.yaml")
+    _add_executor_arguments(p)
     p.set_defaults(func=_cmd_collect)
 
     p = sub.add_parser("verify-data", help="check every file of a dataset against its checksum")
@@ -353,18 +378,24 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("benchmark", help="run the study end to end")
     p.add_argument("--profile", choices=["quick", "paper"], default="quick")
+    _add_executor_arguments(p)
     p.set_defaults(func=_cmd_benchmark)
     return parser
 
 
 def main(argv: list[str] | None = None) -> int:
     """Entry point of the `cogtf-bench` console script."""
+    from cogtf_bench.interrupts import interrupted_line, interrupts_raise
+
     args = build_parser().parse_args(argv)
+    args.argv = list(sys.argv[1:] if argv is None else argv)
     try:
-        return int(args.func(args) or 0)
-    except KeyboardInterrupt:
-        print("interrupted", file=sys.stderr)
-        return 130
+        with interrupts_raise():  # SIGINT / SIGTERM end the run (cogtf_bench/interrupts.py)
+            return int(args.func(args) or 0)
+    except KeyboardInterrupt as error:
+        line, code = interrupted_line(error)
+        print(line, file=sys.stderr, flush=True)
+        return code
 
 
 if __name__ == "__main__":

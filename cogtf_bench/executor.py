@@ -6,7 +6,14 @@ processes (spawned, not forked: a parent holding a SUMO simulation must not leak
 children), and a worker keeps its environment between jobs of the same town.
 
 A cluster executor implements the same two methods (``map_unordered`` and ``close``) and can be
-passed wherever an executor is taken; scoring and results files never see how jobs ran.
+passed wherever an executor is taken; scoring and results files never see how jobs ran
+(``--executor ray``: cogtf_bench/ray_executor.py, docs/cluster.md).
+
+``on_lost(job, message) -> result`` stands in for the result of a job whose worker process died
+under it (a node lost, a worker killed) after the executor's retry; executors that cannot lose a
+worker without losing the caller ignore it. ``close()`` after a map that was not run to its end
+(an interrupt, an exception in the caller) stops the workers at once instead of letting them
+finish (cogtf_bench/interrupts.py).
 """
 
 from __future__ import annotations
@@ -16,14 +23,19 @@ import os
 from collections.abc import Callable, Iterable, Iterator
 from typing import Any, Protocol, TypeVar
 
+from cogtf_bench.interrupts import ignore_in_worker
+
 J = TypeVar("J")
 R = TypeVar("R")
+LostHandler = Callable[[Any, str], Any]  # (job, message) -> the result that stands in for it
 
 
 class Executor(Protocol):
     """Runs ``fn`` over jobs and yields ``(job, result)`` pairs as they finish (any order)."""
 
-    def map_unordered(self, fn: Callable[[J], R], jobs: Iterable[J]) -> Iterator[tuple[J, R]]: ...
+    def map_unordered(
+        self, fn: Callable[[J], R], jobs: Iterable[J], on_lost: LostHandler | None = None
+    ) -> Iterator[tuple[J, R]]: ...
 
     def close(self) -> None: ...
 
@@ -31,7 +43,9 @@ class Executor(Protocol):
 class InlineExecutor:
     """Runs jobs one after the other in this process (debugging, tests, one worker)."""
 
-    def map_unordered(self, fn: Callable[[J], R], jobs: Iterable[J]) -> Iterator[tuple[J, R]]:
+    def map_unordered(
+        self, fn: Callable[[J], R], jobs: Iterable[J], on_lost: LostHandler | None = None
+    ) -> Iterator[tuple[J, R]]:
         for job in jobs:
             yield job, fn(job)
 
@@ -44,7 +58,9 @@ def _call(packed: tuple[Callable[[Any], Any], Any]) -> tuple[Any, Any]:
     return job, fn(job)
 
 
-def _init_worker(threads: int) -> None:
+def init_worker(threads: int) -> None:
+    """Set up a worker process: its share of the CPU threads, and interrupts left to the parent."""
+    ignore_in_worker()
     # Before torch is imported in the worker: busy-waiting OpenMP teams in as many workers as
     # cores make every forward pass crawl (measured 5-20x slower); passive waiting and a share of
     # the cores each keep the workers from fighting.
@@ -69,17 +85,39 @@ class LocalProcessExecutor:
             raise ValueError(f"workers must be >= 1, got {workers}")
         self.workers = workers
         self._pool = multiprocessing.get_context("spawn").Pool(
-            processes=workers, initializer=_init_worker, initargs=(threads_per_worker(workers),)
+            processes=workers, initializer=init_worker, initargs=(threads_per_worker(workers),)
         )
 
-    def map_unordered(self, fn: Callable[[J], R], jobs: Iterable[J]) -> Iterator[tuple[J, R]]:
+    def map_unordered(
+        self, fn: Callable[[J], R], jobs: Iterable[J], on_lost: LostHandler | None = None
+    ) -> Iterator[tuple[J, R]]:
+        # on_lost is unused: multiprocessing.Pool replaces a dead worker but loses its job.
+        self._unfinished = True
         yield from self._pool.imap_unordered(_call, ((fn, job) for job in jobs), chunksize=1)
+        self._unfinished = False
 
     def close(self) -> None:
-        self._pool.close()
+        """Wait for the workers to exit; terminate them if a map was left unfinished."""
+        if getattr(self, "_unfinished", False):
+            self._pool.terminate()  # SIGTERM: each worker and its in-process SUMO end at once
+        else:
+            self._pool.close()
         self._pool.join()
 
 
-def make_executor(workers: int) -> InlineExecutor | LocalProcessExecutor:
-    """The default executor: inline for one worker, a local process pool otherwise."""
+EXECUTORS = ("local", "ray")
+
+
+def make_executor(workers: int, kind: str = "local", address: str | None = None) -> Executor:
+    """An executor of ``workers`` workers: ``local`` (inline for one worker, a process pool
+    otherwise) or ``ray`` (one Ray actor per worker; ``address`` None starts a local Ray,
+    ``auto`` or ``HOST:PORT`` joins a running cluster, docs/cluster.md)."""
+    if kind == "ray":
+        from cogtf_bench.ray_executor import RayExecutor
+
+        return RayExecutor(workers, address)
+    if kind != "local":
+        raise ValueError(f"executor {kind!r} is not one of {', '.join(EXECUTORS)}")
+    if address is not None:
+        raise ValueError("--address is for --executor ray; drop it or add --executor ray")
     return InlineExecutor() if workers <= 1 else LocalProcessExecutor(workers)

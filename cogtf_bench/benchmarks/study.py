@@ -97,8 +97,9 @@ class _Stage:
         )
 
 
-def run_study(profile_name: str) -> int:
-    """Run the study at ``profile_name``; returns a process exit code."""
+def run_study(profile_name: str, executor: str = "local", address: str | None = None) -> int:
+    """Run the study at ``profile_name``; returns a process exit code. ``executor``,
+    ``address``: where collection and evaluation route runs go (cogtf_bench/executor.py)."""
     from cogtf_bench.agent_config import load_agent_spec
 
     profile = load_study_profile(profile_name)
@@ -130,7 +131,8 @@ def run_study(profile_name: str) -> int:
     stage = _Stage(2, total, f"data: expert collection, profile {profile.collection}")
     from cogtf_bench.data.collection import collect
 
-    manifest = collect(profile.collection, data, workers=profile.workers)
+    manifest = collect(profile.collection, data, workers=profile.workers, executor=executor,
+                       address=address)  # fmt: skip
     stage.done(f"({manifest['frames']} frames)")
 
     stage = _Stage(3, total, "auxiliary networks: segmentation and traffic-light detector")
@@ -173,6 +175,8 @@ def run_study(profile_name: str) -> int:
         profile.model_profile,
         profile.workers,
         log=lambda line: print(f"   {line}", flush=True),
+        executor=executor,
+        address=address,
     )
     stage.done()
 

@@ -36,7 +36,9 @@ from cogtf_bench.data.format import (
 )
 from cogtf_bench.executor import make_executor
 from cogtf_bench.geometry import point_to_ego
+from cogtf_bench.interrupts import keep_on_interrupt
 from cogtf_bench.planning.route_files import load_route_set
+from cogtf_bench.progress import eta
 from cogtf_bench.resources import envs_dir
 
 COLLECTION_FILE = "collection.yaml"
@@ -268,10 +270,16 @@ def _record_frame(
 
 
 def collect(
-    profile: str | CollectionProfile, root: Path, workers: int = 2, log=print
+    profile: str | CollectionProfile,
+    root: Path,
+    workers: int = 2,
+    log=print,
+    executor: str = "local",
+    address: str | None = None,
 ) -> dict[str, Any]:
     """Collect a whole profile (a name in envs/collection.yaml, or a profile) into ``root``,
-    resuming what an earlier run left; returns the manifest."""
+    resuming what an earlier run left; returns the manifest. ``executor``, ``address``: where
+    the route runs go (cogtf_bench/executor.py, make_executor)."""
     profile_name = profile if isinstance(profile, str) else "custom"
     if isinstance(profile, str):
         profile = load_collection_profile(profile)
@@ -282,26 +290,41 @@ def collect(
     pending = [job for job in jobs if not is_complete(root, job.key)]
     log(f"collect {profile_name}: {len(jobs)} route runs, {len(jobs) - len(pending)} already complete, "
         f"{len(pending)} to go, {workers} worker(s)")  # fmt: skip
-    executor = make_executor(min(workers, max(1, len(pending))))
+    pool = make_executor(min(workers, max(1, len(pending))), executor, address)
     start = time.perf_counter()
     frames = 0
-    try:
-        for done, (job, summary) in enumerate(
-            executor.map_unordered(collect_route, pending), start=1
-        ):
-            frames += summary.get("frames", 0)
-            rate = frames / max(time.perf_counter() - start, 1e-9)
-            log(f"[{done}/{len(pending)}] {job.key.folder}: {summary.get('frames', 0)} frames, "
-                f"{summary.get('status', 'skipped')} ({rate:.1f} frames/s overall)")  # fmt: skip
-            write_manifest(root, profile_name)
-    finally:
-        executor.close()
-        _close_worker_env()
+    with keep_on_interrupt(lambda: _kept(root, profile_name)):
+        try:
+            for done, (job, summary) in enumerate(
+                pool.map_unordered(collect_route, pending, on_lost=_lost_run), start=1
+            ):
+                frames += summary.get("frames", 0)
+                elapsed = time.perf_counter() - start
+                log(f"[{done}/{len(pending)}] {job.key.folder}: {summary.get('frames', 0)} frames, "
+                    f"{summary.get('status', 'skipped')} ({frames / max(elapsed, 1e-9):.1f} frames/s "
+                    f"overall, {eta(done, len(pending), elapsed)})")  # fmt: skip
+                write_manifest(root, profile_name)
+        finally:
+            pool.close()  # after an interrupt: terminates the workers first
+            _close_worker_env()
     manifest = write_manifest(root, profile_name)
     log(
         f"collect {profile_name}: {manifest['frames']} frames in {len(manifest['runs'])} runs at {root}"
     )
     return manifest
+
+
+def _lost_run(job: CollectionJob, message: str) -> dict[str, Any]:
+    # Its temporary folder (if any) is removed by the next run, which redoes the run.
+    return {"folder": job.key.folder, "skipped": False, "frames": 0, "status": f"not recorded ({message})"}  # fmt: skip
+
+
+def _kept(root: Path, profile_name: str) -> str:
+    """After an interrupt (workers stopped): drop the unfinished runs, say what is complete."""
+    removed = remove_leftovers(root)
+    manifest = write_manifest(root, profile_name)
+    return (f"kept {len(manifest['runs'])} complete route runs ({manifest['frames']} frames) in "
+            f"{root}, removed {len(removed)} unfinished")  # fmt: skip
 
 
 def _close_worker_env() -> None:

@@ -26,7 +26,9 @@ from cogtf_bench import scoring
 from cogtf_bench.agent_api import OBSERVATION_KEYS, validate_sensors
 from cogtf_bench.agent_config import AgentSpec, build_agent, load_agent_spec
 from cogtf_bench.executor import make_executor, threads_per_worker
+from cogtf_bench.interrupts import keep_on_interrupt
 from cogtf_bench.planning.route_files import load_route_set
+from cogtf_bench.progress import eta
 
 SENSOR_OBSERVATIONS = ("rgb", "lidar")  # what the env renders per step when an agent reads it
 
@@ -160,6 +162,11 @@ def _failed_record(job: EvaluationJob, status: str, message: str) -> dict[str, A
     return record
 
 
+def lost_worker_record(job: EvaluationJob, message: str) -> dict[str, Any]:
+    """The record of a job whose worker process died under it twice (executor on_lost)."""
+    return _failed_record(job, scoring.STATUS_SIMULATION_CRASHED, message)
+
+
 def plan_evaluation(
     spec: AgentSpec,
     env_id: str,
@@ -220,18 +227,26 @@ def evaluate(
     routes: list[str] | None = None,
     env_overrides: dict[str, Any] | None = None,
     log=print,
+    executor: str = "local",
+    address: str | None = None,
 ) -> dict[str, Any]:
     """Evaluate ``agent`` and write/resume the results file ``out``; returns the results."""
     task = EvaluationTask(agent, Path(out), env_id, route_set, repetitions, seed, weather, checkpoint, routes,
                           env_overrides)  # fmt: skip
-    return evaluate_many([task], profile, workers, log)[0]
+    return evaluate_many([task], profile, workers, log, executor, address)[0]
 
 
 def evaluate_many(
-    tasks: list[EvaluationTask], profile: str = "quick", workers: int = 1, log=print
+    tasks: list[EvaluationTask],
+    profile: str = "quick",
+    workers: int = 1,
+    log=print,
+    executor: str = "local",
+    address: str | None = None,
 ) -> list[dict[str, Any]]:
     """Evaluate several (agent, route set) pairs with one pool of workers, so that every worker
-    stays busy across agents; each task's results file is written and resumed on its own."""
+    stays busy across agents; each task's results file is written and resumed on its own.
+    ``executor``, ``address``: where the route runs go (cogtf_bench/executor.py)."""
     from cogtf_bench.env_config import make_env_config
     from cogtf_bench.highway import default_route_set, is_highway_env_id
 
@@ -263,18 +278,22 @@ def evaluate_many(
     workers = min(workers, max(len(pending), 1))
     threads = threads_per_worker(workers)
     pending = [dataclasses.replace(job, threads=threads) for job in pending]
-    executor = make_executor(workers)
-    try:
-        for job, record in executor.map_unordered(evaluate_route, pending):
-            spec, out, results, _ = states[job.task]
-            scoring.merge_record(results, record)
-            scoring.save_results(out, results)
-            s = record["scores"]
-            log(f"  {spec.key} route {job.route_id} rep {job.repetition}: {record['status']:40s} "
-                f"DS {s['score_composed']:6.2f} RC {s['score_route']:6.2f} IP {s['score_penalty']:.3f}")  # fmt: skip
-    finally:
-        executor.close()
-        close_worker()
+    pool = make_executor(workers, executor, address)
+    start = time.perf_counter()
+    runs = pool.map_unordered(evaluate_route, pending, on_lost=lost_worker_record)
+    with keep_on_interrupt(lambda: _kept(states)):
+        try:
+            for done, (job, record) in enumerate(runs, start=1):
+                spec, out, results, _ = states[job.task]
+                scoring.merge_record(results, record)
+                scoring.save_results(out, results)
+                s = record["scores"]
+                log(f"  [{done}/{len(pending)}] {spec.key} route {job.route_id} rep {job.repetition}: "
+                    f"{record['status']:40s} DS {s['score_composed']:6.2f} RC {s['score_route']:6.2f} "
+                    f"IP {s['score_penalty']:.3f} ({eta(done, len(pending), time.perf_counter() - start)})")  # fmt: skip
+        finally:
+            pool.close()  # after an interrupt: terminates the workers first
+            close_worker()
     finished = []
     for _, out, results, total in states:
         if len(results["_checkpoint"]["records"]) >= total:
@@ -284,3 +303,10 @@ def evaluate_many(
             scoring.save_results(out, results)
         finished.append(results)
     return finished
+
+
+def _kept(states) -> str:
+    kept = sum(len(results["_checkpoint"]["records"]) for _, _, results, _ in states)
+    total = sum(total for *_, total in states)
+    files = ", ".join(str(out) for _, out, _, _ in states[:3]) + (" ..." if len(states) > 3 else "")
+    return f"kept {kept} of {total} route runs in {files}"

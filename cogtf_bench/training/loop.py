@@ -49,6 +49,8 @@ from torch.utils.data import DataLoader, Dataset, DistributedSampler
 
 from cogtf_bench.atomic_files import write_bytes_atomic, write_text_atomic
 from cogtf_bench.configuration import ConfigError, to_mapping
+from cogtf_bench.interrupts import keep_on_interrupt
+from cogtf_bench.progress import duration
 from cogtf_bench.training.checkpoint import (
     environment_info,
     load_training_checkpoint,
@@ -176,15 +178,18 @@ def make_loader(
     # Training drops a ragged last batch: BatchNorm after global pooling fails on one sample.
     drop_last = shuffle and len(dataset) > config.batch_size
     sampler = None
-    if world > 1:
+    if world > 1 or shuffle:
+        # One sampler for one process and for N: rank r takes every N-th index of the same
+        # permutation (torch.randperm with seed + epoch), so N processes at batch B train on the
+        # batches one process at batch N x B trains on (the DDP test compares them).
         sampler = DistributedSampler(
             dataset, world, rank, shuffle=shuffle, seed=seed, drop_last=drop_last
         )
-        sampler.set_epoch(epoch)  # DistributedSampler shuffles with seed + epoch
+        sampler.set_epoch(epoch)
     return DataLoader(
         dataset,
         batch_size=config.batch_size,
-        shuffle=shuffle and sampler is None,
+        shuffle=False,  # the sampler shuffles
         sampler=sampler,
         num_workers=config.workers,
         collate_fn=collate,
@@ -239,9 +244,14 @@ def _scalar(value: Any) -> bool:
     return isinstance(value, int | float | str) and not isinstance(value, bool)
 
 
-def _duration(seconds: float) -> str:
-    seconds = int(max(seconds, 0))
-    return f"{seconds // 60}m{seconds % 60:02d}s"
+def training_kept(out_dir: Path) -> str:
+    """What an interrupted training run kept: the last complete epoch's checkpoint."""
+    metrics = Path(out_dir) / METRICS_CSV
+    if not metrics.is_file():
+        return f"no epoch finished, nothing written to {out_dir}"
+    with open(metrics, encoding="utf-8", newline="") as handle:
+        epochs = sum(1 for _ in csv.DictReader(handle))
+    return f"kept {Path(out_dir) / LAST} after {epochs} complete epoch(s)"
 
 
 @torch.no_grad()
@@ -285,8 +295,14 @@ def fit(
     """Train ``task`` for ``config.epochs`` epochs (continuing ``out_dir/last.pt`` if ``resume``).
 
     Seed the RNGs (checkpoint.seed_everything) *before* building ``task.model`` so that its
-    initialisation is reproducible; ``seed`` here fixes the data order.
+    initialisation is reproducible; ``seed`` here fixes the data order. An interrupt keeps the
+    last complete epoch's checkpoint (resumed by the next run) and says so.
     """
+    with keep_on_interrupt(lambda: training_kept(Path(out_dir))):
+        return _fit(task, config, out_dir, device, resume, seed, log)
+
+
+def _fit(task, config, out_dir, device, resume, seed, log) -> TrainResult:
     rank, world, local_rank = setup_distributed()
     main = rank == 0
     say = log if main else (lambda *_: None)
@@ -380,7 +396,7 @@ def fit(
                 say(f"[{task.name}] epoch {epoch + 1}/{epochs} step {i + 1}/{n_steps} "
                     f"loss {mean['loss']:.4f}{f' ({extra})' if extra else ''} "
                     f"{samples * world / elapsed:.1f} samples/s "
-                    f"eta {_duration(elapsed / (i + 1) * (n_steps - i - 1))}")  # fmt: skip
+                    f"eta {duration(elapsed / (i + 1) * (n_steps - i - 1))}")  # fmt: skip
                 if writer is not None:
                     writer.add_scalar("train/loss", mean["loss"], step)
         epoch_seconds = time.perf_counter() - start
@@ -437,7 +453,7 @@ def fit(
                 for k, v in row.items()
                 if k.startswith("val_") and isinstance(v, float)
             )
-            say(f"[{task.name}] epoch {epoch + 1}/{epochs} done in {_duration(epoch_seconds)} "
+            say(f"[{task.name}] epoch {epoch + 1}/{epochs} done in {duration(epoch_seconds)} "
                 f"({row['samples_per_second']:.1f} samples/s): {shown}"
                 f"{' (best)' if is_best else ''} → {last_path}")  # fmt: skip
         if world > 1:

@@ -1,0 +1,51 @@
+"""`cogtf-bench train --nproc N`: the same command again under ``torchrun`` (DDP).
+
+The loop (cogtf_bench/training/loop.py) joins the process group when ``WORLD_SIZE`` > 1: gloo on
+the CPU, nccl on GPUs; each process trains on its DistributedSampler shard at the configured batch
+size, so the global batch is N × ``batch_size``, and only rank 0 validates and writes files.
+``--nproc N`` runs ``python -m torch.distributed.run --standalone --nproc-per-node N -m
+cogtf_bench.cli <the same arguments>``; on several machines run that ``torchrun`` line yourself
+with ``--nnodes`` and a rendezvous endpoint instead of ``--standalone`` (docs/cluster.md).
+"""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+from pathlib import Path
+
+from cogtf_bench.interrupts import keep_on_interrupt
+from cogtf_bench.training.loop import training_kept
+
+
+def torchrun_command(nproc: int, argv: list[str]) -> list[str]:
+    """The torchrun line that runs ``cogtf-bench <argv>`` in ``nproc`` local processes."""
+    return [sys.executable, "-m", "torch.distributed.run", "--standalone",
+            f"--nproc-per-node={nproc}", "-m", "cogtf_bench.cli", *argv]  # fmt: skip
+
+
+def launch_if_asked(nproc: int, argv: list[str], out_dir: Path) -> int | None:
+    """Run the command under torchrun when ``nproc`` > 1 and this is not already a torchrun
+    worker; returns torchrun's exit status, or None when this process should train itself."""
+    if nproc < 1:
+        raise SystemExit(f"--nproc must be >= 1, got {nproc}")
+    if nproc == 1 or int(os.environ.get("WORLD_SIZE", "1")) > 1:
+        return None
+    env = dict(os.environ)
+    # Each process gets its share of the cores (gloo's all-reduce waits on the slowest).
+    cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
+    env.setdefault("OMP_NUM_THREADS", str(max(1, (cores or 1) // nproc)))
+    process = subprocess.Popen(torchrun_command(nproc, argv), env=env)
+    with keep_on_interrupt(lambda: training_kept(out_dir)):
+        try:
+            return process.wait()
+        except KeyboardInterrupt:
+            process.send_signal(signal.SIGTERM)  # torchrun passes it on to every rank
+            try:
+                process.wait(timeout=30)
+            except subprocess.TimeoutExpired:
+                process.kill()
+                process.wait()
+            raise
