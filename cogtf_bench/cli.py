@@ -170,15 +170,17 @@ def _cmd_evaluate(args: argparse.Namespace) -> int:
 
 def _cmd_train(args: argparse.Namespace) -> int:
     from cogtf_bench.training import train
-    from cogtf_bench.training.distributed import launch_if_asked
+    from cogtf_bench.training.distributed import launch_if_asked, rank_zero_log
 
     out = Path(args.out) if args.out else Path("runs") / args.profile / Path(args.agent).stem
     if (code := launch_if_asked(args.nproc, args.argv, out)) is not None:
         return code
+    say = rank_zero_log()  # under torchrun only rank 0 speaks
     result = train(args.agent, Path(args.data), out, profile=args.profile, device=args.device,
                    resume=not args.no_resume, epochs=args.epochs, seed=args.seed, workers=args.workers,
-                   batch_size=args.batch_size, aux_dir=args.aux_dir, training_config=args.training_config)  # fmt: skip
-    print(f"best checkpoint: {result.best} (validation loss {result.best_val_loss:.4f})")
+                   batch_size=args.batch_size, aux_dir=args.aux_dir, training_config=args.training_config,
+                   log=say)  # fmt: skip
+    say(f"best checkpoint: {result.best} (validation loss {result.best_val_loss:.4f})")
     return 0
 
 

@@ -14,6 +14,7 @@ import os
 import signal
 import subprocess
 import sys
+from collections.abc import Callable
 from pathlib import Path
 
 from cogtf_bench.interrupts import keep_on_interrupt
@@ -21,9 +22,24 @@ from cogtf_bench.training.loop import training_kept
 
 
 def torchrun_command(nproc: int, argv: list[str]) -> list[str]:
-    """The torchrun line that runs ``cogtf-bench <argv>`` in ``nproc`` local processes."""
+    """The torchrun line that runs ``cogtf-bench <argv>`` (less ``--nproc``) in ``nproc`` local
+    processes."""
+    args, skip = [], False
+    for arg in argv:  # torchrun's own parser would take --nproc for its --nproc-per-node
+        if skip or arg.startswith("--nproc="):
+            skip = False
+            continue
+        if arg == "--nproc":
+            skip = True
+            continue
+        args.append(arg)
     return [sys.executable, "-m", "torch.distributed.run", "--standalone",
-            f"--nproc-per-node={nproc}", "-m", "cogtf_bench.cli", *argv]  # fmt: skip
+            f"--nproc-per-node={nproc}", "-m", "cogtf_bench.cli", *args]  # fmt: skip
+
+
+def rank_zero_log(log: Callable[..., None] = print) -> Callable[..., None]:
+    """``log`` in the process of rank 0 (or without torchrun), a no-op in the other ranks."""
+    return log if int(os.environ.get("RANK", "0")) == 0 else (lambda *_, **__: None)
 
 
 def launch_if_asked(nproc: int, argv: list[str], out_dir: Path) -> int | None:

@@ -58,6 +58,7 @@ from cogtf_bench.training.checkpoint import (
     set_rng_states,
 )
 from cogtf_bench.training.config import TrainingConfig
+from cogtf_bench.training.sync_batchnorm import sync_batchnorm
 
 CHECKPOINT_FORMAT = "cogtf-checkpoint/1"
 LAST, BEST, METRICS_CSV = "last.pt", "best.pt", "metrics.csv"
@@ -254,6 +255,16 @@ def training_kept(out_dir: Path) -> str:
     return f"kept {Path(out_dir) / LAST} after {epochs} complete epoch(s)"
 
 
+def _global_sums(
+    sums: dict[str, torch.Tensor], samples: int, device: torch.device
+) -> tuple[dict[str, torch.Tensor], int]:
+    keys = sorted(sums)
+    packed = torch.stack([torch.as_tensor(sums[k], dtype=torch.float64, device=device) for k in keys]
+                         + [torch.tensor(float(samples), dtype=torch.float64, device=device)])  # fmt: skip
+    dist.all_reduce(packed)
+    return dict(zip(keys, packed[:-1], strict=True)), int(packed[-1].item())
+
+
 @torch.no_grad()
 def validate(
     task: Task, config: TrainingConfig, device: torch.device, use_amp: bool
@@ -314,6 +325,8 @@ def _fit(task, config, out_dir, device, resume, seed, log) -> TrainResult:
     epochs = config.epochs
 
     model = task.model.to(device_)
+    if world > 1:  # normalise by the global batch, as one process would (sync_batchnorm.py)
+        model = sync_batchnorm(model, device_)
     params = [p for p in model.parameters() if p.requires_grad]
     optimizer = make_optimizer(config, params)
     scheduler = make_scheduler(config, optimizer, epochs)
@@ -402,6 +415,8 @@ def _fit(task, config, out_dir, device, resume, seed, log) -> TrainResult:
         epoch_seconds = time.perf_counter() - start
         if scheduler is not None:
             scheduler.step()
+        if world > 1:  # the epoch's training terms over every rank's samples, not rank 0's
+            sums, samples = _global_sums(sums, samples, device_)
         row: dict[str, Any] = {"epoch": epoch + 1, "step": step, "lr": lr}
         row.update({f"train_{k}": float(v) / max(samples, 1) for k, v in sums.items()})
         if world > 1:
@@ -410,7 +425,7 @@ def _fit(task, config, out_dir, device, resume, seed, log) -> TrainResult:
             val = validate(task, config, device_, use_amp)
             row.update({f"val_{k}": v for k, v in val.items()})
             row["epoch_seconds"] = epoch_seconds
-            row["samples_per_second"] = samples * world / max(epoch_seconds, 1e-9)
+            row["samples_per_second"] = samples / max(epoch_seconds, 1e-9)
             rates.append(row["samples_per_second"])
             durations.append(epoch_seconds)
             history.append(row)

@@ -1,0 +1,99 @@
+"""`cogtf-bench train --nproc 2` (torchrun, gloo on the CPU) against one process at the same
+global batch, on a tiny real collection; and the TensorBoard event files of a training run."""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import torch
+
+from cogtf_bench.data.collection import CollectionProfile, RouteSetSelection, collect
+from cogtf_bench.models.registry import build_model, load_model_config
+from cogtf_bench.training import train
+from cogtf_bench.training.checkpoint import seed_everything
+
+REPO = Path(__file__).resolve().parents[1]
+PROFILE = CollectionProfile(
+    route_sets=[
+        RouteSetSelection(town="Town01", route_set="Town01_tiny", routes=2),
+        RouteSetSelection(town="Town05", route_set="town05_short", routes=1, split="val"),
+    ],
+    weathers=["ClearNoon"],
+    traffic={"vehicles": 10, "pedestrians": 5},
+)
+# Three Adam steps of AIM (quick size); every validation frame (max_val_batches 0).
+TRAINING = """
+quick:
+  model: {epochs: 1, batch_size: 4, workers: 0, max_steps_per_epoch: 3, max_val_batches: 0,
+          log_every: 1, threads: 1, lr: 1.0e-3}
+"""
+
+
+@pytest.fixture(scope="module")
+def setup(tmp_path_factory):
+    root = tmp_path_factory.mktemp("ddp")
+    collect(PROFILE, root / "data", workers=1, log=lambda *_: None)
+    (root / "training.yaml").write_text(TRAINING)
+    return root
+
+
+@pytest.fixture(scope="module")
+def one_process(setup):
+    """One process at batch 4 (the global batch of 2 processes at batch 2)."""
+    return train("aim", setup / "data", setup / "one", device="cpu", batch_size=4,
+                 training_config=setup / "training.yaml", log=lambda *_: None)  # fmt: skip
+
+
+def _state(path: Path) -> dict:
+    return torch.load(path, map_location="cpu", weights_only=False)
+
+
+def _flat(state: dict[str, torch.Tensor]) -> torch.Tensor:
+    return torch.cat([v.flatten().double() for v in state.values() if v.dtype.is_floating_point])
+
+
+@pytest.mark.slow
+def test_two_gloo_processes_train_what_one_process_trains(setup, one_process):
+    env = {**os.environ, "PYTHONPATH": str(REPO) + os.pathsep + os.environ.get("PYTHONPATH", "")}
+    done = subprocess.run(
+        [sys.executable, "-m", "cogtf_bench.cli", "train", "aim", "--nproc", "2", "--data",
+         str(setup / "data"), "--out", str(setup / "two"), "--device", "cpu", "--batch-size", "2",
+         "--training-config", str(setup / "training.yaml")],
+        cwd=REPO, env=env, capture_output=True, text=True, timeout=300,
+    )  # fmt: skip
+    assert done.returncode == 0, done.stdout + done.stderr
+    assert done.stdout.count("best checkpoint:") == 1  # rank 0 speaks, rank 1 does not
+    one, two = _state(one_process.last), _state(setup / "two" / "last.pt")
+    assert two["metadata"]["environment"]["world_size"] == 2
+    assert two["global_step"] == one["global_step"] == 3
+    # The same batches, normalised by the same global statistics: the training loss (the mean
+    # over every rank's samples) agrees to float precision; plain per-rank BatchNorm is 1 % off.
+    (h1,), (h2,) = one["history"], two["history"]
+    assert h2["train_loss"] == pytest.approx(h1["train_loss"], rel=1e-4)
+    # Adam's first steps are nearly sign(gradient): gradients that are ~0 flip with rounding, so
+    # the weights agree to a fraction of the update, not to float precision.
+    seed_everything(0)
+    initial = _flat(build_model(load_model_config("aim", "quick")).state_dict())
+    update = (_flat(one["model"]) - initial).norm()
+    assert (_flat(two["model"]) - _flat(one["model"])).norm() < 0.5 * update
+    assert two["val_loss"] == pytest.approx(one["val_loss"], rel=0.05)
+
+
+def test_tensorboard_event_files_hold_the_epoch_scalars(one_process):
+    accumulator = pytest.importorskip(
+        "tensorboard.backend.event_processing.event_accumulator", reason="the dev extra"
+    )
+    folder = Path(one_process.out_dir) / "tensorboard"
+    assert list(folder.glob("events.out.tfevents.*"))
+    events = accumulator.EventAccumulator(str(folder))
+    events.Reload()
+    tags = events.Tags()["scalars"]
+    assert {"train/loss", "epoch/train_loss", "epoch/val_loss"} <= set(tags)
+    (val,) = events.Scalars("epoch/val_loss")
+    assert val.step == 3
+    assert val.value == pytest.approx(one_process.history[0]["val_loss"], rel=1e-6)
+    assert len(events.Scalars("train/loss")) == 3  # log_every 1: one point per step

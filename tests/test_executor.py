@@ -1,0 +1,103 @@
+"""Executors: the Ray executor on a real local Ray (2 CPUs) against the local process pool —
+identical results files for a fixed seed, lost workers retried once and then recorded, the job
+function's own errors raised as they are."""
+
+import os
+import sys
+from pathlib import Path
+
+import pytest
+
+from cogtf_bench import scoring
+from cogtf_bench.evaluation import runner
+from cogtf_bench.executor import InlineExecutor, LocalProcessExecutor, make_executor
+
+ray = pytest.importorskip("ray", reason="the cluster extra: pip install 'cogtf-bench[cluster]'")
+
+from cogtf_bench.ray_executor import RayExecutor  # noqa: E402
+
+QUIET = {"traffic": {"vehicles": 10, "pedestrians": 5}}
+TIMINGS = {"duration_system", "inference_ms"}  # wall-clock measurements, not results
+
+
+@pytest.fixture(scope="module")
+def local_ray():
+    ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False)
+    # The helpers below live in this test module, which Ray's workers cannot import by name.
+    ray.cloudpickle.register_pickle_by_value(sys.modules[__name__])
+    yield
+    ray.shutdown()
+
+
+def _job(job: dict) -> int:
+    """Dies (the whole worker process, as a lost node does) as the job says, else returns."""
+    marker = Path(job["dir"]) / f"{job['n']}.died"
+    if job["die"] == "always" or (job["die"] == "once" and not marker.exists()):
+        marker.touch()
+        os._exit(1)
+    if job["die"] == "raise":
+        raise ValueError(f"job {job['n']} is bad")
+    return job["n"] * 10
+
+
+def test_lost_workers_are_retried_once_then_recorded(local_ray, tmp_path):
+    jobs = [{"n": n, "dir": str(tmp_path), "die": die}
+            for n, die in enumerate(["no", "once", "no", "always", "no"])]  # fmt: skip
+    executor = RayExecutor(2)
+    try:
+        results = dict(
+            (job["n"], result)
+            for job, result in executor.map_unordered(
+                _job, jobs, on_lost=lambda job, message: ("lost", message)
+            )
+        )
+    finally:
+        executor.close()
+    assert results[0] == 0 and results[1] == 10 and results[2] == 20 and results[4] == 40
+    assert results[3][0] == "lost" and "worker lost twice" in results[3][1]
+    assert executor.lost_workers == 3  # job 1 once, job 3 on both attempts
+    assert ray.is_initialized()  # a Ray this executor did not start is left running
+
+
+def test_the_job_functions_own_error_is_raised(local_ray, tmp_path):
+    executor = RayExecutor(2)
+    try:
+        with pytest.raises(ValueError, match="job 7 is bad"):
+            list(executor.map_unordered(_job, [{"n": 7, "dir": str(tmp_path), "die": "raise"}]))
+    finally:
+        executor.close()
+
+
+def _without_timings(value):
+    if isinstance(value, dict):
+        return {k: _without_timings(v) for k, v in value.items() if k not in TIMINGS}
+    if isinstance(value, list):
+        return [_without_timings(v) for v in value]
+    return value
+
+
+@pytest.mark.slow
+def test_ray_evaluation_writes_the_local_pools_results_file(local_ray, tmp_path):
+    files = {}
+    for kind in ("local", "ray"):
+        out = tmp_path / f"{kind}.json"
+        runner.evaluate("expert", out, routes=["0", "1"], seed=3, workers=2, env_overrides=QUIET,
+                        log=lambda *_: None, executor=kind)  # fmt: skip
+        files[kind] = scoring.load_results(out)
+    local, distributed = (_without_timings(files[k]) for k in ("local", "ray"))
+    assert len(local["_checkpoint"]["records"]) == 2
+    assert {r["seed"] for r in local["_checkpoint"]["records"]} == {3}
+    assert distributed == local
+
+
+def test_make_executor_names_the_choices():
+    assert isinstance(make_executor(1), InlineExecutor)
+    pool = make_executor(2)
+    try:
+        assert isinstance(pool, LocalProcessExecutor)
+    finally:
+        pool.close()
+    with pytest.raises(ValueError, match="local, ray"):
+        make_executor(2, "dask")
+    with pytest.raises(ValueError, match="--executor ray"):
+        make_executor(2, "local", "auto")
