@@ -10,6 +10,7 @@ from __future__ import annotations
 import gymnasium
 
 ENV_ENTRY_POINT = "cogtf_bench.env:CogTFEnv"
+VECTOR_ENTRY_POINT = "cogtf_bench.vector:make_vector_env"
 
 
 def env_id(preset: str) -> str:
@@ -28,6 +29,7 @@ def register_environments() -> list[str]:
             gymnasium.register(
                 id=name,
                 entry_point=ENV_ENTRY_POINT,
+                vector_entry_point=VECTOR_ENTRY_POINT,  # one process per SUMO (vector.py)
                 kwargs={"preset": preset},
                 disable_env_checker=False,
             )
