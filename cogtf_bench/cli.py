@@ -387,6 +387,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: list[str] | None = None) -> int:
     """Entry point of the `cogtf-bench` console script."""
+    from cogtf_bench.configuration import ConfigError
     from cogtf_bench.interrupts import interrupted_line, interrupts_raise
 
     args = build_parser().parse_args(argv)
@@ -398,6 +399,9 @@ def main(argv: list[str] | None = None) -> int:
         line, code = interrupted_line(error)
         print(line, file=sys.stderr, flush=True)
         return code
+    except ConfigError as error:  # bad input: one line naming the problem and the fix
+        print(f"cogtf-bench {args.command}: {error}", file=sys.stderr)
+        return 2
 
 
 if __name__ == "__main__":

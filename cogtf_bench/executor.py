@@ -23,6 +23,7 @@ import os
 from collections.abc import Callable, Iterable, Iterator
 from typing import Any, Protocol, TypeVar
 
+from cogtf_bench.configuration import ConfigError
 from cogtf_bench.interrupts import ignore_in_worker
 
 J = TypeVar("J")
@@ -117,7 +118,7 @@ def make_executor(workers: int, kind: str = "local", address: str | None = None)
 
         return RayExecutor(workers, address)
     if kind != "local":
-        raise ValueError(f"executor {kind!r} is not one of {', '.join(EXECUTORS)}")
+        raise ConfigError(f"executor {kind!r} is not one of {', '.join(EXECUTORS)}")
     if address is not None:
-        raise ValueError("--address is for --executor ray; drop it or add --executor ray")
+        raise ConfigError("--address is for --executor ray; drop it or add --executor ray")
     return InlineExecutor() if workers <= 1 else LocalProcessExecutor(workers)

@@ -23,6 +23,7 @@ from collections import deque
 from collections.abc import Callable, Iterable, Iterator
 from typing import Any
 
+from cogtf_bench.configuration import ConfigError
 from cogtf_bench.executor import LostHandler, init_worker
 
 RETRIES = 1  # how often a job whose worker died is run again
@@ -33,7 +34,7 @@ def import_ray():
     try:
         import ray
     except ImportError:
-        raise SystemExit(
+        raise ConfigError(
             "--executor ray needs Ray: pip install 'cogtf-bench[cluster]' (or ray[default])"
         ) from None
     return ray

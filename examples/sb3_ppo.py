@@ -4,7 +4,7 @@ the leaderboard evaluation of the trained policy with ``cogtf-bench evaluate``.
     python examples/sb3_ppo.py                       # 8192 steps, then 2 Town05 Short routes
     python examples/sb3_ppo.py --timesteps 20000 --routes 0,1,2,3
 
-Needs ``pip install "cogtf-bench[cluster]"`` (Stable-Baselines3). The environment runs in its
+Needs ``pip install "cogtf-bench[rl]"`` (Stable-Baselines3; ``make test`` installs it). The environment runs in its
 low-dimensional configuration (no camera or LiDAR: speed, target point and command) with light
 traffic, so a few thousand steps take a minute or two on two cores; the reward is the route
 progress in metres per step (cogtf_bench/env.py). The policy is saved as ``<out>/ppo.zip`` and

@@ -16,9 +16,7 @@ import pytest
 import cogtf_bench  # noqa: F401  (registers the ids)
 from cogtf_bench import scoring
 
-env_checker = pytest.importorskip(
-    "stable_baselines3.common.env_checker", reason="the cluster extra"
-)
+env_checker = pytest.importorskip("stable_baselines3.common.env_checker", reason="the rl extra")
 REPO = Path(__file__).resolve().parents[1]
 LIGHT = {"traffic": {"vehicles": 10, "pedestrians": 5}}
 LOW_DIMENSIONAL = {**LIGHT, "sensors": {"observations": []}}

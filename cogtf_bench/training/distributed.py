@@ -17,6 +17,7 @@ import sys
 from collections.abc import Callable
 from pathlib import Path
 
+from cogtf_bench.configuration import ConfigError
 from cogtf_bench.interrupts import keep_on_interrupt
 from cogtf_bench.training.loop import training_kept
 
@@ -46,7 +47,7 @@ def launch_if_asked(nproc: int, argv: list[str], out_dir: Path) -> int | None:
     """Run the command under torchrun when ``nproc`` > 1 and this is not already a torchrun
     worker; returns torchrun's exit status, or None when this process should train itself."""
     if nproc < 1:
-        raise SystemExit(f"--nproc must be >= 1, got {nproc}")
+        raise ConfigError(f"--nproc must be >= 1, got {nproc}; use 1 for one process")
     if nproc == 1 or int(os.environ.get("WORLD_SIZE", "1")) > 1:
         return None
     env = dict(os.environ)
