@@ -4,6 +4,7 @@ global batch, on a tiny real collection; and the TensorBoard event files of a tr
 from __future__ import annotations
 
 import os
+import signal
 import subprocess
 import sys
 from pathlib import Path
@@ -97,3 +98,30 @@ def test_tensorboard_event_files_hold_the_epoch_scalars(one_process):
     assert val.step == 3
     assert val.value == pytest.approx(one_process.history[0]["val_loss"], rel=1e-6)
     assert len(events.Scalars("train/loss")) == 3  # log_every 1: one point per step
+
+
+def test_sigterm_ends_training_keeping_the_last_epoch_and_the_rerun_resumes(setup):
+    env = {**os.environ, "PYTHONPATH": str(REPO) + os.pathsep + os.environ.get("PYTHONPATH", "")}
+    out = setup / "stopped"
+    command = [sys.executable, "-m", "cogtf_bench.cli", "train", "aim", "--data", str(setup / "data"),
+               "--out", str(out), "--device", "cpu", "--training-config", str(setup / "training.yaml")]  # fmt: skip
+    process = subprocess.Popen([*command, "--epochs", "500"], cwd=REPO, env=env, text=True,
+                               stdout=subprocess.PIPE, stderr=subprocess.STDOUT)  # fmt: skip
+    seen = []
+    for line in process.stdout:
+        seen.append(line)
+        if "epoch 2/500 done" in line:
+            break
+    process.send_signal(signal.SIGTERM)
+    rest, _ = process.communicate(timeout=10)
+    assert process.returncode == 143, "".join(seen) + rest
+    assert "Traceback" not in rest
+    (said,) = [line for line in rest.splitlines() if line.startswith("interrupted by SIGTERM")]
+    epochs = len(_state(out / "last.pt")["history"])
+    assert f"kept {out / 'last.pt'} after {epochs} complete epoch(s)" in said and epochs >= 2
+    assert not [p.name for p in out.iterdir() if ".tmp-" in p.name]  # nothing half-written
+    again = subprocess.run([*command, "--epochs", str(epochs + 1)], cwd=REPO, env=env,
+                           capture_output=True, text=True, timeout=120)  # fmt: skip
+    assert again.returncode == 0, again.stdout + again.stderr
+    assert f"resumed {out / 'last.pt'}: {epochs} epoch(s) done" in again.stdout
+    assert len(_state(out / "last.pt")["history"]) == epochs + 1

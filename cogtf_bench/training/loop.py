@@ -50,7 +50,7 @@ from torch.utils.data import DataLoader, Dataset, DistributedSampler
 from cogtf_bench.atomic_files import write_bytes_atomic, write_text_atomic
 from cogtf_bench.configuration import ConfigError, to_mapping
 from cogtf_bench.interrupts import keep_on_interrupt
-from cogtf_bench.progress import duration
+from cogtf_bench.progress import duration, eta
 from cogtf_bench.training.checkpoint import (
     environment_info,
     load_training_checkpoint,
@@ -409,7 +409,8 @@ def _fit(task, config, out_dir, device, resume, seed, log) -> TrainResult:
                 say(f"[{task.name}] epoch {epoch + 1}/{epochs} step {i + 1}/{n_steps} "
                     f"loss {mean['loss']:.4f}{f' ({extra})' if extra else ''} "
                     f"{samples * world / elapsed:.1f} samples/s "
-                    f"eta {duration(elapsed / (i + 1) * (n_steps - i - 1))}")  # fmt: skip
+                    f"epoch eta {duration(elapsed / (i + 1) * (n_steps - i - 1))}, "
+                    f"run {eta(i + 1, n_steps * (epochs - epoch), elapsed)} (training steps)")  # fmt: skip
                 if writer is not None:
                     writer.add_scalar("train/loss", mean["loss"], step)
         epoch_seconds = time.perf_counter() - start
