@@ -37,25 +37,34 @@ class Interrupted(KeyboardInterrupt):
 
 
 _STOPPING = False
+_RECEIVED: int | None = None  # the signal that started the stop
 
 
 def _raise(signum: int, frame) -> None:
-    global _STOPPING
+    global _STOPPING, _RECEIVED
     if _STOPPING:  # a second Ctrl-C while the first one's cleanup runs must not break it
         return
-    _STOPPING = True
+    _STOPPING, _RECEIVED = True, signum
     raise Interrupted(signum)
+
+
+def _as_interrupted(error: KeyboardInterrupt) -> Interrupted:
+    # Library code (Ray's waits, for one) may re-raise a plain KeyboardInterrupt in place of ours:
+    # the signal received still decides the exit status.
+    if isinstance(error, Interrupted):
+        return error
+    return Interrupted(_RECEIVED or signal.SIGINT)
 
 
 @contextlib.contextmanager
 def interrupts_raise() -> Iterator[None]:
     """While inside, SIGINT and SIGTERM raise :class:`Interrupted` (main thread only)."""
-    global _STOPPING
+    global _STOPPING, _RECEIVED
     if threading.current_thread() is not threading.main_thread():
         yield
         return
     previous = {s: signal.signal(s, _raise) for s in SIGNALS}
-    _STOPPING = False
+    _STOPPING, _RECEIVED = False, None
     try:
         yield
     finally:
@@ -77,7 +86,7 @@ def keep_on_interrupt(kept: Callable[[], str]) -> Iterator[None]:
     try:
         yield
     except KeyboardInterrupt as error:
-        interrupted = error if isinstance(error, Interrupted) else Interrupted(signal.SIGINT)
+        interrupted = _as_interrupted(error)
         if not interrupted.kept:
             interrupted.kept = kept()
         if interrupted is error:
@@ -87,8 +96,7 @@ def keep_on_interrupt(kept: Callable[[], str]) -> Iterator[None]:
 
 def interrupted_line(error: KeyboardInterrupt) -> tuple[str, int]:
     """The one line the command line prints for an interrupt, and the exit status."""
-    if not isinstance(error, Interrupted):
-        error = Interrupted(signal.SIGINT)
+    error = _as_interrupted(error)
     kept = error.kept or "nothing half-written"
     return f"interrupted by {error.signal_name}: {kept}; rerun the same command to resume", (
         error.exit_code

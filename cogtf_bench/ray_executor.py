@@ -19,6 +19,8 @@ from __future__ import annotations
 
 import contextlib
 import os
+import signal
+import threading
 from collections import deque
 from collections.abc import Callable, Iterable, Iterator
 from typing import Any
@@ -63,11 +65,18 @@ class RayExecutor:
         self._ray = ray
         self._started = False
         if not ray.is_initialized():
-            if address is None:
-                ray.init(num_cpus=max(workers, 1), include_dashboard=False, log_to_driver=True)
-                self._started = True
-            else:
-                ray.init(address=address, log_to_driver=True)
+            # ray.init installs a SIGTERM handler that exits at once; keep ours (interrupts.py),
+            # which stops the actors and says what was kept.
+            sigterm = signal.getsignal(signal.SIGTERM)
+            try:
+                if address is None:
+                    ray.init(num_cpus=max(workers, 1), include_dashboard=False)
+                    self._started = True
+                else:
+                    ray.init(address=address)
+            finally:
+                if threading.current_thread() is threading.main_thread():
+                    signal.signal(signal.SIGTERM, sigterm)
         if workers < 1:
             workers = max(1, int(ray.cluster_resources().get("CPU", 1)))
         self.workers = workers

@@ -61,10 +61,16 @@ def _wait_for(lines: queue.Queue, marker: str, seen: list[str], timeout: float =
     pytest.fail(f"{marker!r} never appeared; output:\n{''.join(seen)}")
 
 
-def _interrupt(process: subprocess.Popen, lines: queue.Queue, seen: list[str]) -> float:
-    """Ctrl-C to the whole process group; returns the seconds until the parent exited."""
+def _interrupt(
+    process: subprocess.Popen, lines: queue.Queue, seen: list[str], signum: int = signal.SIGINT
+) -> float:
+    """Ctrl-C to the whole process group (SIGTERM: to the parent alone, as `kill PID` does);
+    returns the seconds until the parent exited."""
     start = time.monotonic()
-    os.killpg(process.pid, signal.SIGINT)
+    if signum == signal.SIGINT:
+        os.killpg(process.pid, signum)
+    else:
+        process.send_signal(signum)
     try:
         process.wait(timeout=10)
     except subprocess.TimeoutExpired:
@@ -91,10 +97,10 @@ def _alive_in_group(pgid: int) -> list[str]:
     ]
 
 
-def _check_interrupted_output(seen: list[str]) -> None:
+def _check_interrupted_output(seen: list[str], name: str = "SIGINT") -> None:
     text = "".join(seen)
     assert "Traceback" not in text, text
-    said = [line for line in seen if line.startswith("interrupted by SIGINT: kept ")]
+    said = [line for line in seen if line.startswith(f"interrupted by {name}: kept ")]
     assert len(said) == 1, text
     assert said[0].rstrip().endswith("rerun the same command to resume")
 
@@ -126,17 +132,27 @@ def test_sigint_stops_collect_with_two_workers_and_the_rerun_resumes(tmp_path):
 
 
 @pytest.mark.slow
-def test_sigint_stops_evaluate_with_two_workers_and_the_rerun_resumes(tmp_path):
+@pytest.mark.parametrize(
+    "signum, executor",
+    [(signal.SIGINT, "local"), (signal.SIGTERM, "ray")],
+    ids=["SIGINT-local", "SIGTERM-ray"],
+)
+def test_interrupt_stops_evaluate_with_two_workers_and_the_rerun_resumes(
+    tmp_path, signum, executor
+):
+    if executor == "ray":
+        pytest.importorskip("ray", reason="the cluster extra")
     out = tmp_path / "expert.json"
     args = ["evaluate", "--agent", "expert", "--routes", "0,1,2,3", "--workers", "2",
-            "--config", json.dumps({"traffic": {"vehicles": 10, "pedestrians": 5}}), "--out", str(out)]  # fmt: skip
+            "--config", json.dumps({"traffic": {"vehicles": 10, "pedestrians": 5}}), "--out", str(out),
+            "--executor", executor]  # fmt: skip
     process, lines = _start(args)
     seen: list[str] = []
     _wait_for(lines, "[1/4]", seen)
-    elapsed = _interrupt(process, lines, seen)
-    assert process.returncode == 130
+    elapsed = _interrupt(process, lines, seen, signum)
+    assert process.returncode == 128 + signum, "".join(seen)
     assert elapsed < 10.0
-    _check_interrupted_output(seen)
+    _check_interrupted_output(seen, signal.Signals(signum).name)
     assert [p.name for p in tmp_path.iterdir()] == ["expert.json"]  # no temporary file left
     records = scoring.load_results(out)["_checkpoint"]["records"]
     assert 1 <= len(records) < 4
