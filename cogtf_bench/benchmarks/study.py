@@ -27,6 +27,7 @@ from pathlib import Path
 from cogtf_bench.atomic_files import write_text_atomic
 from cogtf_bench.configuration import ConfigError, from_mapping, load_yaml
 from cogtf_bench.executor import threads_per_worker
+from cogtf_bench.progress import eta
 from cogtf_bench.resources import envs_dir, routes_dir
 
 BENCHMARK_FILE = "benchmark.yaml"
@@ -152,7 +153,10 @@ def run_study(profile_name: str, executor: str = "local", address: str | None = 
     stage = _Stage(4, total, f"agents: training {len(model_rows)} model rows")
     checkpoints = {}
     for number, name in enumerate(model_rows, start=1):
-        print(f"   ({number}/{len(model_rows)}) {specs[name].name}", flush=True)
+        done_so_far = eta(number - 1, len(model_rows), time.perf_counter() - stage.start)
+        print(
+            f"   ({number}/{len(model_rows)}) {specs[name].name} (stage {done_so_far})", flush=True
+        )
         result = train(name, data, runs / name, profile=profile.model_profile, aux_dir=aux_dir)
         checkpoints[name] = str(result.best)
     stage.done()
