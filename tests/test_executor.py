@@ -20,12 +20,38 @@ QUIET = {"traffic": {"vehicles": 10, "pedestrians": 5}}
 TIMINGS = {"duration_system", "inference_ms"}  # wall-clock measurements, not results
 
 
+# An agent whose process dies mid-route (as when SUMO or the node goes down under it).
+DYING_AGENT = """
+import os
+import numpy as np
+from cogtf_bench.agent_api import Agent
+
+
+class DyingAgent(Agent):
+    sensors = ("speed",)
+
+    def run_step(self, observation, privileged=None):
+        os._exit(1)
+"""
+
+
 @pytest.fixture(scope="module")
-def local_ray():
+def local_ray(tmp_path_factory):
+    # Ray's workers import agent modules by name: the folder goes on their PYTHONPATH.
+    agents = tmp_path_factory.mktemp("agents")
+    (agents / "dying_agents.py").write_text(DYING_AGENT)
+    (agents / "dying.yaml").write_text("name: Dying agent\nclass: dying_agents:DyingAgent\n")
+    path = os.environ.get("PYTHONPATH")
+    os.environ["PYTHONPATH"] = os.pathsep.join(p for p in (str(agents), path) if p)
     ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False)
+    if path is None:
+        del os.environ["PYTHONPATH"]
+    else:
+        os.environ["PYTHONPATH"] = path
+
     # The helpers below live in this test module, which Ray's workers cannot import by name.
     ray.cloudpickle.register_pickle_by_value(sys.modules[__name__])
-    yield
+    yield agents
     ray.shutdown()
 
 
@@ -88,6 +114,18 @@ def test_ray_evaluation_writes_the_local_pools_results_file(local_ray, tmp_path)
     assert len(local["_checkpoint"]["records"]) == 2
     assert {r["seed"] for r in local["_checkpoint"]["records"]} == {3}
     assert distributed == local
+
+
+@pytest.mark.slow
+def test_a_route_whose_worker_dies_twice_is_a_simulation_crash(local_ray, tmp_path):
+    out = tmp_path / "dying.json"
+    results = runner.evaluate(local_ray / "dying.yaml", out, routes=["0"], workers=1,
+                              env_overrides=QUIET, log=lambda *_: None, executor="ray")  # fmt: skip
+    (record,) = results["_checkpoint"]["records"]
+    assert record["status"] == scoring.STATUS_SIMULATION_CRASHED
+    assert "worker lost twice" in record["error"]
+    assert results["_checkpoint"]["progress"] == [1, 1]  # recorded: a rerun does not redo it
+    assert scoring.load_results(out)["_checkpoint"]["records"] == [record]
 
 
 def test_make_executor_names_the_choices():
