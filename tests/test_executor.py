@@ -9,6 +9,13 @@ from pathlib import Path
 import pytest
 
 from cogtf_bench import scoring
+from cogtf_bench.data.collection import (
+    CollectionProfile,
+    RouteSetSelection,
+    collect,
+    read_measurements,
+)
+from cogtf_bench.data.format import verify_dataset
 from cogtf_bench.evaluation import runner
 from cogtf_bench.executor import InlineExecutor, LocalProcessExecutor, make_executor
 
@@ -114,6 +121,28 @@ def test_ray_evaluation_writes_the_local_pools_results_file(local_ray, tmp_path)
     assert len(local["_checkpoint"]["records"]) == 2
     assert {r["seed"] for r in local["_checkpoint"]["records"]} == {3}
     assert distributed == local
+
+
+@pytest.mark.slow
+def test_ray_collection_records_what_the_local_pool_records(local_ray, tmp_path):
+    profile = CollectionProfile(
+        route_sets=[RouteSetSelection(town="Town01", route_set="Town01_tiny", routes=2)],
+        weathers=["ClearNoon"],
+        traffic={"vehicles": 5, "pedestrians": 0},
+    )
+    manifests = {}
+    for kind in ("local", "ray"):
+        manifests[kind] = collect(profile, tmp_path / kind, workers=2, log=lambda *_: None,
+                                  executor=kind)  # fmt: skip
+        assert verify_dataset(tmp_path / kind) == []
+    folders = [run["folder"] for run in manifests["local"]["runs"]]
+    assert len(folders) == 2 and folders == [run["folder"] for run in manifests["ray"]["runs"]]
+    for folder in folders:
+        local, distributed = (read_measurements(tmp_path / k / folder) for k in ("local", "ray"))
+        assert distributed == local
+        assert (tmp_path / "ray" / folder / "rgb" / "0003.png").read_bytes() == (
+            tmp_path / "local" / folder / "rgb" / "0003.png"
+        ).read_bytes()
 
 
 @pytest.mark.slow
