@@ -246,7 +246,7 @@ def _cmd_verify_data(args: argparse.Namespace) -> int:
 def _cmd_benchmark(args: argparse.Namespace) -> int:
     from cogtf_bench.benchmarks.study import run_study
 
-    return run_study(args.profile, executor=args.executor, address=args.address)
+    return run_study(args.profile, args.executor, args.address, args.workers)
 
 
 def _add_executor_arguments(p: argparse.ArgumentParser) -> None:
@@ -380,6 +380,8 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("benchmark", help="run the study end to end")
     p.add_argument("--profile", choices=["quick", "paper"], default="quick")
+    p.add_argument("--workers", type=int, help="collection and evaluation workers (default: the "
+                   "profile's; with --executor ray, 0: one per cluster CPU)")  # fmt: skip
     _add_executor_arguments(p)
     p.set_defaults(func=_cmd_benchmark)
     return parser

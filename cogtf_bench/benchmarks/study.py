@@ -98,12 +98,19 @@ class _Stage:
         )
 
 
-def run_study(profile_name: str, executor: str = "local", address: str | None = None) -> int:
+def run_study(
+    profile_name: str,
+    executor: str = "local",
+    address: str | None = None,
+    workers: int | None = None,
+) -> int:
     """Run the study at ``profile_name``; returns a process exit code. ``executor``,
-    ``address``: where collection and evaluation route runs go (cogtf_bench/executor.py)."""
+    ``address``: where collection and evaluation route runs go (cogtf_bench/executor.py);
+    ``workers``: instead of the profile's (on Ray, 0 is one per cluster CPU)."""
     from cogtf_bench.agent_config import load_agent_spec
 
     profile = load_study_profile(profile_name)
+    workers = profile.workers if workers is None else workers
     data, runs, results = Path(profile.data), Path(profile.runs), Path(profile.results)
     started = time.perf_counter()
     print(
@@ -132,7 +139,7 @@ def run_study(profile_name: str, executor: str = "local", address: str | None = 
     stage = _Stage(2, total, f"data: expert collection, profile {profile.collection}")
     from cogtf_bench.data.collection import collect
 
-    manifest = collect(profile.collection, data, workers=profile.workers, executor=executor,
+    manifest = collect(profile.collection, data, workers=workers, executor=executor,
                        address=address)  # fmt: skip
     stage.done(f"({manifest['frames']} frames)")
 
@@ -177,7 +184,7 @@ def run_study(profile_name: str, executor: str = "local", address: str | None = 
     evaluate_many(
         tasks,
         profile.model_profile,
-        profile.workers,
+        workers,
         log=lambda line: print(f"   {line}", flush=True),
         executor=executor,
         address=address,

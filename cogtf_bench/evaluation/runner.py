@@ -276,7 +276,8 @@ def evaluate_many(
         states.append((spec, out, results, len(jobs)))
     # Jobs of one agent stay together, so a worker mostly reuses its environment and model.
     workers = min(workers, max(len(pending), 1))
-    threads = threads_per_worker(workers)
+    # A Ray actor holds one CPU of its node: one thread each (the local pool shares this machine).
+    threads = threads_per_worker(workers) if executor == "local" else 1
     pending = [dataclasses.replace(job, threads=threads) for job in pending]
     pool = make_executor(workers, executor, address)
     start = time.perf_counter()
