@@ -14,6 +14,7 @@ import os
 import signal
 import subprocess
 import sys
+import threading
 from collections.abc import Callable
 from pathlib import Path
 
@@ -50,19 +51,41 @@ def launch_if_asked(nproc: int, argv: list[str], out_dir: Path) -> int | None:
         raise ConfigError(f"--nproc must be >= 1, got {nproc}; use 1 for one process")
     if nproc == 1 or int(os.environ.get("WORLD_SIZE", "1")) > 1:
         return None
-    env = dict(os.environ)
+    env = dict(os.environ, PYTHONUNBUFFERED="1")  # progress lines arrive as they are printed
     # Each process gets its share of the cores (gloo's all-reduce waits on the slowest).
     cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
     env.setdefault("OMP_NUM_THREADS", str(max(1, (cores or 1) // nproc)))
-    process = subprocess.Popen(torchrun_command(nproc, argv), env=env)
+    # A session of its own: a terminal's Ctrl-C reaches this process only, which stops torchrun
+    # with one SIGTERM (a second signal while torchrun stops its ranks aborts that wait).
+    process = subprocess.Popen(torchrun_command(nproc, argv), env=env, stdout=subprocess.PIPE,
+                               stderr=subprocess.STDOUT, text=True, start_new_session=True)  # fmt: skip
+    relay = _Relay(process.stdout)
     with keep_on_interrupt(lambda: training_kept(out_dir)):
         try:
-            return process.wait()
+            code = process.wait()
+            relay.join()
+            return code
         except KeyboardInterrupt:
+            relay.quiet = True  # torchrun's and the ranks' own reports of the signal
             process.send_signal(signal.SIGTERM)  # torchrun passes it on to every rank
             try:
-                process.wait(timeout=30)
+                process.wait(timeout=60)
             except subprocess.TimeoutExpired:
-                process.kill()
+                os.killpg(process.pid, signal.SIGKILL)
                 process.wait()
             raise
+
+
+class _Relay(threading.Thread):
+    """Copies torchrun's output (its ranks' included) to this process's stdout until quiet."""
+
+    def __init__(self, stream) -> None:
+        super().__init__(daemon=True)
+        self.stream, self.quiet = stream, False
+        self.start()
+
+    def run(self) -> None:
+        for line in self.stream:
+            if not self.quiet:
+                sys.stdout.write(line)
+                sys.stdout.flush()
