@@ -100,28 +100,39 @@ def test_tensorboard_event_files_hold_the_epoch_scalars(one_process):
     assert len(events.Scalars("train/loss")) == 3  # log_every 1: one point per step
 
 
-def test_sigterm_ends_training_keeping_the_last_epoch_and_the_rerun_resumes(setup):
+@pytest.mark.parametrize(
+    "nproc, signum", [(1, signal.SIGTERM), (2, signal.SIGINT)], ids=["1-SIGTERM", "2-SIGINT"]
+)
+def test_an_interrupt_ends_training_keeping_the_last_epoch_and_the_rerun_resumes(
+    setup, nproc, signum
+):
     env = {**os.environ, "PYTHONPATH": str(REPO) + os.pathsep + os.environ.get("PYTHONPATH", "")}
-    out = setup / "stopped"
+    out = setup / f"stopped-{nproc}"
     command = [sys.executable, "-m", "cogtf_bench.cli", "train", "aim", "--data", str(setup / "data"),
-               "--out", str(out), "--device", "cpu", "--training-config", str(setup / "training.yaml")]  # fmt: skip
+               "--out", str(out), "--device", "cpu", "--training-config", str(setup / "training.yaml"),
+               "--nproc", str(nproc), "--batch-size", str(4 // nproc)]  # fmt: skip
+    # SIGTERM to the command alone (`kill PID`); SIGINT to its process group (a terminal's Ctrl-C).
     process = subprocess.Popen([*command, "--epochs", "500"], cwd=REPO, env=env, text=True,
-                               stdout=subprocess.PIPE, stderr=subprocess.STDOUT)  # fmt: skip
+                               stdout=subprocess.PIPE, stderr=subprocess.STDOUT, start_new_session=True)  # fmt: skip
     seen = []
     for line in process.stdout:
         seen.append(line)
         if "epoch 2/500 done" in line:
             break
-    process.send_signal(signal.SIGTERM)
-    rest, _ = process.communicate(timeout=10)
-    assert process.returncode == 143, "".join(seen) + rest
-    assert "Traceback" not in rest
-    (said,) = [line for line in rest.splitlines() if line.startswith("interrupted by SIGTERM")]
+    if signum == signal.SIGINT:
+        os.killpg(process.pid, signum)
+    else:
+        process.send_signal(signum)
+    rest, _ = process.communicate(timeout=20)
+    assert process.returncode == 128 + signum, "".join(seen) + rest
+    assert "Traceback" not in rest, rest
+    name = signal.Signals(signum).name
+    (said,) = [line for line in rest.splitlines() if line.startswith(f"interrupted by {name}")]
     epochs = len(_state(out / "last.pt")["history"])
     assert f"kept {out / 'last.pt'} after {epochs} complete epoch(s)" in said and epochs >= 2
     assert not [p.name for p in out.iterdir() if ".tmp-" in p.name]  # nothing half-written
     again = subprocess.run([*command, "--epochs", str(epochs + 1)], cwd=REPO, env=env,
-                           capture_output=True, text=True, timeout=120)  # fmt: skip
+                           capture_output=True, text=True, timeout=180)  # fmt: skip
     assert again.returncode == 0, again.stdout + again.stderr
     assert f"resumed {out / 'last.pt'}: {epochs} epoch(s) done" in again.stdout
     assert len(_state(out / "last.pt")["history"]) == epochs + 1
