@@ -24,11 +24,10 @@ from collections.abc import Callable, Iterable, Iterator
 from typing import Any, Protocol, TypeVar
 
 from cogtf_bench.configuration import ConfigError
-from cogtf_bench.interrupts import ignore_in_worker
+from cogtf_bench.workers import LostHandler, init_worker
 
 J = TypeVar("J")
 R = TypeVar("R")
-LostHandler = Callable[[Any, str], Any]  # (job, message) -> the result that stands in for it
 
 
 class Executor(Protocol):
@@ -57,17 +56,6 @@ class InlineExecutor:
 def _call(packed: tuple[Callable[[Any], Any], Any]) -> tuple[Any, Any]:
     fn, job = packed
     return job, fn(job)
-
-
-def init_worker(threads: int) -> None:
-    """Set up a worker process: its share of the CPU threads, and interrupts left to the parent."""
-    ignore_in_worker()
-    # Before torch is imported in the worker: busy-waiting OpenMP teams in as many workers as
-    # cores make every forward pass crawl (measured 5-20x slower); passive waiting and a share of
-    # the cores each keep the workers from fighting.
-    os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")
-    os.environ.setdefault("OMP_NUM_THREADS", str(threads))
-    os.environ.setdefault("MKL_NUM_THREADS", str(threads))
 
 
 def threads_per_worker(workers: int) -> int:

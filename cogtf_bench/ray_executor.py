@@ -26,7 +26,7 @@ from collections.abc import Callable, Iterable, Iterator
 from typing import Any
 
 from cogtf_bench.configuration import ConfigError
-from cogtf_bench.executor import LostHandler, init_worker
+from cogtf_bench.workers import LostHandler, init_worker
 
 RETRIES = 1  # how often a job whose worker died is run again
 
