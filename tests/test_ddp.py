@@ -84,6 +84,7 @@ def test_two_gloo_processes_train_what_one_process_trains(setup, one_process):
     assert two["val_loss"] == pytest.approx(one["val_loss"], rel=0.05)
 
 
+@pytest.mark.slow
 def test_tensorboard_event_files_hold_the_epoch_scalars(one_process):
     accumulator = pytest.importorskip(
         "tensorboard.backend.event_processing.event_accumulator", reason="the dev extra"
@@ -100,6 +101,7 @@ def test_tensorboard_event_files_hold_the_epoch_scalars(one_process):
     assert len(events.Scalars("train/loss")) == 3  # log_every 1: one point per step
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(
     "nproc, signum", [(1, signal.SIGTERM), (2, signal.SIGINT)], ids=["1-SIGTERM", "2-SIGINT"]
 )

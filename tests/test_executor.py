@@ -73,6 +73,7 @@ def _job(job: dict) -> int:
     return job["n"] * 10
 
 
+@pytest.mark.slow
 def test_lost_workers_are_retried_once_then_recorded(local_ray, tmp_path):
     jobs = [{"n": n, "dir": str(tmp_path), "die": die}
             for n, die in enumerate(["no", "once", "no", "always", "no"])]  # fmt: skip
@@ -92,6 +93,7 @@ def test_lost_workers_are_retried_once_then_recorded(local_ray, tmp_path):
     assert ray.is_initialized()  # a Ray this executor did not start is left running
 
 
+@pytest.mark.slow
 def test_the_job_functions_own_error_is_raised(local_ray, tmp_path):
     executor = RayExecutor(2)
     try:

@@ -40,6 +40,7 @@ def test_sb3_check_env_passes(config):
         env.close()
 
 
+@pytest.mark.slow
 def test_make_vec_runs_one_sumo_per_process_and_seeds_reproducibly():
     vector = gymnasium.make_vec("CogTF-Town05Short-v0", num_envs=2, config=LOW_DIMENSIONAL)
     try:
