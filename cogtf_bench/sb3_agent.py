@@ -28,7 +28,12 @@ class SB3Agent(Agent):
             raise ValueError("SB3Agent needs --checkpoint: the .zip that model.save() wrote")
         if algorithm not in ALGORITHMS:
             raise ValueError(f"algorithm {algorithm!r} is not one of {', '.join(ALGORITHMS)}")
-        import stable_baselines3
+        try:
+            import stable_baselines3
+        except ImportError:
+            raise ImportError(
+                "SB3Agent needs Stable-Baselines3: pip install 'cogtf-bench[rl]'"
+            ) from None
 
         self.model = getattr(stable_baselines3, algorithm).load(checkpoint, device="cpu")
         keys = tuple(getattr(self.model.observation_space, "spaces", {}))
