@@ -22,12 +22,16 @@ Checkpoint contents (a ``torch.save`` dict)::
     metadata        weights used, data fingerprint, software, device (Task.metadata + environment)
     ...             Task.identity: kind, agent/name, profile, model_config (see trainer/aux_training)
 
-Exact resume: the data order of epoch ``e`` comes from ``torch.Generator(seed + e)`` alone, and
-the checkpoint holds every RNG state as it was after the epoch's validation, so a run resumed
-from ``last.pt`` takes bit-for-bit the steps an uninterrupted one takes (on the CPU; cuDNN
-kernels may be nondeterministic). Under ``torchrun`` (WORLD_SIZE > 1) the model is wrapped in
-DistributedDataParallel, each process draws its shard from a DistributedSampler, validation runs
-on rank 0 only and only rank 0 writes files.
+Exact resume: the data order of epoch ``e`` is ``torch.randperm`` seeded with ``seed + e`` alone
+(a DistributedSampler, with one process too), and the checkpoint holds every RNG state as it was
+after the epoch's validation, so a run resumed from ``last.pt`` takes bit-for-bit the steps an
+uninterrupted one takes (on the CPU; cuDNN kernels may be nondeterministic). Under ``torchrun``
+(WORLD_SIZE > 1; ``cogtf-bench train --nproc N``, training/distributed.py) the model is wrapped in
+DistributedDataParallel with BatchNorm over the global batch (training/sync_batchnorm.py), rank
+``r`` takes every N-th sample of the same permutation, so N processes at batch B train on the
+batches one process at batch N × B trains on; the epoch's losses are averaged over every rank,
+validation runs on rank 0 only and only rank 0 writes files. An interrupt keeps the last complete
+epoch (cogtf_bench/interrupts.py).
 """
 
 from __future__ import annotations
