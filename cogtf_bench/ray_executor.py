@@ -26,9 +26,7 @@ from collections.abc import Callable, Iterable, Iterator
 from typing import Any
 
 from cogtf_bench.configuration import ConfigError
-from cogtf_bench.workers import LostHandler, init_worker
-
-RETRIES = 1  # how often a job whose worker died is run again
+from cogtf_bench.workers import RETRIES, LostHandler, init_worker, lost_result
 
 
 def import_ray():
@@ -124,9 +122,7 @@ class RayExecutor:
                     queue.appendleft((number, job))
                     continue
                 message = f"worker lost twice: {type(error).__name__}: {error}".splitlines()[0]
-                if on_lost is None:
-                    raise RuntimeError(f"job {job!r}: {message}") from None
-                yield job, on_lost(job, message)
+                yield job, lost_result(job, message, on_lost)
                 continue
             self._idle.append(actor)
             yield job, result

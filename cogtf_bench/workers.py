@@ -21,3 +21,14 @@ def init_worker(threads: int) -> None:
     os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")
     os.environ.setdefault("OMP_NUM_THREADS", str(threads))
     os.environ.setdefault("MKL_NUM_THREADS", str(threads))
+
+
+RETRIES = 1  # how often a job whose worker died is run again, on a fresh worker
+
+
+def lost_result(job: Any, message: str, on_lost: LostHandler | None) -> Any:
+    """What stands in for ``job`` after its last retry died too: ``on_lost``'s result, or an
+    error naming the job when the caller has no stand-in."""
+    if on_lost is None:
+        raise RuntimeError(f"job {job!r}: {message}")
+    return on_lost(job, message)

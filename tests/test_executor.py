@@ -19,10 +19,6 @@ from cogtf_bench.data.format import verify_dataset
 from cogtf_bench.evaluation import runner
 from cogtf_bench.executor import InlineExecutor, LocalProcessExecutor, make_executor
 
-ray = pytest.importorskip("ray", reason="the cluster extra: pip install 'cogtf-bench[cluster]'")
-
-from cogtf_bench.ray_executor import RayExecutor  # noqa: E402
-
 QUIET = {"traffic": {"vehicles": 10, "pedestrians": 5}}
 TIMINGS = {"duration_system", "inference_ms"}  # wall-clock measurements, not results
 
@@ -43,23 +39,38 @@ class DyingAgent(Agent):
 
 
 @pytest.fixture(scope="module")
-def local_ray(tmp_path_factory):
-    # Ray's workers import agent modules by name: the folder goes on their PYTHONPATH.
+def dying_agents(tmp_path_factory):
+    """A folder with dying_agents.py and its config dying.yaml."""
     agents = tmp_path_factory.mktemp("agents")
     (agents / "dying_agents.py").write_text(DYING_AGENT)
     (agents / "dying.yaml").write_text("name: Dying agent\nclass: dying_agents:DyingAgent\n")
+    return agents
+
+
+@pytest.fixture(scope="module")
+def local_ray(dying_agents):
+    ray = pytest.importorskip("ray", reason="the cluster extra: pip install 'cogtf-bench[cluster]'")
+    # Ray's workers import agent modules by name: the folder goes on their PYTHONPATH.
     path = os.environ.get("PYTHONPATH")
-    os.environ["PYTHONPATH"] = os.pathsep.join(p for p in (str(agents), path) if p)
+    os.environ["PYTHONPATH"] = os.pathsep.join(p for p in (str(dying_agents), path) if p)
     ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False)
     if path is None:
         del os.environ["PYTHONPATH"]
     else:
         os.environ["PYTHONPATH"] = path
-
     # The helpers below live in this test module, which Ray's workers cannot import by name.
     ray.cloudpickle.register_pickle_by_value(sys.modules[__name__])
-    yield agents
+    yield ray
     ray.shutdown()
+
+
+def _executor(kind: str, request):
+    if kind == "local":
+        return LocalProcessExecutor(2)
+    request.getfixturevalue("local_ray")
+    from cogtf_bench.ray_executor import RayExecutor
+
+    return RayExecutor(2)
 
 
 def _job(job: dict) -> int:
@@ -74,10 +85,11 @@ def _job(job: dict) -> int:
 
 
 @pytest.mark.slow
-def test_lost_workers_are_retried_once_then_recorded(local_ray, tmp_path):
+@pytest.mark.parametrize("kind", ["local", "ray"])
+def test_lost_workers_are_retried_once_then_recorded(kind, request, tmp_path):
     jobs = [{"n": n, "dir": str(tmp_path), "die": die}
             for n, die in enumerate(["no", "once", "no", "always", "no"])]  # fmt: skip
-    executor = RayExecutor(2)
+    executor = _executor(kind, request)
     try:
         results = dict(
             (job["n"], result)
@@ -90,12 +102,14 @@ def test_lost_workers_are_retried_once_then_recorded(local_ray, tmp_path):
     assert results[0] == 0 and results[1] == 10 and results[2] == 20 and results[4] == 40
     assert results[3][0] == "lost" and "worker lost twice" in results[3][1]
     assert executor.lost_workers == 3  # job 1 once, job 3 on both attempts
-    assert ray.is_initialized()  # a Ray this executor did not start is left running
+    if kind == "ray":
+        assert request.getfixturevalue("local_ray").is_initialized()  # not started here: kept
 
 
 @pytest.mark.slow
-def test_the_job_functions_own_error_is_raised(local_ray, tmp_path):
-    executor = RayExecutor(2)
+@pytest.mark.parametrize("kind", ["local", "ray"])
+def test_the_job_functions_own_error_is_raised(kind, request, tmp_path):
+    executor = _executor(kind, request)
     try:
         with pytest.raises(ValueError, match="job 7 is bad"):
             list(executor.map_unordered(_job, [{"n": 7, "dir": str(tmp_path), "die": "raise"}]))
@@ -148,15 +162,22 @@ def test_ray_collection_records_what_the_local_pool_records(local_ray, tmp_path)
 
 
 @pytest.mark.slow
-def test_a_route_whose_worker_dies_twice_is_a_simulation_crash(local_ray, tmp_path):
+@pytest.mark.parametrize("kind", ["local", "ray"])
+def test_a_route_whose_worker_dies_twice_is_a_simulation_crash(
+    kind, request, dying_agents, monkeypatch, tmp_path
+):
+    if kind == "ray":
+        request.getfixturevalue("local_ray")
+    monkeypatch.syspath_prepend(str(dying_agents))  # spawned local workers get this sys.path
     out = tmp_path / "dying.json"
-    results = runner.evaluate(local_ray / "dying.yaml", out, routes=["0"], workers=1,
-                              env_overrides=QUIET, log=lambda *_: None, executor="ray")  # fmt: skip
-    (record,) = results["_checkpoint"]["records"]
-    assert record["status"] == scoring.STATUS_SIMULATION_CRASHED
-    assert "worker lost twice" in record["error"]
-    assert results["_checkpoint"]["progress"] == [1, 1]  # recorded: a rerun does not redo it
-    assert scoring.load_results(out)["_checkpoint"]["records"] == [record]
+    # Two routes, two workers: one route alone would run inline, in this very process.
+    results = runner.evaluate(dying_agents / "dying.yaml", out, routes=["0", "1"], workers=2,
+                              env_overrides=QUIET, log=lambda *_: None, executor=kind)  # fmt: skip
+    records = results["_checkpoint"]["records"]
+    assert [r["status"] for r in records] == [scoring.STATUS_SIMULATION_CRASHED] * 2
+    assert all("worker lost twice" in r["error"] for r in records)
+    assert results["_checkpoint"]["progress"] == [2, 2]  # recorded: a rerun does not redo them
+    assert scoring.load_results(out)["_checkpoint"]["records"] == records
 
 
 def test_make_executor_names_the_choices():
