@@ -11,9 +11,9 @@ passed wherever an executor is taken; scoring and results files never see how jo
 
 ``on_lost(job, message) -> result`` stands in for the result of a job whose worker process died
 under it (SUMO taking it down, the OOM killer, a node lost) on its retry too (workers.py); the
-inline executor, which cannot lose a worker without losing the caller, ignores it. ``close()`` after a map that was not run to its end
-(an interrupt, an exception in the caller) stops the workers at once instead of letting them
-finish (cogtf_bench/interrupts.py).
+inline executor, which cannot lose a worker without losing the caller, ignores it. ``close()``
+after a map that was not run to its end (an interrupt, an exception in the caller) stops the
+workers at once instead of letting them finish (cogtf_bench/interrupts.py).
 """
 
 from __future__ import annotations
