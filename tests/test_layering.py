@@ -17,17 +17,18 @@ PACKAGE = Path(__file__).resolve().parents[1] / "cogtf_bench"
 # Lowest first. A group is a top-level module or subpackage of cogtf_bench. Groups in one layer
 # do not import each other.
 LAYERS: list[tuple[str, ...]] = [
-    ("resources", "atomic_files", "geometry", "labels"),
-    ("configuration",),
+    ("resources", "atomic_files", "geometry", "labels", "interrupts", "progress"),
+    ("configuration", "workers"),
     ("world",),
     ("planning",),
     ("sensors", "scoring"),
     ("criteria",),
+    ("ray_executor",),
     ("env_config", "agent_api", "models", "executor"),
     ("env_core",),
     ("env", "highway"),
-    ("registration", "control", "agent_config"),
-    ("episode",),
+    ("registration", "control", "agent_config", "sb3_agent"),
+    ("episode", "vector"),
     ("expert",),
     ("data",),
     ("training",),

@@ -27,6 +27,7 @@ from pathlib import Path
 from cogtf_bench.atomic_files import write_text_atomic
 from cogtf_bench.configuration import ConfigError, from_mapping, load_yaml, profile_section
 from cogtf_bench.executor import threads_per_worker
+from cogtf_bench.progress import eta
 from cogtf_bench.resources import envs_dir, routes_dir
 
 BENCHMARK_FILE = "benchmark.yaml"
@@ -94,11 +95,19 @@ class _Stage:
         )
 
 
-def run_study(profile_name: str) -> int:
-    """Run the study at ``profile_name``; returns a process exit code."""
+def run_study(
+    profile_name: str,
+    executor: str = "local",
+    address: str | None = None,
+    workers: int | None = None,
+) -> int:
+    """Run the study at ``profile_name``; returns a process exit code. ``executor``,
+    ``address``: where collection and evaluation route runs go (cogtf_bench/executor.py);
+    ``workers``: instead of the profile's (on Ray, 0 is one per cluster CPU)."""
     from cogtf_bench.agent_config import load_agent_spec
 
     profile = load_study_profile(profile_name)
+    workers = profile.workers if workers is None else workers
     data, runs, results = Path(profile.data), Path(profile.runs), Path(profile.results)
     started = time.perf_counter()
     print(
@@ -127,7 +136,8 @@ def run_study(profile_name: str) -> int:
     stage = _Stage(2, total, f"data: expert collection, profile {profile.collection}")
     from cogtf_bench.data.collection import collect
 
-    manifest = collect(profile.collection, data, workers=profile.workers)
+    manifest = collect(profile.collection, data, workers=workers, executor=executor,
+                       address=address)  # fmt: skip
     stage.done(f"({manifest['frames']} frames)")
 
     stage = _Stage(3, total, "auxiliary networks: segmentation and traffic-light detector")
@@ -147,7 +157,10 @@ def run_study(profile_name: str) -> int:
     stage = _Stage(4, total, f"agents: training {len(model_rows)} model rows")
     checkpoints = {}
     for number, name in enumerate(model_rows, start=1):
-        print(f"   ({number}/{len(model_rows)}) {specs[name].name}", flush=True)
+        done_so_far = eta(number - 1, len(model_rows), time.perf_counter() - stage.start)
+        print(
+            f"   ({number}/{len(model_rows)}) {specs[name].name} (stage {done_so_far})", flush=True
+        )
         result = train(name, data, runs / name, profile=profile.model_profile, aux_dir=aux_dir)
         checkpoints[name] = str(result.best)
     stage.done()
@@ -168,8 +181,10 @@ def run_study(profile_name: str) -> int:
     evaluate_many(
         tasks,
         profile.model_profile,
-        profile.workers,
+        workers,
         log=lambda line: print(f"   {line}", flush=True),
+        executor=executor,
+        address=address,
     )
     stage.done()
 

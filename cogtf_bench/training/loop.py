@@ -22,12 +22,16 @@ Checkpoint contents (a ``torch.save`` dict)::
     metadata        weights used, data fingerprint, software, device (Task.metadata + environment)
     ...             Task.identity: kind, agent/name, profile, model_config (see trainer/aux_training)
 
-Exact resume: the data order of epoch ``e`` comes from ``torch.Generator(seed + e)`` alone, and
-the checkpoint holds every RNG state as it was after the epoch's validation, so a run resumed
-from ``last.pt`` takes bit-for-bit the steps an uninterrupted one takes (on the CPU; cuDNN
-kernels may be nondeterministic). Under ``torchrun`` (WORLD_SIZE > 1) the model is wrapped in
-DistributedDataParallel, each process draws its shard from a DistributedSampler, validation runs
-on rank 0 only and only rank 0 writes files.
+Exact resume: the data order of epoch ``e`` is ``torch.randperm`` seeded with ``seed + e`` alone
+(a DistributedSampler, with one process too), and the checkpoint holds every RNG state as it was
+after the epoch's validation, so a run resumed from ``last.pt`` takes bit-for-bit the steps an
+uninterrupted one takes (on the CPU; cuDNN kernels may be nondeterministic). Under ``torchrun``
+(WORLD_SIZE > 1; ``cogtf-bench train --nproc N``, training/distributed.py) the model is wrapped in
+DistributedDataParallel with BatchNorm over the global batch (training/sync_batchnorm.py), rank
+``r`` takes every N-th sample of the same permutation, so N processes at batch B train on the
+batches one process at batch N × B trains on; the epoch's losses are averaged over every rank,
+validation runs on rank 0 only and only rank 0 writes files. An interrupt keeps the last complete
+epoch (cogtf_bench/interrupts.py).
 """
 
 from __future__ import annotations
@@ -49,6 +53,8 @@ from torch.utils.data import DataLoader, Dataset, DistributedSampler
 
 from cogtf_bench.atomic_files import write_bytes_atomic, write_text_atomic
 from cogtf_bench.configuration import ConfigError, to_mapping
+from cogtf_bench.interrupts import keep_on_interrupt
+from cogtf_bench.progress import duration, eta
 from cogtf_bench.training.checkpoint import (
     environment_info,
     load_training_checkpoint,
@@ -56,6 +62,7 @@ from cogtf_bench.training.checkpoint import (
     set_rng_states,
 )
 from cogtf_bench.training.config import TrainingConfig
+from cogtf_bench.training.sync_batchnorm import sync_batchnorm
 
 CHECKPOINT_FORMAT = "cogtf-checkpoint/1"
 LAST, BEST, METRICS_CSV = "last.pt", "best.pt", "metrics.csv"
@@ -176,15 +183,18 @@ def make_loader(
     # Training drops a ragged last batch: BatchNorm after global pooling fails on one sample.
     drop_last = shuffle and len(dataset) > config.batch_size
     sampler = None
-    if world > 1:
+    if world > 1 or shuffle:
+        # One sampler for one process and for N: rank r takes every N-th index of the same
+        # permutation (torch.randperm with seed + epoch), so N processes at batch B train on the
+        # batches one process at batch N x B trains on (the DDP test compares them).
         sampler = DistributedSampler(
             dataset, world, rank, shuffle=shuffle, seed=seed, drop_last=drop_last
         )
-        sampler.set_epoch(epoch)  # DistributedSampler shuffles with seed + epoch
+        sampler.set_epoch(epoch)
     return DataLoader(
         dataset,
         batch_size=config.batch_size,
-        shuffle=shuffle and sampler is None,
+        shuffle=False,  # the sampler shuffles
         sampler=sampler,
         num_workers=config.workers,
         collate_fn=collate,
@@ -239,9 +249,24 @@ def _scalar(value: Any) -> bool:
     return isinstance(value, int | float | str) and not isinstance(value, bool)
 
 
-def _duration(seconds: float) -> str:
-    seconds = int(max(seconds, 0))
-    return f"{seconds // 60}m{seconds % 60:02d}s"
+def training_kept(out_dir: Path) -> str:
+    """What an interrupted training run kept: the last complete epoch's checkpoint."""
+    metrics = Path(out_dir) / METRICS_CSV
+    if not metrics.is_file():
+        return f"no epoch finished, nothing written to {out_dir}"
+    with open(metrics, encoding="utf-8", newline="") as handle:
+        epochs = sum(1 for _ in csv.DictReader(handle))
+    return f"kept {Path(out_dir) / LAST} after {epochs} complete epoch(s)"
+
+
+def _global_sums(
+    sums: dict[str, torch.Tensor], samples: int, device: torch.device
+) -> tuple[dict[str, torch.Tensor], int]:
+    keys = sorted(sums)
+    packed = torch.stack([torch.as_tensor(sums[k], dtype=torch.float64, device=device) for k in keys]
+                         + [torch.tensor(float(samples), dtype=torch.float64, device=device)])  # fmt: skip
+    dist.all_reduce(packed)
+    return dict(zip(keys, packed[:-1], strict=True)), int(packed[-1].item())
 
 
 @torch.no_grad()
@@ -285,8 +310,14 @@ def fit(
     """Train ``task`` for ``config.epochs`` epochs (continuing ``out_dir/last.pt`` if ``resume``).
 
     Seed the RNGs (checkpoint.seed_everything) *before* building ``task.model`` so that its
-    initialisation is reproducible; ``seed`` here fixes the data order.
+    initialisation is reproducible; ``seed`` here fixes the data order. An interrupt keeps the
+    last complete epoch's checkpoint (resumed by the next run) and says so.
     """
+    with keep_on_interrupt(lambda: training_kept(Path(out_dir))):
+        return _fit(task, config, out_dir, device, resume, seed, log)
+
+
+def _fit(task, config, out_dir, device, resume, seed, log) -> TrainResult:
     rank, world, local_rank = setup_distributed()
     main = rank == 0
     say = log if main else (lambda *_: None)
@@ -298,6 +329,8 @@ def fit(
     epochs = config.epochs
 
     model = task.model.to(device_)
+    if world > 1:  # normalise by the global batch, as one process would (sync_batchnorm.py)
+        model = sync_batchnorm(model, device_)
     params = [p for p in model.parameters() if p.requires_grad]
     optimizer = make_optimizer(config, params)
     scheduler = make_scheduler(config, optimizer, epochs)
@@ -380,12 +413,15 @@ def fit(
                 say(f"[{task.name}] epoch {epoch + 1}/{epochs} step {i + 1}/{n_steps} "
                     f"loss {mean['loss']:.4f}{f' ({extra})' if extra else ''} "
                     f"{samples * world / elapsed:.1f} samples/s "
-                    f"eta {_duration(elapsed / (i + 1) * (n_steps - i - 1))}")  # fmt: skip
+                    f"epoch eta {duration(elapsed / (i + 1) * (n_steps - i - 1))}, "
+                    f"run {eta(i + 1, n_steps * (epochs - epoch), elapsed)} (training steps)")  # fmt: skip
                 if writer is not None:
                     writer.add_scalar("train/loss", mean["loss"], step)
         epoch_seconds = time.perf_counter() - start
         if scheduler is not None:
             scheduler.step()
+        if world > 1:  # the epoch's training terms over every rank's samples, not rank 0's
+            sums, samples = _global_sums(sums, samples, device_)
         row: dict[str, Any] = {"epoch": epoch + 1, "step": step, "lr": lr}
         row.update({f"train_{k}": float(v) / max(samples, 1) for k, v in sums.items()})
         if world > 1:
@@ -394,7 +430,7 @@ def fit(
             val = validate(task, config, device_, use_amp)
             row.update({f"val_{k}": v for k, v in val.items()})
             row["epoch_seconds"] = epoch_seconds
-            row["samples_per_second"] = samples * world / max(epoch_seconds, 1e-9)
+            row["samples_per_second"] = samples / max(epoch_seconds, 1e-9)
             rates.append(row["samples_per_second"])
             durations.append(epoch_seconds)
             history.append(row)
@@ -437,7 +473,7 @@ def fit(
                 for k, v in row.items()
                 if k.startswith("val_") and isinstance(v, float)
             )
-            say(f"[{task.name}] epoch {epoch + 1}/{epochs} done in {_duration(epoch_seconds)} "
+            say(f"[{task.name}] epoch {epoch + 1}/{epochs} done in {duration(epoch_seconds)} "
                 f"({row['samples_per_second']:.1f} samples/s): {shown}"
                 f"{' (best)' if is_best else ''} → {last_path}")  # fmt: skip
         if world > 1:
