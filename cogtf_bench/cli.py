@@ -15,6 +15,8 @@ import json
 import sys
 import time
 import traceback
+from collections.abc import Callable
+from dataclasses import dataclass
 from pathlib import Path
 
 
@@ -85,56 +87,87 @@ def _cmd_drive(args: argparse.Namespace) -> int:
     return 0
 
 
+def _print_bench(command: str, lines: list[str]) -> int:
+    """Print the command line that reproduces a benchmark, then its figures."""
+    print(command)
+    for line in lines:
+        print(line)
+    return 0
+
+
+def _bench_sensors(args: argparse.Namespace) -> int:
+    from cogtf_bench.benchmarks.sensor_bench import run_sensor_bench
+
+    result = run_sensor_bench(args.preset, args.routes, args.steps, args.seed)
+    return _print_bench(f"cogtf-bench bench sensors --preset {args.preset} --routes {args.routes} "
+                        f"--steps {args.steps}", result.lines())  # fmt: skip
+
+
+def _bench_models(args: argparse.Namespace) -> int:
+    import torch
+
+    from cogtf_bench.models.latency import bench_models
+
+    if args.threads:
+        torch.set_num_threads(args.threads)
+    print(
+        f"cogtf-bench bench models --profile {args.profile} --threads {args.threads} --device {args.device}"
+    )
+    bench_models(args.profile, warmup=args.warmup, iters=args.iters, device=args.device)
+    return 0
+
+
+def _bench_evaluate(args: argparse.Namespace) -> int:
+    from cogtf_bench.benchmarks.evaluate_bench import run_evaluate_bench
+
+    print(
+        f"cogtf-bench bench evaluate --steps {args.steps} (simulated seconds per agent: steps / 20)"
+    )
+    for row in run_evaluate_bench(seconds=args.steps / 20.0, threads=args.threads or 2):
+        print(row.line())
+    return 0
+
+
+def _bench_collect(args: argparse.Namespace) -> int:
+    from cogtf_bench.benchmarks.collect_bench import run_collect_bench
+
+    result = run_collect_bench(args.routes, workers=2)
+    return _print_bench(f"cogtf-bench bench collect --routes {args.routes}", result.lines())
+
+
+def _bench_env(args: argparse.Namespace) -> int:
+    from cogtf_bench.benchmarks.env_bench import run_env_bench
+
+    result = run_env_bench(args.preset, args.routes, args.steps, args.seed)
+    return _print_bench(f"cogtf-bench bench env --preset {args.preset} --routes {args.routes} "
+                        f"--steps {args.steps}", result.lines())  # fmt: skip
+
+
+@dataclass(frozen=True)
+class Bench:
+    """One `cogtf-bench bench NAME`: ``run`` prints its figures and returns the exit code;
+    ``add_arguments`` adds the flags only it reads (the shared ones are in _args_bench)."""
+
+    name: str
+    run: Callable[[argparse.Namespace], int]
+    add_arguments: Callable[[argparse.ArgumentParser], None] | None = None
+
+
+# A new benchmark is one entry here (in the order `bench --help` lists them).
+BENCHES: tuple[Bench, ...] = (
+    Bench("env", _bench_env),
+    Bench("sensors", _bench_sensors),
+    Bench("collect", _bench_collect),
+    Bench("models", _bench_models),
+    Bench("evaluate", _bench_evaluate),
+)
+
+
 def _cmd_bench(args: argparse.Namespace) -> int:
-    if args.what == "sensors":
-        from cogtf_bench.benchmarks.sensor_bench import run_sensor_bench
-
-        result = run_sensor_bench(args.preset, args.routes, args.steps, args.seed)
-        print(
-            f"cogtf-bench bench sensors --preset {args.preset} --routes {args.routes} --steps {args.steps}"
-        )
-        for line in result.lines():
-            print(line)
-        return 0
-    if args.what == "models":
-        import torch
-
-        from cogtf_bench.models.latency import bench_models
-
-        if args.threads:
-            torch.set_num_threads(args.threads)
-        print(
-            f"cogtf-bench bench models --profile {args.profile} --threads {args.threads} --device {args.device}"
-        )
-        bench_models(args.profile, warmup=args.warmup, iters=args.iters, device=args.device)
-        return 0
-    if args.what == "evaluate":
-        from cogtf_bench.benchmarks.evaluate_bench import run_evaluate_bench
-
-        print(
-            f"cogtf-bench bench evaluate --steps {args.steps} (simulated seconds per agent: steps / 20)"
-        )
-        for row in run_evaluate_bench(seconds=args.steps / 20.0, threads=args.threads or 2):
-            print(row.line())
-        return 0
-    if args.what == "collect":
-        from cogtf_bench.benchmarks.collect_bench import run_collect_bench
-
-        result = run_collect_bench(args.routes, workers=2)
-        print(f"cogtf-bench bench collect --routes {args.routes}")
-        for line in result.lines():
-            print(line)
-        return 0
-    if args.what == "env":
-        from cogtf_bench.benchmarks.env_bench import run_env_bench
-
-        result = run_env_bench(args.preset, args.routes, args.steps, args.seed)
-        print(
-            f"cogtf-bench bench env --preset {args.preset} --routes {args.routes} --steps {args.steps}"
-        )
-        for line in result.lines():
-            print(line)
-        return 0
+    """`cogtf-bench bench NAME`: the speed benchmark NAME (BENCHES)."""
+    for bench in BENCHES:
+        if bench.name == args.what:
+            return bench.run(args)
     raise SystemExit(f"unknown benchmark {args.what!r}")
 
 
@@ -261,28 +294,20 @@ def _add_executor_arguments(p: argparse.ArgumentParser) -> None:
                    "start a local Ray)")  # fmt: skip
 
 
-def build_parser() -> argparse.ArgumentParser:
-    """The argument parser of `cogtf-bench` (one sub-command per task)."""
-    parser = argparse.ArgumentParser(prog="cogtf-bench", description=__doc__,
-                                     formatter_class=argparse.RawDescriptionHelpFormatter)  # fmt: skip
-    parser.add_argument("--debug", action="store_true", help="show tracebacks of input errors")
-    sub = parser.add_subparsers(dest="command", required=True)
-
-    p = sub.add_parser("build-towns", help="regenerate envs/<Town>/ from the town specs")
+def _args_build_towns(p: argparse.ArgumentParser) -> None:
     p.add_argument("towns", nargs="*", help="town names (default: all)")
     p.add_argument("--out", help="output root (default: the envs/ folder)")
-    p.set_defaults(func=_cmd_build_towns)
 
-    p = sub.add_parser("build-routes", help="regenerate routes/ from the towns")
+
+def _args_build_routes(p: argparse.ArgumentParser) -> None:
     p.add_argument("--out", help="output folder (default: the routes/ folder)")
-    p.set_defaults(func=_cmd_build_routes)
 
-    p = sub.add_parser("envs", help="list the registered environments")
-    p.set_defaults(func=_cmd_envs)
 
-    p = sub.add_parser(
-        "drive", help="drive routes with the pure-pursuit follower and print records"
-    )
+def _args_none(p: argparse.ArgumentParser) -> None:
+    """A command without arguments."""
+
+
+def _args_drive(p: argparse.ArgumentParser) -> None:
     p.add_argument("env_id", help="e.g. CogTF-Town05Short-v0")
     p.add_argument("--route", help="route id (default: the first --count routes)")
     p.add_argument("--count", type=int, default=1)
@@ -290,10 +315,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument(
         "--config", help='EnvConfig overrides as JSON, e.g. \'{"traffic": {"vehicles": 0}}\''
     )
-    p.set_defaults(func=_cmd_drive)
 
-    p = sub.add_parser("bench", help="speed benchmarks")
-    p.add_argument("what", choices=["env", "sensors", "collect", "models", "evaluate"])
+
+def _args_bench(p: argparse.ArgumentParser) -> None:
+    p.add_argument("what", choices=[bench.name for bench in BENCHES])
     p.add_argument("--preset", default="Town05Short")
     p.add_argument("--routes", type=int, default=4)
     p.add_argument("--steps", type=int, default=600)
@@ -303,9 +328,12 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--device", default="cpu", help="models: cpu or cuda")
     p.add_argument("--warmup", type=int, default=2, help="models: untimed passes")
     p.add_argument("--iters", type=int, default=5, help="models: timed passes (median)")
-    p.set_defaults(func=_cmd_bench)
+    for bench in BENCHES:
+        if bench.add_arguments is not None:
+            bench.add_arguments(p)
 
-    p = sub.add_parser("evaluate", help="leaderboard evaluation of an agent (resumes from --out)")
+
+def _args_evaluate(p: argparse.ArgumentParser) -> None:
     p.add_argument("--agent", default="expert", help="agent config in agents/ or a path")
     p.add_argument("--checkpoint", help="model checkpoint (learned agents)")
     p.add_argument("--profile", default="quick", choices=["quick", "paper"])
@@ -321,11 +349,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--config", help="EnvConfig overrides as JSON")
     p.add_argument("--out", required=True, help="results file (leaderboard 1.0 JSON)")
     _add_executor_arguments(p)
-    p.set_defaults(func=_cmd_evaluate)
 
-    p = sub.add_parser(
-        "train", help="train a model row (TransFuser, a variant, AIM, CILRS); resumes"
-    )
+
+def _args_train(p: argparse.ArgumentParser) -> None:
     p.add_argument("agent", help="model row in agents/ (e.g. transfuser, cogtf) or a path")
     p.add_argument(
         "--aux-dir", help="folder with ss/ss_net.pt and tl/tl_net.pt (default: <out>/../aux)"
@@ -333,16 +359,14 @@ def build_parser() -> argparse.ArgumentParser:
     _add_training_arguments(p)
     p.add_argument("--nproc", type=int, default=1,
                    help="DistributedDataParallel processes (torchrun; gloo on CPU, nccl on GPUs)")  # fmt: skip
-    p.set_defaults(func=_cmd_train)
 
-    p = sub.add_parser(
-        "train-aux", help="pre-train the segmentation (ss) or traffic-light (tl) network"
-    )
+
+def _args_train_aux(p: argparse.ArgumentParser) -> None:
     p.add_argument("kind", choices=["ss", "tl"])
     _add_training_arguments(p)
-    p.set_defaults(func=_cmd_train_aux)
 
-    p = sub.add_parser("report", help="leaderboard tables and HTML report from a results folder")
+
+def _args_report(p: argparse.ArgumentParser) -> None:
     p.add_argument("results", help="folder of <agent_key>__<route_set>.json results files")
     p.add_argument("--out", help="output folder (default: <results>/report)")
     p.add_argument("--title", default="cogtf-bench leaderboard")
@@ -352,9 +376,9 @@ def build_parser() -> argparse.ArgumentParser:
         "--all-rows", action="store_true", help="list every paper row, even unevaluated ones"
     )
     p.add_argument("--embed-videos", action="store_true", help="inline the MP4s into the HTML")
-    p.set_defaults(func=_cmd_report)
 
-    p = sub.add_parser("collect", help="record imitation data with the expert (resumes)")
+
+def _args_collect(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--profile", default="quick", help="a profile of envs/collection.yaml (quick, paper)"
     )
@@ -362,13 +386,13 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--workers", type=int, default=2, help="worker processes (one SUMO each)")
     p.add_argument("--profiles", help="a profiles YAML instead of envs/collection.yaml")
     _add_executor_arguments(p)
-    p.set_defaults(func=_cmd_collect)
 
-    p = sub.add_parser("verify-data", help="check every file of a dataset against its checksum")
+
+def _args_verify_data(p: argparse.ArgumentParser) -> None:
     p.add_argument("root")
-    p.set_defaults(func=_cmd_verify_data)
 
-    p = sub.add_parser("video", help="write an MP4 of one episode (camera | LiDAR | map)")
+
+def _args_video(p: argparse.ArgumentParser) -> None:
     p.add_argument("--out", default="episode.mp4")
     p.add_argument("--preset", default="Town05Short")
     p.add_argument("--route", default="0", help="route id or index")
@@ -378,14 +402,64 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--max-seconds", type=float, help="stop after this much simulated time")
     p.add_argument("--every", type=int, default=1, help="keep every n-th frame")
-    p.set_defaults(func=_cmd_video)
 
-    p = sub.add_parser("benchmark", help="run the study end to end")
+
+def _args_benchmark(p: argparse.ArgumentParser) -> None:
     p.add_argument("--profile", choices=["quick", "paper"], default="quick")
     p.add_argument("--workers", type=int, help="collection and evaluation workers (default: the "
                    "profile's; with --executor ray, 0: one per cluster CPU)")  # fmt: skip
     _add_executor_arguments(p)
-    p.set_defaults(func=_cmd_benchmark)
+
+
+@dataclass(frozen=True)
+class Command:
+    """One `cogtf-bench NAME`: ``add_arguments`` adds its arguments to its sub-parser, ``run``
+    does the work and returns the exit code."""
+
+    name: str
+    help: str
+    add_arguments: Callable[[argparse.ArgumentParser], None]
+    run: Callable[[argparse.Namespace], int]
+
+
+# A new command is one entry here (in the order `cogtf-bench --help` lists them).
+COMMANDS: tuple[Command, ...] = (
+    Command("build-towns", "regenerate envs/<Town>/ from the town specs", _args_build_towns,
+            _cmd_build_towns),
+    Command("build-routes", "regenerate routes/ from the towns", _args_build_routes,
+            _cmd_build_routes),
+    Command("envs", "list the registered environments", _args_none, _cmd_envs),
+    Command("drive", "drive routes with the pure-pursuit follower and print records", _args_drive,
+            _cmd_drive),
+    Command("bench", "speed benchmarks", _args_bench, _cmd_bench),
+    Command("evaluate", "leaderboard evaluation of an agent (resumes from --out)", _args_evaluate,
+            _cmd_evaluate),
+    Command("train", "train a model row (TransFuser, a variant, AIM, CILRS); resumes", _args_train,
+            _cmd_train),
+    Command("train-aux", "pre-train the segmentation (ss) or traffic-light (tl) network",
+            _args_train_aux, _cmd_train_aux),
+    Command("report", "leaderboard tables and HTML report from a results folder", _args_report,
+            _cmd_report),
+    Command("collect", "record imitation data with the expert (resumes)", _args_collect,
+            _cmd_collect),
+    Command("verify-data", "check every file of a dataset against its checksum",
+            _args_verify_data, _cmd_verify_data),
+    Command("video", "write an MP4 of one episode (camera | LiDAR | map)", _args_video,
+            _cmd_video),
+    Command("benchmark", "run the study end to end", _args_benchmark, _cmd_benchmark),
+)  # fmt: skip
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The argument parser of `cogtf-bench`: one sub-command per entry of COMMANDS."""
+    parser = argparse.ArgumentParser(prog="cogtf-bench", description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)  # fmt: skip
+    parser.add_argument("--debug", action="store_true", help="show tracebacks of input errors")
+    sub = parser.add_subparsers(dest="command", required=True)
+    for command in COMMANDS:
+        p = sub.add_parser(command.name, help=command.help)
+        command.add_arguments(p)
+        p.set_defaults(func=command.run)
     return parser
 
 

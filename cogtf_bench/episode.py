@@ -1,13 +1,17 @@
 """Driving one episode: an :class:`~cogtf_bench.agent_api.Agent` through an environment.
 
-The one loop every driver goes through (``cogtf-bench drive``, the benchmarks, the tests, and the
-leaderboard runner): the agent is set up with the route plan, then gets exactly the observation
-keys it declared, and ``info["privileged"]`` only if it is a privileged agent.
+The one loop every driver goes through (``cogtf-bench drive``, ``evaluate``, ``collect``,
+``video``, the benchmarks and the tests): the agent is set up with the route plan, then gets
+exactly the observation keys it declared, and ``info["privileged"]`` only if it is a privileged
+agent. What differs between drivers is a hook (:class:`EpisodeHook`: frame capture, recording,
+steer noise) or an argument (a time limit, agent crashes recorded as a status).
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable
+import time
+import traceback
+from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -16,16 +20,63 @@ import numpy as np
 from cogtf_bench.agent_api import Agent, validate_sensors
 from cogtf_bench.control.pure_pursuit import PurePursuitAgent
 from cogtf_bench.env import CogTFEnv
+from cogtf_bench.scoring import STATUS_AGENT_CRASHED
 
 
 @dataclass
 class EpisodeResult:
-    """What one episode produced: its route record, step count and every event."""
+    """What one episode produced: its route record, step count and every event.
+
+    ``agent_seconds``: wall time spent in the agent's ``run_step`` (s). ``error``: the traceback
+    of an agent crash (``catch_agent_errors``; then ``agent_crashed``) or the environment's
+    ``info["error"]``.
+    """
 
     record: dict[str, Any]
     steps: int
     events: list[dict[str, Any]]
     last_info: dict[str, Any]
+    agent_seconds: float = 0.0
+    error: str | None = None
+    agent_crashed: bool = False
+
+    @property
+    def inference_ms(self) -> float:
+        """Mean wall time of one ``run_step`` (ms)."""
+        return 1000.0 * self.agent_seconds / max(self.steps, 1)
+
+
+class EpisodeHook:
+    """Something that watches or alters an episode step by step; every method is optional.
+
+    ``step`` counts the steps taken before this one (0 at the first); ``observation`` is the
+    environment's whole observation and ``info`` its info of the last reset or step.
+    """
+
+    def before_step(self, step: int, observation: dict[str, Any], info: dict[str, Any]) -> None:
+        """Before the agent acts (a frame grab sees the state the agent sees)."""
+
+    def on_action(
+        self, step: int, observation: dict[str, Any], info: dict[str, Any], action: np.ndarray
+    ) -> np.ndarray:
+        """After the agent acts, before the environment steps: may record or alter ``action``
+        (float64, steer/throttle/brake); returns the action the environment gets."""
+        return action
+
+
+class SteerNoise(EpisodeHook):
+    """Gaussian noise on the steering (recovery data): ``std`` in steer units, in bursts of
+    ``duration`` s every ``period`` s of simulated time, clipped to [-1, 1]; ``seed`` seeds the
+    draws, one per noisy step."""
+
+    def __init__(self, std: float, period: float, duration: float, seed: int) -> None:
+        self.std, self.period, self.duration = std, period, duration
+        self.rng = np.random.default_rng(seed)
+
+    def on_action(self, step, observation, info, action):
+        if self.std > 0 and (info["time"] % self.period) < self.duration:
+            action[0] = float(np.clip(action[0] + self.rng.normal(0.0, self.std), -1.0, 1.0))
+        return action
 
 
 def run_episode(
@@ -36,36 +87,56 @@ def run_episode(
     max_steps: int | None = None,
     max_seconds: float | None = None,
     weather: str | None = None,
-    before_step: Callable[[], None] | None = None,
+    hooks: Sequence[EpisodeHook] = (),
+    catch_agent_errors: bool = False,
 ) -> EpisodeResult:
     """Drive ``route`` with ``agent`` until the episode ends, or ``max_steps`` steps or
-    ``max_seconds`` simulated seconds have passed. ``before_step`` runs before every step (the
-    video grabs its frames there); ``weather`` overrides the environment's for this episode."""
+    ``max_seconds`` simulated seconds have passed; ``weather`` overrides the environment's for
+    this episode; ``hooks`` run every step, in order.
+
+    With ``catch_agent_errors`` an exception of the agent's ``setup``/``run_step`` (or of the
+    step it commanded) ends the episode as "Failed - Agent crashed", keeping the scores reached,
+    and the crashed agent is not destroyed (its owner drops it); otherwise it propagates. An
+    exception of ``reset`` always propagates.
+    """
     keys = validate_sensors(agent)
     options = {"route": route, **({"weather": weather} if weather else {})}
     observation, info = env.reset(seed=seed, options=options)
-    agent.setup(env.route)
+    steps, agent_seconds = 0, 0.0
     events: list[dict[str, Any]] = []
-    steps = 0
+    crashed = False
     try:
+        agent.setup(env.route)
         while True:
-            if before_step is not None:
-                before_step()
+            for hook in hooks:
+                hook.before_step(steps, observation, info)
             seen = {key: observation[key] for key in keys}
+            start = time.perf_counter()
             action = agent.run_step(seen, info["privileged"] if agent.privileged else None)
-            observation, _, terminated, truncated, info = env.step(
-                np.asarray(action, dtype=np.float64)
-            )
+            agent_seconds += time.perf_counter() - start
+            action = np.asarray(action, dtype=np.float64)
+            for hook in hooks:
+                action = hook.on_action(steps, observation, info, action)
+            observation, _, terminated, truncated, info = env.step(action)
             steps += 1
             events.extend(info["events"])
             if terminated or truncated:
-                return EpisodeResult(info["route_record"], steps, events, info)
+                record = info["route_record"]
+                return EpisodeResult(record, steps, events, info, agent_seconds, info.get("error"))
             if (max_steps is not None and steps >= max_steps) or (
                 max_seconds is not None and info["time"] >= max_seconds
             ):
-                return EpisodeResult(env.current_record(), steps, events, info)
+                return EpisodeResult(env.current_record(), steps, events, info, agent_seconds)
+    except Exception:
+        if not catch_agent_errors:
+            raise
+        crashed = True
+        record = env.current_record(status_override=STATUS_AGENT_CRASHED)
+        error = traceback.format_exc(limit=5)
+        return EpisodeResult(record, steps, events, info, agent_seconds, error, agent_crashed=True)
     finally:
-        agent.destroy()
+        if not crashed:
+            agent.destroy()
 
 
 def drive_route(

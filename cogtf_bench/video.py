@@ -13,7 +13,32 @@ import cv2
 
 from cogtf_bench.agent_config import build_agent, load_agent_spec
 from cogtf_bench.env import CogTFEnv
-from cogtf_bench.episode import run_episode
+from cogtf_bench.episode import EpisodeHook, run_episode
+
+
+class _VideoWriter(EpisodeHook):
+    """Writes every ``every``-th frame of the ``rgb_array`` render, before the agent acts, to
+    ``path`` (opened at the first frame, which gives the size)."""
+
+    def __init__(self, env: CogTFEnv, path: Path, every: int) -> None:
+        self.env, self.path, self.every = env, path, every
+        self.writer = None
+
+    def before_step(self, step, observation, info) -> None:
+        if step % self.every:
+            return
+        frame = self.env.render()
+        if self.writer is None:
+            size = (frame.shape[1], frame.shape[0])
+            fourcc = cv2.VideoWriter_fourcc(*"mp4v")
+            self.writer = cv2.VideoWriter(str(self.path), fourcc, 20.0 / self.every, size)
+            if not self.writer.isOpened():
+                raise RuntimeError(f"OpenCV cannot write MP4 to {self.path}")
+        self.writer.write(cv2.cvtColor(frame, cv2.COLOR_RGB2BGR))
+
+    def release(self) -> None:
+        if self.writer is not None:
+            self.writer.release()
 
 
 def record_video(
@@ -33,31 +58,14 @@ def record_video(
     out = Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
     tmp = out.with_name(f"{out.stem}.tmp-{os.getpid()}{out.suffix}")
-    writer = None
-    steps = 0
-
-    def grab() -> None:
-        nonlocal writer, steps
-        if steps % every == 0:
-            frame = env.render()
-            if writer is None:
-                size = (frame.shape[1], frame.shape[0])
-                writer = cv2.VideoWriter(
-                    str(tmp), cv2.VideoWriter_fourcc(*"mp4v"), 20.0 / every, size
-                )
-                if not writer.isOpened():
-                    raise RuntimeError(f"OpenCV cannot write MP4 to {tmp}")
-            writer.write(cv2.cvtColor(frame, cv2.COLOR_RGB2BGR))
-        steps += 1
-
+    writer = _VideoWriter(env, tmp, every)
     try:
         driver = build_agent(spec, checkpoint=checkpoint, ego=env.config.ego)
         try:
             result = run_episode(env, driver, route, seed, max_seconds=max_seconds, weather=weather,
-                                 before_step=grab)  # fmt: skip
+                                 hooks=(writer,))  # fmt: skip
         finally:
-            if writer is not None:
-                writer.release()
+            writer.release()
         os.replace(tmp, out)
         return result.record
     finally:

@@ -1,10 +1,11 @@
 """What every executor's worker processes share (cogtf_bench/executor.py, ray_executor.py): how a
-worker process starts, and the handler that stands in for a job whose worker died."""
+worker process starts, the handler that stands in for a job whose worker died, and the one
+object a worker keeps between jobs (its environment, for evaluation its agent too)."""
 
 from __future__ import annotations
 
 import os
-from collections.abc import Callable
+from collections.abc import Callable, Hashable
 from typing import Any
 
 from cogtf_bench.interrupts import ignore_in_worker
@@ -32,3 +33,28 @@ def lost_result(job: Any, message: str, on_lost: LostHandler | None) -> Any:
     if on_lost is None:
         raise RuntimeError(f"job {job!r}: {message}")
     return on_lost(job, message)
+
+
+# What this worker process keeps between jobs: one slot, so a job that needs something else (an
+# environment of another town, another agent) releases the old one first (libsumo runs one
+# simulation per process).
+_HELD: dict[str, Any] = {}
+
+
+def worker_resource(key: Hashable, build: Callable[[], Any], close: Callable[[Any], None]) -> Any:
+    """The object this process keeps for jobs with ``key`` (e.g. an environment and its agent):
+    the one held when the key matches, else the held one is released (``close`` of its own
+    call) and ``build()`` makes the new one. Jobs of one key in a row reuse it."""
+    if "key" not in _HELD or _HELD["key"] != key:
+        release_worker_resource()
+        value = build()
+        _HELD.update(key=key, value=value, close=close)
+    return _HELD["value"]
+
+
+def release_worker_resource() -> None:
+    """Close and forget what this process keeps (a crashed job's environment, the end of a run)."""
+    held = dict(_HELD)
+    _HELD.clear()
+    if "value" in held:
+        held["close"](held["value"])

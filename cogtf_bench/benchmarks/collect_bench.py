@@ -16,13 +16,9 @@ from pathlib import Path
 
 import numpy as np
 
-from cogtf_bench.data.collection import (
-    _close_worker_env,
-    collect_route,
-    load_collection_profile,
-    plan_jobs,
-)
+from cogtf_bench.data.collection import collect_route, load_collection_profile, plan_jobs
 from cogtf_bench.planning.route_files import load_route_set
+from cogtf_bench.workers import release_worker_resource
 
 
 @dataclass
@@ -95,7 +91,7 @@ def run_collect_bench(
                 frames += summary["frames"]
                 metres += lengths[(job.key.route_set, job.key.route_id)]
         finally:
-            _close_worker_env()
+            release_worker_resource()
         seconds = time.perf_counter() - start
     total_metres = sum(lengths[(j.key.route_set, j.key.route_id)] for j in jobs)
     paper_frames = frames / max(metres, 1e-9) * total_metres

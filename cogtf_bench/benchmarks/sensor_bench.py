@@ -26,17 +26,13 @@ from cogtf_bench.env import CogTFEnv
 from cogtf_bench.resources import envs_dir
 from cogtf_bench.sensors.camera import Camera, CameraConfig
 from cogtf_bench.sensors.lidar import Lidar, LidarConfig, bev_histogram
-from cogtf_bench.sensors.scene import StaticScene, dynamic_boxes
+from cogtf_bench.sensors.scene import StaticScene, dynamic_boxes, standing_actors
 from cogtf_bench.sensors.weather import Weather
 from cogtf_bench.world.simulation import (
     KIND_BICYCLE,
     KIND_PEDESTRIAN,
     KIND_VEHICLE,
-    PEDESTRIAN_HEIGHT,
-    PEDESTRIAN_LENGTH,
-    PEDESTRIAN_WIDTH,
     VEHICLE_TYPES,
-    ActorSnapshot,
 )
 
 CAMERA_PARTS = ("ground", "cull", "boxes", "colour", "weather", "lights")
@@ -259,7 +255,7 @@ def _random_actors(rng, road: np.ndarray, walk: np.ndarray, x: float, y: float, 
         return samples[(d < 40) & (d > 6)]
 
     road_near, walk_near = near(road), near(walk)
-    ids, types, kinds, boxes, heights = [], [], [], [], []
+    actors = []
     for i in range(n):
         pedestrian = len(walk_near) and (rng.random() < 0.2 or not len(road_near))
         pool = walk_near if pedestrian else road_near
@@ -267,23 +263,9 @@ def _random_actors(rng, road: np.ndarray, walk: np.ndarray, x: float, y: float, 
             break
         px, py, yaw = pool[rng.integers(len(pool))]
         if pedestrian:
-            spec_name, kind = "pedestrian", KIND_PEDESTRIAN
-            hl, hw, h = PEDESTRIAN_LENGTH / 2, PEDESTRIAN_WIDTH / 2, PEDESTRIAN_HEIGHT
+            actors.append((f"a{i}", "pedestrian", KIND_PEDESTRIAN, px, py, yaw))
         else:
             spec = VEHICLE_TYPES[rng.integers(len(VEHICLE_TYPES))]
-            spec_name = spec.name
             kind = KIND_BICYCLE if spec.vclass == "bicycle" else KIND_VEHICLE
-            hl, hw, h = spec.length / 2, spec.width / 2, spec.height
-        ids.append(f"a{i}")
-        types.append(spec_name)
-        kinds.append(kind)
-        boxes.append((px, py, yaw, hl, hw))
-        heights.append(h)
-    return ActorSnapshot(
-        ids,
-        types,
-        np.asarray(kinds, np.int8),
-        np.asarray(boxes, np.float64).reshape(-1, 5),
-        np.zeros(len(ids)),
-        np.asarray(heights, np.float64),
-    )
+            actors.append((f"a{i}", spec.name, kind, px, py, yaw))
+    return standing_actors(actors)

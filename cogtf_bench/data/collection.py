@@ -34,12 +34,14 @@ from cogtf_bench.data.format import (
     temporary_run_dir,
     write_manifest,
 )
+from cogtf_bench.episode import EpisodeHook, SteerNoise, run_episode
 from cogtf_bench.executor import make_executor
 from cogtf_bench.geometry import point_to_ego
 from cogtf_bench.interrupts import keep_on_interrupt
 from cogtf_bench.planning.route_files import load_route_set
 from cogtf_bench.progress import eta
 from cogtf_bench.resources import envs_dir
+from cogtf_bench.workers import release_worker_resource, worker_resource
 
 COLLECTION_FILE = "collection.yaml"
 EVALUATION_TOWN = "Town05"
@@ -140,28 +142,44 @@ def plan_jobs(profile: CollectionProfile, root: Path) -> list[CollectionJob]:
     return jobs
 
 
-# One environment per worker process, kept between jobs of the same town (libsumo: one simulation
-# per process, so a new town closes the old one).
-_WORKER: dict[str, Any] = {}
-
-
 def _worker_env(town: str, route_set: str, profile: CollectionProfile):
+    """The worker's environment, kept between jobs of the same town and route set."""
     from cogtf_bench.env import CogTFEnv
 
-    key = (town, route_set)
-    if _WORKER.get("key") != key:
-        if "env" in _WORKER:
-            _WORKER["env"].close()
-        config = {
-            "town": town,
-            "route_set": route_set,
-            "sensors": {"observations": []},
-            "traffic": dict(profile.traffic),
-            "criteria": {"seconds_per_metre": profile.seconds_per_metre},
-        }
-        _WORKER["env"] = CogTFEnv(config=config)
-        _WORKER["key"] = key
-    return _WORKER["env"]
+    config = {
+        "town": town,
+        "route_set": route_set,
+        "sensors": {"observations": []},
+        "traffic": dict(profile.traffic),
+        "criteria": {"seconds_per_metre": profile.seconds_per_metre},
+    }
+    return worker_resource(("collect", town, route_set), lambda: CogTFEnv(config=config),
+                           lambda env: env.close())  # fmt: skip
+
+
+class FrameRecorder(EpisodeHook):
+    """Writes a frame (sensors and measurements) every ``every`` steps, with the expert's action
+    before any steer noise; ``seconds``: wall time spent rendering and writing."""
+
+    def __init__(self, env, run_dir: Path, expert, key: RunKey, profile: CollectionProfile):
+        self.env, self.run_dir, self.expert, self.key, self.profile = (
+            env,
+            run_dir,
+            expert,
+            key,
+            profile,
+        )
+        self.every = max(1, int(round(1.0 / (profile.record_hz * env.config.step_length))))
+        self.records: list[dict[str, Any]] = []
+        self.seconds = 0.0
+
+    def on_action(self, step, observation, info, action):
+        if step % self.every == 0:
+            start = time.perf_counter()
+            self.records.append(_record_frame(self.env, self.run_dir, len(self.records), info,
+                                              observation, action, self.expert, self.key, self.profile))  # fmt: skip
+            self.seconds += time.perf_counter() - start
+        return action
 
 
 def collect_route(job: CollectionJob) -> dict[str, Any]:
@@ -174,52 +192,28 @@ def collect_route(job: CollectionJob) -> dict[str, Any]:
     env = _worker_env(key.town, key.route_set, profile)
     tmp = temporary_run_dir(root, key)
     wall = time.perf_counter()
-    observation, info = env.reset(
-        seed=key.seed, options={"route": key.route_id, "weather": key.weather}
-    )
     expert = build_agent(load_agent_spec("expert"), ego=env.config.ego)
-    expert.setup(env.route)
-    rng = np.random.default_rng(key.seed)
-    every = max(1, int(round(1.0 / (profile.record_hz * env.config.step_length))))
-    records: list[dict[str, Any]] = []
-    step = 0
-    render_time = 0.0
-    while True:
-        action = np.asarray(expert.run_step(observation, info["privileged"]), dtype=np.float64)
-        if step % every == 0:
-            start = time.perf_counter()
-            records.append(
-                _record_frame(
-                    env, tmp, len(records), info, observation, action, expert, key, profile
-                )
-            )
-            render_time += time.perf_counter() - start
-        if (
-            profile.steer_noise_std > 0
-            and (info["time"] % profile.noise_period) < profile.noise_duration
-        ):
-            action[0] = float(
-                np.clip(action[0] + rng.normal(0.0, profile.steer_noise_std), -1.0, 1.0)
-            )
-        observation, _, terminated, truncated, info = env.step(action)
-        step += 1
-        if terminated or truncated:
-            break
-    write_json_atomic(tmp / MEASUREMENTS_FILE, records, indent=None)
-    record = info["route_record"]
+    recorder = FrameRecorder(env, tmp, expert, key, profile)
+    noise = SteerNoise(
+        profile.steer_noise_std, profile.noise_period, profile.noise_duration, key.seed
+    )
+    result = run_episode(env, expert, key.route_id, key.seed, weather=key.weather,
+                         hooks=(recorder, noise))  # fmt: skip
+    write_json_atomic(tmp / MEASUREMENTS_FILE, recorder.records, indent=None)
+    record = result.record
     run_info = {
         "split": job.split,
-        "frames": len(records),
-        "steps": step,
+        "frames": len(recorder.records),
+        "steps": result.steps,
         "record_hz": profile.record_hz,
         "status": record["status"],
         "route_record": record,
         "wall_seconds": time.perf_counter() - wall,
-        "render_seconds": render_time,
+        "render_seconds": recorder.seconds,
     }
     finish_run(tmp, root, key, run_info)
-    return {"folder": key.folder, "skipped": False, "frames": len(records), "status": record["status"],
-            "wall_seconds": run_info["wall_seconds"]}  # fmt: skip
+    return {"folder": key.folder, "skipped": False, "frames": len(recorder.records),
+            "status": record["status"], "wall_seconds": run_info["wall_seconds"]}  # fmt: skip
 
 
 def _record_frame(
@@ -306,7 +300,7 @@ def collect(
                 write_manifest(root, profile_name)
         finally:
             pool.close()  # after an interrupt: terminates the workers first
-            _close_worker_env()
+            release_worker_resource()
     manifest = write_manifest(root, profile_name)
     log(
         f"collect {profile_name}: {manifest['frames']} frames in {len(manifest['runs'])} runs at {root}"
@@ -325,13 +319,6 @@ def _kept(root: Path, profile_name: str) -> str:
     manifest = write_manifest(root, profile_name)
     return (f"kept {len(manifest['runs'])} complete route runs ({manifest['frames']} frames) in "
             f"{root}, removed {len(removed)} unfinished")  # fmt: skip
-
-
-def _close_worker_env() -> None:
-    env = _WORKER.pop("env", None)
-    _WORKER.pop("key", None)
-    if env is not None:
-        env.close()
 
 
 def frame_targets(measurements: list[dict[str, Any]], index: int, horizon: int = 4) -> np.ndarray:

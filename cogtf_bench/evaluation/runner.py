@@ -23,21 +23,20 @@ from __future__ import annotations
 
 import dataclasses
 import time
-import traceback
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-import numpy as np
-
 from cogtf_bench import scoring
-from cogtf_bench.agent_api import OBSERVATION_KEYS, validate_sensors
+from cogtf_bench.agent_api import validate_sensors
 from cogtf_bench.agent_config import MODEL_AGENT_CLASS, AgentSpec, build_agent, load_agent_spec
 from cogtf_bench.configuration import ConfigError
+from cogtf_bench.episode import run_episode
 from cogtf_bench.executor import make_executor, threads_per_worker
 from cogtf_bench.interrupts import keep_on_interrupt
 from cogtf_bench.planning.route_files import load_route_set
 from cogtf_bench.progress import eta
+from cogtf_bench.workers import release_worker_resource, worker_resource
 
 SENSOR_OBSERVATIONS = ("rgb", "lidar")  # what the env renders per step when an agent reads it
 
@@ -61,40 +60,33 @@ class EvaluationJob:
     task: int = 0  # which EvaluationTask of an evaluate_many call it belongs to
 
 
-_WORKER: dict[str, Any] = {}
-
-
 def _worker_env_and_agent(job: EvaluationJob):
     """The worker's environment and agent, rebuilt only when the job needs different ones."""
+    key = (job.agent, job.checkpoint, job.profile, job.env_id, job.route_set, job.env_overrides)
+    return worker_resource(key, lambda: _build_env_and_agent(job), lambda held: held[0].close())
+
+
+def _build_env_and_agent(job: EvaluationJob):
     import gymnasium
 
     import cogtf_bench  # noqa: F401  (registers the ids in a spawned worker)
 
     spec = load_agent_spec(job.agent)
-    key = (job.agent, job.checkpoint, job.profile, job.env_id, job.route_set, job.env_overrides)
-    if _WORKER.get("key") != key:
-        close_worker()
-        agent = build_agent(
-            spec, checkpoint=job.checkpoint, profile=job.profile, threads=job.threads
-        )
-        sensors = [k for k in validate_sensors(agent) if k in SENSOR_OBSERVATIONS]
-        overrides = {
-            "route_set": job.route_set,
-            "sensors": {"observations": sensors},
-            **dict(job.env_overrides),
-        }
-        # Through the registry, so every backend (SUMO towns, highway-env) builds the same way.
-        env = gymnasium.make(job.env_id, config=overrides).unwrapped
-        _WORKER.update(key=key, env=env, agent=agent, spec=spec)
-    return _WORKER["env"], _WORKER["agent"], _WORKER["spec"]
+    agent = build_agent(spec, checkpoint=job.checkpoint, profile=job.profile, threads=job.threads)
+    sensors = [k for k in validate_sensors(agent) if k in SENSOR_OBSERVATIONS]
+    overrides = {
+        "route_set": job.route_set,
+        "sensors": {"observations": sensors},
+        **dict(job.env_overrides),
+    }
+    # Through the registry, so every backend (SUMO towns, highway-env) builds the same way.
+    env = gymnasium.make(job.env_id, config=overrides).unwrapped
+    return env, agent, spec
 
 
 def close_worker() -> None:
     """Release the worker's environment (its SUMO) and agent."""
-    env = _WORKER.pop("env", None)
-    _WORKER.clear()
-    if env is not None:
-        env.close()
+    release_worker_resource()
 
 
 def evaluate_route(job: EvaluationJob) -> dict[str, Any]:
@@ -103,52 +95,26 @@ def evaluate_route(job: EvaluationJob) -> dict[str, Any]:
         env, agent, spec = _worker_env_and_agent(job)
     except Exception as error:  # the agent or env could not even be built
         return _failed_record(job, scoring.STATUS_AGENT_SETUP, f"{type(error).__name__}: {error}")
-    keys = tuple(agent.sensors)
     wall = time.perf_counter()
     try:
-        observation, info = env.reset(
-            seed=job.seed, options={"route": job.route_id, "weather": job.weather}
-        )
-    except Exception as error:
+        result = run_episode(env, agent, job.route_id, job.seed, weather=job.weather,
+                             catch_agent_errors=True)  # fmt: skip
+    except Exception as error:  # the reset: the simulation could not start the route
         close_worker()
         return _failed_record(
             job, scoring.STATUS_SIMULATION_CRASHED, f"{type(error).__name__}: {error}"
         )
-    agent_time = 0.0
-    steps = 0
-    status_override = None
-    error_text = None
-    try:
-        agent.setup(env.route)
-        while True:
-            seen = {k: observation[k] for k in keys if k in OBSERVATION_KEYS}
-            start = time.perf_counter()
-            action = agent.run_step(seen, info["privileged"] if agent.privileged else None)
-            agent_time += time.perf_counter() - start
-            observation, _, terminated, truncated, info = env.step(
-                np.asarray(action, dtype=np.float64)
-            )
-            steps += 1
-            if terminated or truncated:
-                record = dict(info["route_record"])
-                error_text = info.get("error")
-                break
-    except Exception:
-        status_override = scoring.STATUS_AGENT_CRASHED
-        error_text = traceback.format_exc(limit=5)
-        record = env.current_record(status_override=status_override)
+    if result.agent_crashed:
         close_worker()  # a crashed agent may have left the env mid-episode: start clean
-    finally:
-        if _WORKER.get("agent") is agent:
-            agent.destroy()
+    record = dict(result.record)
     record.update(_extras(job, spec.name if spec else job.agent))
     record["index"] = job.index
-    record["inference_ms"] = 1000.0 * agent_time / max(steps, 1)
+    record["inference_ms"] = result.inference_ms
     record["meta"]["duration_system"] = time.perf_counter() - wall
     km = scoring.record_distance_km(record)
     record["red_lights_per_km"] = len(record["infractions"]["red_light"]) / km if km > 0 else 0.0
-    if error_text:
-        record["error"] = error_text
+    if result.error:
+        record["error"] = result.error
     return record
 
 

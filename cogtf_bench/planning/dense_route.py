@@ -318,44 +318,53 @@ def _assemble(
     keypoint_visit: list[int],
     keypoints: list[Keypoint],
 ) -> DenseRoute:
+    """The dense route of the planned edge visits: their lane pieces chained, resampled every
+    SPACING m and labelled (road option, lane id), with stop lines and keypoint indices."""
+    pieces, stop_marks, visit_pieces = _route_pieces(network, visits, lanes)
+    raw_points, labels, piece_end_station = _chain(pieces)
+    points, stations, piece_of = _resample(raw_points, labels)
+    options, lane_ids = _labels(pieces, piece_of, stations, piece_end_station)
+    d = np.hypot(*np.diff(points, axis=0).T)
+    cumulative = np.concatenate([[0.0], np.cumsum(d)])
+    stop_lines = [
+        (_nearest_station(stations, piece_end_station[p]), tls, link, lane_id)
+        for p, tls, link, lane_id in stop_marks
+    ]
+    keypoint_indices = _keypoint_indices(
+        points, stations, piece_end_station, visit_pieces, keypoint_visit, keypoints
+    )
+    route_lane_ids: set[str] = set()
+    for visit in visits:
+        route_lane_ids.update(lane.id for lane in network.edge_lanes(visit.edge_id))
+    route_lane_ids.update(p.lane_id for p in pieces if network.lane(p.lane_id).is_internal)
+    return DenseRoute(
+        points=points,
+        yaw=_headings(points),
+        road_options=options,
+        lane_ids=lane_ids,
+        cumulative=cumulative,
+        edges=[v.edge_id for v in visits],
+        route_lane_ids=route_lane_ids,
+        sparse_indices=_sparse_indices(options, cumulative),
+        stop_lines=stop_lines,
+        keypoint_indices=keypoint_indices,
+    )
+
+
+def _route_pieces(
+    network: RoadNetwork,
+    visits: list[_Visit],
+    lanes: list[tuple[Lane, Lane, Connection | None]],
+) -> tuple[list[_Piece], list[tuple[int, str, int, str]], list[tuple[int, int]]]:
+    """The pieces of every edge visit and of the junction lanes after it; the stop marks (piece
+    index whose end is the stop line, tls id, link index, lane id); per visit its first and last
+    piece on the edge."""
     pieces: list[_Piece] = []
-    # (piece index whose end is the stop line, tls id, link index, lane id)
     stop_marks: list[tuple[int, str, int, str]] = []
-    visit_pieces: list[tuple[int, int]] = []  # per visit: first and last piece on the edge
+    visit_pieces: list[tuple[int, int]] = []
     for visit, (entry, exit_lane, conn) in zip(visits, lanes, strict=True):
-        f0, f1 = visit.f0, visit.f1
-        changes = exit_lane.lane_index - entry.lane_index
         first_piece = len(pieces)
-        if changes == 0:
-            pieces.append(_Piece(_lane_piece(entry, f0, f1), RoadOption.LANE_FOLLOW, entry.id))
-        else:
-            step = 1 if changes > 0 else -1
-            option = RoadOption.CHANGE_LANE_LEFT if step > 0 else RoadOption.CHANGE_LANE_RIGHT
-            driven = max((f1 - f0) * entry.length, 1e-6)
-            blend = min(
-                LANE_CHANGE_LENGTH, max(MIN_LANE_CHANGE_LENGTH, 0.6 * driven / abs(changes))
-            )
-            blend = min(blend, driven / abs(changes))
-            start = f0 + (driven - blend * abs(changes)) / 2 / entry.length
-            cursor = f0
-            current = entry
-            edge_lanes = network.edge_lanes(visit.edge_id)
-            pieces.append(
-                _Piece(_lane_piece(current, cursor, start), RoadOption.LANE_FOLLOW, current.id)
-            )
-            cursor = start
-            for _ in range(abs(changes)):
-                target = edge_lanes[current.lane_index + step]
-                end = cursor + blend / entry.length
-                pieces.append(
-                    _Piece(
-                        _blend_piece(current, target, cursor, end), option, current.id, target.id
-                    )
-                )
-                current, cursor = target, end
-            pieces.append(
-                _Piece(_lane_piece(current, cursor, f1), RoadOption.LANE_FOLLOW, current.id)
-            )
+        pieces.extend(_edge_pieces(network, visit, entry, exit_lane))
         visit_pieces.append((first_piece, len(pieces) - 1))
         if conn is None:
             continue
@@ -365,9 +374,41 @@ def _assemble(
         option = DIRECTION_TO_OPTION[conn.direction] if turn else RoadOption.LANE_FOLLOW
         for via in _via_chain(network, conn):
             pieces.append(_Piece(via.shape.copy(), option, via.id))
+    return pieces, stop_marks, visit_pieces
 
-    # Chain the pieces; a vertex carries its piece's label and the segment ending at a vertex
-    # belongs to that vertex's piece.
+
+def _edge_pieces(network: RoadNetwork, visit: _Visit, entry: Lane, exit_lane: Lane) -> list[_Piece]:
+    """One visit's stretch of its edge: the entry lane, or, when the exit lane differs, lane
+    following, one blended lane change per lane crossed (centred on the stretch), lane following."""
+    f0, f1 = visit.f0, visit.f1
+    changes = exit_lane.lane_index - entry.lane_index
+    if changes == 0:
+        return [_Piece(_lane_piece(entry, f0, f1), RoadOption.LANE_FOLLOW, entry.id)]
+    step = 1 if changes > 0 else -1
+    option = RoadOption.CHANGE_LANE_LEFT if step > 0 else RoadOption.CHANGE_LANE_RIGHT
+    driven = max((f1 - f0) * entry.length, 1e-6)
+    blend = min(LANE_CHANGE_LENGTH, max(MIN_LANE_CHANGE_LENGTH, 0.6 * driven / abs(changes)))
+    blend = min(blend, driven / abs(changes))
+    start = f0 + (driven - blend * abs(changes)) / 2 / entry.length
+    current = entry
+    edge_lanes = network.edge_lanes(visit.edge_id)
+    pieces = [_Piece(_lane_piece(current, f0, start), RoadOption.LANE_FOLLOW, current.id)]
+    cursor = start
+    for _ in range(abs(changes)):
+        target = edge_lanes[current.lane_index + step]
+        end = cursor + blend / entry.length
+        pieces.append(
+            _Piece(_blend_piece(current, target, cursor, end), option, current.id, target.id)
+        )
+        current, cursor = target, end
+    pieces.append(_Piece(_lane_piece(current, cursor, f1), RoadOption.LANE_FOLLOW, current.id))
+    return pieces
+
+
+def _chain(pieces: list[_Piece]) -> tuple[np.ndarray, list[int], list[float]]:
+    """The pieces as one polyline without repeated points: its vertices (world frame, m), each
+    vertex's piece index, and the station (m) at which each piece ends. A vertex carries its
+    piece's label and the segment ending at a vertex belongs to that vertex's piece."""
     raw, labels, piece_end_station = [], [], []
     total = 0.0
     last = None
@@ -385,16 +426,28 @@ def _assemble(
             labels.append(index)
             last = p
         piece_end_station.append(total)
-    raw_points = np.asarray(raw)
+    return np.asarray(raw), labels, piece_end_station
+
+
+def _resample(
+    raw_points: np.ndarray, labels: list[int]
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The polyline every SPACING m: the points, their stations (m) and their piece indices."""
     raw_cum = _cumulative(raw_points)
     points = polyline_resample(raw_points, SPACING)
     # polyline_resample places point i at station i * SPACING, the last one at the total length.
     stations = np.minimum(np.arange(len(points)) * SPACING, raw_cum[-1])
     stations[-1] = raw_cum[-1]
     vertex = np.clip(np.searchsorted(raw_cum, stations, side="left"), 0, len(raw_cum) - 1)
-    piece_of = np.asarray(labels)[vertex]
+    return points, stations, np.asarray(labels)[vertex]
 
-    options = np.empty(len(points), dtype=np.int8)
+
+def _labels(
+    pieces: list[_Piece], piece_of: np.ndarray, stations: np.ndarray, piece_end_station: list[float]
+) -> tuple[np.ndarray, list[str]]:
+    """Each dense point's road option and lane id; on a lane change the lane switches to the
+    target lane at the change's middle."""
+    options = np.empty(len(piece_of), dtype=np.int8)
     lane_ids: list[str] = []
     for i, piece_index in enumerate(piece_of):
         piece = pieces[piece_index]
@@ -405,43 +458,29 @@ def _assemble(
             start = piece_end_station[piece_index - 1] if piece_index else 0.0
             middle = 0.5 * (start + piece_end_station[piece_index])
             lane_ids.append(piece.lane_id if stations[i] < middle else piece.second_lane_id)
+    return options, lane_ids
 
-    d = np.hypot(*np.diff(points, axis=0).T)
-    cumulative = np.concatenate([[0.0], np.cumsum(d)])
-    yaw = _headings(points)
-    stop_lines = [
-        (_nearest_station(stations, piece_end_station[p]), tls, link, lane_id)
-        for p, tls, link, lane_id in stop_marks
-    ]
-    # Inner keypoints: the nearest dense point on the stretch of their edge visit.
-    keypoint_indices = [0]
+
+def _keypoint_indices(
+    points: np.ndarray,
+    stations: np.ndarray,
+    piece_end_station: list[float],
+    visit_pieces: list[tuple[int, int]],
+    keypoint_visit: list[int],
+    keypoints: list[Keypoint],
+) -> list[int]:
+    """The dense index of each keypoint: the first and last point for the ends, and for an inner
+    keypoint the nearest dense point on the stretch of its edge visit."""
+    indices = [0]
     for kp in range(1, len(keypoints) - 1):
         first, last = visit_pieces[keypoint_visit[kp]]
         lo = _nearest_station(stations, piece_end_station[first - 1] if first else 0.0)
         hi = _nearest_station(stations, piece_end_station[last]) + 1
         x, y = keypoints[kp][:2]
         chunk = points[lo:hi]
-        keypoint_indices.append(
-            lo + int(np.argmin((chunk[:, 0] - x) ** 2 + (chunk[:, 1] - y) ** 2))
-        )
-    keypoint_indices.append(len(points) - 1)
-
-    route_lane_ids: set[str] = set()
-    for visit in visits:
-        route_lane_ids.update(lane.id for lane in network.edge_lanes(visit.edge_id))
-    route_lane_ids.update(p.lane_id for p in pieces if network.lane(p.lane_id).is_internal)
-    return DenseRoute(
-        points=points,
-        yaw=yaw,
-        road_options=options,
-        lane_ids=lane_ids,
-        cumulative=cumulative,
-        edges=[v.edge_id for v in visits],
-        route_lane_ids=route_lane_ids,
-        sparse_indices=_sparse_indices(options, cumulative),
-        stop_lines=stop_lines,
-        keypoint_indices=keypoint_indices,
-    )
+        indices.append(lo + int(np.argmin((chunk[:, 0] - x) ** 2 + (chunk[:, 1] - y) ** 2)))
+    indices.append(len(points) - 1)
+    return indices
 
 
 def _nearest_station(stations: np.ndarray, value: float) -> int:

@@ -19,16 +19,12 @@ import numpy as np
 from cogtf_bench.atomic_files import write_bytes_atomic
 from cogtf_bench.resources import envs_dir
 from cogtf_bench.sensors.camera import Camera, CameraConfig, semantic_palette
-from cogtf_bench.sensors.scene import LAMP_RED, StaticScene, dynamic_boxes
+from cogtf_bench.sensors.scene import LAMP_RED, StaticScene, dynamic_boxes, standing_actors
 from cogtf_bench.sensors.weather import weather_preset
 from cogtf_bench.world.simulation import (
     KIND_BICYCLE,
     KIND_PEDESTRIAN,
     KIND_VEHICLE,
-    PEDESTRIAN_HEIGHT,
-    PEDESTRIAN_LENGTH,
-    PEDESTRIAN_WIDTH,
-    VEHICLE_TYPE_BY_NAME,
     ActorSnapshot,
 )
 
@@ -70,20 +66,10 @@ def example_pose(scene: StaticScene) -> tuple[tuple[float, float, float], ActorS
         ("ped0", "pedestrian", KIND_PEDESTRIAN, 10.0, -0.5 * width - 2.5, math.pi / 2),
         ("ped1", "pedestrian", KIND_PEDESTRIAN, 16.0, -0.5 * width - 3.2, 0.0),
     ]
-    ids, types, kinds, boxes, heights = [], [], [], [], []
-    for actor_id, type_name, kind, ahead, left, turn in actors:
-        if kind == KIND_PEDESTRIAN:
-            length, w, h = PEDESTRIAN_LENGTH, PEDESTRIAN_WIDTH, PEDESTRIAN_HEIGHT
-        else:
-            spec = VEHICLE_TYPE_BY_NAME[type_name]
-            length, w, h = spec.length, spec.width, spec.height
-        ids.append(actor_id)
-        types.append(type_name)
-        kinds.append(kind)
-        boxes.append((*at(ahead, left), yaw + turn, length / 2, w / 2))
-        heights.append(h)
-    snapshot = ActorSnapshot(ids, types, np.asarray(kinds, np.int8), np.asarray(boxes),
-                             np.zeros(len(ids)), np.asarray(heights))  # fmt: skip
+    snapshot = standing_actors(
+        [(actor_id, type_name, kind, *at(ahead, left), yaw + turn)
+         for actor_id, type_name, kind, ahead, left, turn in actors]
+    )  # fmt: skip
     return (*at(-4.0, 0.0), yaw), snapshot
 
 

@@ -28,6 +28,9 @@ from cogtf_bench.world.road_network import RoadNetwork
 from cogtf_bench.world.simulation import (
     KIND_BICYCLE,
     KIND_PEDESTRIAN,
+    PEDESTRIAN_HEIGHT,
+    PEDESTRIAN_LENGTH,
+    PEDESTRIAN_WIDTH,
     VEHICLE_TYPE_BY_NAME,
     ActorSnapshot,
 )
@@ -309,6 +312,28 @@ _VCLASS_SEMANTIC = {
     "bus": BUS,
     "motorcycle": MOTORCYCLE,
 }
+
+
+def standing_actors(actors: list[tuple[str, str, int, float, float, float]]) -> ActorSnapshot:
+    """An :class:`ActorSnapshot` of actors at rest, each ``(id, type name, kind, x, y, yaw)``
+    (world frame, m, rad), sized by its type (a pedestrian's size for ``KIND_PEDESTRIAN``)."""
+    boxes, heights = [], []
+    for _, type_name, kind, x, y, yaw in actors:
+        if kind == KIND_PEDESTRIAN:
+            length, width, height = PEDESTRIAN_LENGTH, PEDESTRIAN_WIDTH, PEDESTRIAN_HEIGHT
+        else:
+            spec = VEHICLE_TYPE_BY_NAME[type_name]
+            length, width, height = spec.length, spec.width, spec.height
+        boxes.append((x, y, yaw, length / 2, width / 2))
+        heights.append(height)
+    return ActorSnapshot(
+        [a[0] for a in actors],
+        [a[1] for a in actors],
+        np.asarray([a[2] for a in actors], np.int8),
+        np.asarray(boxes, np.float64).reshape(-1, 5),
+        np.zeros(len(actors)),
+        np.asarray(heights, np.float64),
+    )
 
 
 def dynamic_boxes(actors: ActorSnapshot) -> SceneBoxes:

@@ -274,9 +274,55 @@ _CACHE: dict[tuple[str, int], RoadNetwork] = {}
 
 # --------------------------------------------------------------------------------- building
 def _build(path: Path) -> RoadNetwork:
+    """Read a SUMO net with its internal lanes and pedestrian connections and derive every
+    structure of :class:`RoadNetwork`."""
     net = sumolib.net.readNet(str(path), withInternal=True, withPedestrianConnections=True)
+    lanes = _read_lanes(net)
+    connections = _read_connections(net)
+    drivable_edges = [
+        edge.getID()
+        for edge in net.getEdges(withInternal=False)
+        if edge.getFunction() == "" and edge.allows("passenger")
+    ]
+    stop_lines = _stop_lines(lanes, connections)
+    junctions = _read_junctions(net)
+    all_points = np.concatenate([lane.shape for lane in lanes]) if lanes else np.zeros((1, 2))
+    margin = 10.0
+    x_min, y_min = all_points.min(axis=0) - margin
+    x_max, y_max = all_points.max(axis=0) + margin
+    resolution = RASTER_RESOLUTION
+    while ((x_max - x_min) / resolution) * ((y_max - y_min) / resolution) > _MAX_RASTER_CELLS:
+        resolution *= 2
+    origin = (float(x_min), float(y_min))
+    raster, sidewalk = _rasterise(lanes, junctions, origin, resolution, x_max, y_max)
+
+    return RoadNetwork(
+        path=path,
+        sumo_net=net,
+        lanes=lanes,
+        lane_index_of={lane.id: lane.index for lane in lanes},
+        drivable_edges=drivable_edges,
+        stop_lines=stop_lines,
+        junctions=junctions,
+        bounds=(
+            float(x_min + margin),
+            float(y_min + margin),
+            float(x_max - margin),
+            float(y_max - margin),
+        ),
+        _connections=connections,
+        _raster=raster,
+        _sidewalk_raster=sidewalk,
+        _raster_origin=origin,
+        _raster_inv_res=1.0 / resolution,
+        _stop_line_grid=_stop_line_grid(stop_lines),
+    )
+
+
+def _read_lanes(net: Any) -> list[Lane]:
+    """Every lane of the net, internal ones included, in SUMO's edge order (shapes world frame,
+    m; a one-point shape doubled)."""
     lanes: list[Lane] = []
-    lane_index_of: dict[str, int] = {}
     for edge in net.getEdges(withInternal=True):
         function = edge.getFunction()
         for sumo_lane in edge.getLanes():
@@ -290,23 +336,27 @@ def _build(path: Path) -> RoadNetwork:
                 and sumo_lane.allows("pedestrian")
                 and sumo_lane.getPermissions() <= {"pedestrian"}
             )
-            lane = Lane(
-                index=len(lanes),
-                id=sumo_lane.getID(),
-                edge_id=edge.getID(),
-                lane_index=sumo_lane.getIndex(),
-                shape=shape,
-                width=float(sumo_lane.getWidth()),
-                length=float(sumo_lane.getLength()),
-                speed=float(sumo_lane.getSpeed()),
-                function=function,
-                is_internal=function == "internal",
-                is_sidewalk=pedestrian_only,
-                allows_passenger=bool(passenger) and function in ("", "internal"),
+            lanes.append(
+                Lane(
+                    index=len(lanes),
+                    id=sumo_lane.getID(),
+                    edge_id=edge.getID(),
+                    lane_index=sumo_lane.getIndex(),
+                    shape=shape,
+                    width=float(sumo_lane.getWidth()),
+                    length=float(sumo_lane.getLength()),
+                    speed=float(sumo_lane.getSpeed()),
+                    function=function,
+                    is_internal=function == "internal",
+                    is_sidewalk=pedestrian_only,
+                    allows_passenger=bool(passenger) and function in ("", "internal"),
+                )
             )
-            lane_index_of[lane.id] = lane.index
-            lanes.append(lane)
+    return lanes
 
+
+def _read_connections(net: Any) -> dict[str, list[Connection]]:
+    """The outgoing connections of every lane that has any, keyed by lane id."""
     connections: dict[str, list[Connection]] = {}
     for edge in net.getEdges(withInternal=True):
         for sumo_lane in edge.getLanes():
@@ -325,12 +375,11 @@ def _build(path: Path) -> RoadNetwork:
             if out:
                 connections[sumo_lane.getID()] = out
 
-    drivable_edges = [
-        edge.getID()
-        for edge in net.getEdges(withInternal=False)
-        if edge.getFunction() == "" and edge.allows("passenger")
-    ]
+    return connections
 
+
+def _stop_lines(lanes: list[Lane], connections: dict[str, list[Connection]]) -> list[StopLine]:
+    """A stop line across the end of every normal driving lane with a signalled connection."""
     stop_lines = []
     for lane in lanes:
         if lane.function != "" or not lane.allows_passenger:
@@ -351,6 +400,11 @@ def _build(path: Path) -> RoadNetwork:
                 yaw=yaw,
             )
         )
+    return stop_lines
+
+
+def _stop_line_grid(stop_lines: list[StopLine]) -> dict[tuple[int, int], list[int]]:
+    """Stop-line indices by the _STOP_LINE_CELL grid cell of their centre."""
     grid: dict[tuple[int, int], list[int]] = {}
     for index, line in enumerate(stop_lines):
         mx, my = line.centre
@@ -358,6 +412,11 @@ def _build(path: Path) -> RoadNetwork:
             (int(math.floor(mx / _STOP_LINE_CELL)), int(math.floor(my / _STOP_LINE_CELL))), []
         ).append(index)
 
+    return grid
+
+
+def _read_junctions(net: Any) -> list[Junction]:
+    """Every node of the net with its outline and traffic light."""
     # The traffic light of a junction is the one its incoming connections refer to (a joined TLS
     # may carry a different id than the node).
     node_tls: dict[str, str] = {}
@@ -382,37 +441,7 @@ def _build(path: Path) -> RoadNetwork:
             )
         )
 
-    all_points = np.concatenate([lane.shape for lane in lanes]) if lanes else np.zeros((1, 2))
-    margin = 10.0
-    x_min, y_min = all_points.min(axis=0) - margin
-    x_max, y_max = all_points.max(axis=0) + margin
-    resolution = RASTER_RESOLUTION
-    while ((x_max - x_min) / resolution) * ((y_max - y_min) / resolution) > _MAX_RASTER_CELLS:
-        resolution *= 2
-    origin = (float(x_min), float(y_min))
-    raster, sidewalk = _rasterise(lanes, junctions, origin, resolution, x_max, y_max)
-
-    return RoadNetwork(
-        path=path,
-        sumo_net=net,
-        lanes=lanes,
-        lane_index_of=lane_index_of,
-        drivable_edges=drivable_edges,
-        stop_lines=stop_lines,
-        junctions=junctions,
-        bounds=(
-            float(x_min + margin),
-            float(y_min + margin),
-            float(x_max - margin),
-            float(y_max - margin),
-        ),
-        _connections=connections,
-        _raster=raster,
-        _sidewalk_raster=sidewalk,
-        _raster_origin=origin,
-        _raster_inv_res=1.0 / resolution,
-        _stop_line_grid=grid,
-    )
+    return junctions
 
 
 # fillPoly works on integer pixel coordinates; a fixed-point shift keeps sub-cell precision.
