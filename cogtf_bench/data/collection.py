@@ -1,10 +1,12 @@
 """`cogtf-bench collect`: the expert drives route runs and records imitation data at 2 Hz.
 
 Jobs (one route run each: town, route set, route, weather, seed) go through an executor (a local
-process pool by default, one SUMO per worker). Sensors are rendered only on recorded ticks: the
-environment runs without per-step sensors and :meth:`CogTFEnv.render_sensors` is called every
-``1 / record_hz`` seconds. An interrupted collection resumes: complete runs are skipped,
-temporary folders of interrupted ones are removed and their runs redone.
+process pool by default, one SUMO per worker); each drives its route through the episode runner
+(cogtf_bench/episode.py) with two hooks: the frame recorder, then the steer noise. Sensors are
+rendered only on recorded ticks: the environment runs without per-step sensors and
+:meth:`CogTFEnv.render_sensors` is called every ``1 / record_hz`` seconds. An interrupted
+collection resumes: complete runs are skipped, temporary folders of interrupted ones are removed
+and their runs redone.
 
 Profiles (``envs/collection.yaml``): ``quick`` (a few thousand frames, minutes on a laptop) and
 ``paper`` (≈150k frames over the seven training towns and 14 weathers, as TransFuser's dataset),
@@ -162,13 +164,8 @@ class FrameRecorder(EpisodeHook):
     before any steer noise; ``seconds``: wall time spent rendering and writing."""
 
     def __init__(self, env, run_dir: Path, expert, key: RunKey, profile: CollectionProfile):
-        self.env, self.run_dir, self.expert, self.key, self.profile = (
-            env,
-            run_dir,
-            expert,
-            key,
-            profile,
-        )
+        self.env, self.run_dir, self.expert = env, run_dir, expert
+        self.key, self.profile = key, profile
         self.every = max(1, int(round(1.0 / (profile.record_hz * env.config.step_length))))
         self.records: list[dict[str, Any]] = []
         self.seconds = 0.0
