@@ -21,12 +21,14 @@ from pathlib import Path
 
 
 def _cmd_build_towns(args: argparse.Namespace) -> int:
+    """`cogtf-bench build-towns [TOWN ...]`: regenerate envs/<Town>/ from the town specs."""
     from cogtf_bench.world.network_builder import build_towns_command
 
     return build_towns_command(args.towns or None, Path(args.out) if args.out else None)
 
 
 def _cmd_build_routes(args: argparse.Namespace) -> int:
+    """`cogtf-bench build-routes`: regenerate routes/ from the towns."""
     from cogtf_bench.planning.route_generation import build_routes
     from cogtf_bench.resources import envs_dir, routes_dir
 
@@ -40,6 +42,7 @@ def _cmd_build_routes(args: argparse.Namespace) -> int:
 
 
 def _cmd_envs(args: argparse.Namespace) -> int:
+    """`cogtf-bench envs`: one line per registered environment (town, route set)."""
     import cogtf_bench
     from cogtf_bench.env_config import make_env_config
 
@@ -59,6 +62,7 @@ def _make_env(env_id: str, overrides: dict):
 
 
 def _cmd_drive(args: argparse.Namespace) -> int:
+    """`cogtf-bench drive ENV_ID`: drive routes with the pure-pursuit follower, print records."""
     from cogtf_bench.episode import drive_route
 
     overrides = json.loads(args.config) if args.config else {}
@@ -96,6 +100,7 @@ def _print_bench(command: str, lines: list[str]) -> int:
 
 
 def _bench_sensors(args: argparse.Namespace) -> int:
+    """`bench sensors`: SUMO, the environment, and the environment with every sensor."""
     from cogtf_bench.benchmarks.sensor_bench import run_sensor_bench
 
     result = run_sensor_bench(args.preset, args.routes, args.steps, args.seed)
@@ -104,6 +109,7 @@ def _bench_sensors(args: argparse.Namespace) -> int:
 
 
 def _bench_models(args: argparse.Namespace) -> int:
+    """`bench models`: latency, FPS and training samples/s of every model row."""
     import torch
 
     from cogtf_bench.models.latency import bench_models
@@ -118,6 +124,7 @@ def _bench_models(args: argparse.Namespace) -> int:
 
 
 def _bench_evaluate(args: argparse.Namespace) -> int:
+    """`bench evaluate`: simulated seconds per wall second of closed-loop evaluation."""
     from cogtf_bench.benchmarks.evaluate_bench import run_evaluate_bench
 
     print(
@@ -129,6 +136,7 @@ def _bench_evaluate(args: argparse.Namespace) -> int:
 
 
 def _bench_collect(args: argparse.Namespace) -> int:
+    """`bench collect`: recorded frames/s and the paper profile's projected time."""
     from cogtf_bench.benchmarks.collect_bench import run_collect_bench
 
     result = run_collect_bench(args.routes, workers=2)
@@ -136,6 +144,7 @@ def _bench_collect(args: argparse.Namespace) -> int:
 
 
 def _bench_env(args: argparse.Namespace) -> int:
+    """`bench env`: bare SUMO steps/s against environment steps/s."""
     from cogtf_bench.benchmarks.env_bench import run_env_bench
 
     result = run_env_bench(args.preset, args.routes, args.steps, args.seed)
@@ -172,6 +181,7 @@ def _cmd_bench(args: argparse.Namespace) -> int:
 
 
 def _cmd_video(args: argparse.Namespace) -> int:
+    """`cogtf-bench video`: an MP4 of one episode."""
     from cogtf_bench.video import record_video
 
     route = int(args.route) if args.route.isdigit() else args.route
@@ -184,6 +194,7 @@ def _cmd_video(args: argparse.Namespace) -> int:
 
 
 def _cmd_evaluate(args: argparse.Namespace) -> int:
+    """`cogtf-bench evaluate`: leaderboard evaluation of an agent into --out (resumes)."""
     from cogtf_bench.evaluation.runner import evaluate
     from cogtf_bench.scoring import STATUS_COMPLETED
 
@@ -203,6 +214,7 @@ def _cmd_evaluate(args: argparse.Namespace) -> int:
 
 
 def _cmd_train(args: argparse.Namespace) -> int:
+    """`cogtf-bench train ROW`: train a model row (resumes; --nproc: DDP under torchrun)."""
     from cogtf_bench.training import train
     from cogtf_bench.training.distributed import launch_if_asked, rank_zero_log
 
@@ -219,6 +231,7 @@ def _cmd_train(args: argparse.Namespace) -> int:
 
 
 def _cmd_train_aux(args: argparse.Namespace) -> int:
+    """`cogtf-bench train-aux ss|tl`: pre-train an auxiliary network."""
     from cogtf_bench.training import train_aux
 
     out = Path(args.out) if args.out else Path("runs") / args.profile / "aux" / args.kind
@@ -245,6 +258,7 @@ def _add_training_arguments(p: argparse.ArgumentParser) -> None:
 
 
 def _cmd_report(args: argparse.Namespace) -> int:
+    """`cogtf-bench report RESULTS`: leaderboard tables and the HTML report."""
     from cogtf_bench.report import report_command
 
     return report_command(args.results, args.out, title=args.title, machine=args.machine, date=args.date,
@@ -252,6 +266,7 @@ def _cmd_report(args: argparse.Namespace) -> int:
 
 
 def _cmd_collect(args: argparse.Namespace) -> int:
+    """`cogtf-bench collect`: record imitation data with the expert (resumes)."""
     from cogtf_bench.data.collection import collect, load_collection_profile
 
     profile = args.profile
@@ -264,6 +279,7 @@ def _cmd_collect(args: argparse.Namespace) -> int:
 
 
 def _cmd_verify_data(args: argparse.Namespace) -> int:
+    """`cogtf-bench verify-data ROOT`: check every file against its checksum (1: mismatches)."""
     from cogtf_bench.data.format import verify_dataset
 
     problems = verify_dataset(Path(args.root))
@@ -278,6 +294,7 @@ def _cmd_verify_data(args: argparse.Namespace) -> int:
 
 
 def _cmd_benchmark(args: argparse.Namespace) -> int:
+    """`cogtf-bench benchmark`: the study end to end."""
     from cogtf_bench.benchmarks.study import run_study
 
     return run_study(args.profile, args.executor, args.address, args.workers)
