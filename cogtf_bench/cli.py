@@ -174,7 +174,7 @@ def _cmd_train(args: argparse.Namespace) -> int:
     result = train(args.agent, Path(args.data), out, profile=args.profile, device=args.device,
                    resume=not args.no_resume, epochs=args.epochs, seed=args.seed, workers=args.workers,
                    batch_size=args.batch_size, aux_dir=args.aux_dir, training_config=args.training_config)  # fmt: skip
-    print(f"best checkpoint: {result.best} (validation loss {result.best_val_loss:.4f})")
+    print(f"best checkpoint: {result.best} (val {result.selection} {result.best_val_loss:.4f})")
     return 0
 
 

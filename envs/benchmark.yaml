@@ -9,6 +9,7 @@ quick:  # a laptop CPU in under an hour: every agent, a documented subset of the
   runs: runs/quick
   results: results/quick
   workers: 2
+  seeds: 1                   # training seeds per learned row (the hour holds one)
   agents: [expert, cilrs, aim, transfuser, early_fusion_tl, late_fusion_tl, early_fusion_ss,
            all_fusion_ss, aux_head_tl, aux_head_ss, aux_head_tl_ss, cogtf]
   evaluations:
@@ -24,6 +25,7 @@ paper:  # the full study: all routes, 3 repetitions (a GPU box for training)
   runs: runs/paper
   results: results/paper
   workers: 8
+  seeds: 3                   # training seeds per learned row: mean ± std over seeds in the report
   agents: [expert, cilrs, aim, transfuser, early_fusion_tl, late_fusion_tl, early_fusion_ss,
            all_fusion_ss, aux_head_tl, aux_head_ss, aux_head_tl_ss, cogtf]
   evaluations:

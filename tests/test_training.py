@@ -93,7 +93,17 @@ def test_training_writes_checkpoints_and_log(transfuser_run):
     assert meta["data"]["train_frames"] > 0 and len(meta["data"]["manifest_sha256"]) == 64
     assert meta["environment"]["torch"] == torch.__version__
     best = _state(out / "best.pt")
-    assert best["val_loss"] == min(float(r["val_loss"]) for r in rows) == best["best_val_loss"]
+    assert best["selection"] == "wp"  # the waypoint L1 picks best.pt (TransFuser: = the loss)
+    assert best["best_val_loss"] == min(float(r["val_wp"]) for r in rows)
+
+
+def test_aux_head_rows_pick_best_by_the_waypoint_l1(data_root, tmp_path):
+    result = train("aux_head_tl", data_root, tmp_path / "run", device="cpu",
+                   training_config=replace(TINY, epochs=2), **QUIET)  # fmt: skip
+    best = _state(result.best)
+    wps = [row["val_wp"] for row in result.history]
+    assert best["selection"] == "wp" and "val_tl" in result.history[0]
+    assert best["best_val_loss"] == min(wps) and best["epoch"] == wps.index(min(wps)) + 1
 
 
 def test_checkpoint_round_trip_gives_the_same_outputs(transfuser_run, data_root):

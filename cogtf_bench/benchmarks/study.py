@@ -51,7 +51,10 @@ class StudyProfile:
     working directory). workers: parallel processes for collection and evaluation. agents: rows
     (agents/ file stems; model rows are trained, others only evaluated). evaluations: route
     sets on Town05; transfer: route sets of other simulators (their own table), driven by
-    ``transfer_agents``.
+    ``transfer_agents``. seeds: training seeds per learned row (quick 1, paper 3): seed 0 trains
+    into ``<runs>/<row>`` and writes the main results files, seed s ≥ 1 into
+    ``<runs>/<row>__seed<s>`` and ``<results>/seeds/`` (the report's training-seed table,
+    cogtf_bench/report/seeds.py); the transfer sets use seed 0 only.
     """
 
     collection: str
@@ -64,12 +67,15 @@ class StudyProfile:
     evaluations: list[EvaluationSpec] = field(default_factory=list)
     transfer: list[EvaluationSpec] = field(default_factory=list)
     transfer_agents: list[str] = field(default_factory=lambda: ["expert", "transfuser", "cogtf"])
+    seeds: int = 1
 
     def validate(self) -> None:
         if self.model_profile not in ("quick", "paper"):
             raise ConfigError(f"model_profile must be quick or paper, got {self.model_profile!r}")
         if self.workers < 1:
             raise ConfigError("workers must be >= 1")
+        if self.seeds < 1:
+            raise ConfigError(f"seeds must be >= 1, got {self.seeds}")
 
 
 def load_study_profile(name: str) -> StudyProfile:
@@ -95,6 +101,24 @@ class _Stage:
             f"   {self.title}: done in {time.perf_counter() - self.start:.0f} s {note}".rstrip(),
             flush=True,
         )
+
+
+def seed_run_dir(runs: Path, row: str, seed: int) -> Path:
+    """The training folder of ``row`` at training seed ``seed`` (seed 0: ``<runs>/<row>``)."""
+    return runs / row if seed == 0 else runs / f"{row}__seed{seed}"
+
+
+def seed_tasks(profile: StudyProfile, checkpoints: dict[tuple[str, int], str], results: Path):
+    """Evaluation tasks of the extra training seeds (s ≥ 1) on the leaderboard route sets."""
+    from cogtf_bench.evaluation.runner import EvaluationTask
+    from cogtf_bench.report.seeds import seed_results_path
+
+    return [
+        EvaluationTask(name, seed_results_path(results, name, e.route_set, seed), e.env,
+                       e.route_set, e.repetitions, checkpoint=path, routes=e.routes)
+        for (name, seed), path in sorted(checkpoints.items()) if seed > 0
+        for e in profile.evaluations
+    ]  # fmt: skip
 
 
 def run_study(profile_name: str) -> int:
@@ -147,12 +171,16 @@ def run_study(profile_name: str) -> int:
             )
     stage.done()
 
-    stage = _Stage(4, total, f"agents: training {len(model_rows)} model rows")
-    checkpoints = {}
-    for number, name in enumerate(model_rows, start=1):
-        print(f"   ({number}/{len(model_rows)}) {specs[name].name}", flush=True)
-        result = train(name, data, runs / name, profile=profile.model_profile, aux_dir=aux_dir)
-        checkpoints[name] = str(result.best)
+    stage = _Stage(
+        4, total, f"agents: training {len(model_rows)} model rows × {profile.seeds} seed(s)"
+    )
+    checkpoints: dict[tuple[str, int], str] = {}
+    jobs = [(name, seed) for seed in range(profile.seeds) for name in model_rows]
+    for number, (name, seed) in enumerate(jobs, start=1):
+        print(f"   ({number}/{len(jobs)}) {specs[name].name}, seed {seed}", flush=True)
+        result = train(name, data, seed_run_dir(runs, name, seed), profile=profile.model_profile,
+                       aux_dir=aux_dir, seed=seed)  # fmt: skip
+        checkpoints[(name, seed)] = str(result.best)
     stage.done()
 
     stage = _Stage(
@@ -162,12 +190,12 @@ def run_study(profile_name: str) -> int:
 
     tasks = [
         EvaluationTask(name, results / f"{name}__{evaluation.route_set}.json", evaluation.env,
-                       evaluation.route_set, evaluation.repetitions, checkpoint=checkpoints.get(name),
-                       routes=evaluation.routes)
+                       evaluation.route_set, evaluation.repetitions,
+                       checkpoint=checkpoints.get((name, 0)), routes=evaluation.routes)
         for evaluation, agents in [*((e, profile.agents) for e in profile.evaluations),
                                    *((e, profile.transfer_agents) for e in profile.transfer)]
         for name in agents
-    ]  # fmt: skip
+    ] + seed_tasks(profile, checkpoints, results)  # fmt: skip
     evaluate_many(
         tasks,
         profile.model_profile,

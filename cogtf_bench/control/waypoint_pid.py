@@ -5,6 +5,10 @@ integral term is the window mean, the derivative the last difference). Frames: t
 in our ego frame (x forward, y left, metres); TransFuser's had y pointing backwards and x right,
 so its ``angle`` becomes ``-atan2(aim_y, aim_x)`` here: positive when the aim point is to the
 right, and positive steer turns right, as in CARLA.
+
+Standstill rule (the released TransFuser agent): below ``standstill_speed`` (0.01 m/s) the
+steering error fed to the turn PID is 0, so its window-mean integral does not wind up while the
+car waits at a light, and the steer sent is 0.
 """
 
 from __future__ import annotations
@@ -22,7 +26,8 @@ class WaypointControllerConfig:
 
     brake_speed: brake when the desired speed is below this (DESIGN.md: 0.1 m/s; TransFuser's
     release used 0.4). brake_ratio: brake when speed / desired speed exceeds this. clip_delta:
-    the speed error fed to the speed PID is clipped to [0, clip_delta]. max_throttle: throttle cap.
+    the speed error fed to the speed PID is clipped to [0, clip_delta]. max_throttle: throttle cap. standstill_speed: below it the steering error is 0
+    and the steer 0 (module docstring).
     """
 
     turn_pid: tuple[float, float, float] = (1.25, 0.75, 0.3)
@@ -33,6 +38,7 @@ class WaypointControllerConfig:
     brake_ratio: float = 1.1
     clip_delta: float = 0.25
     max_throttle: float = 0.75
+    standstill_speed: float = 0.01
 
 
 class WindowPID:
@@ -71,7 +77,10 @@ class WaypointController:
         )
         aim = 0.5 * (w0 + w1)
         angle = -math.degrees(math.atan2(aim[1], aim[0])) / 90.0
-        steer = float(np.clip(self.turn.step(angle), -1.0, 1.0))
+        standing = speed < cfg.standstill_speed
+        steer = float(np.clip(self.turn.step(0.0 if standing else angle), -1.0, 1.0))
+        if standing:
+            steer = 0.0
         desired_speed = 2.0 * float(np.linalg.norm(w0 - w1))
         brake = (
             desired_speed < cfg.brake_speed or speed / max(desired_speed, 1e-6) > cfg.brake_ratio

@@ -57,6 +57,13 @@ def render_markdown(
                 [[tables.md_escape(c) for c in t.cells()] for t in transfer],
             ),
         ]
+    from cogtf_bench.report.seeds import SEED_HEADER, seed_rows
+
+    seeded = seed_rows(data)
+    if seeded:  # training-seed variance beside the route std (report/seeds.py)
+        parts += ["", "## Training seeds", "",
+                  tables.md_table(SEED_HEADER, [[tables.md_escape(c) for c in r.cells()]
+                                                for r in seeded])]  # fmt: skip
     aux = tables.aux_table(data)
     if aux:
         parts += ["", "## Auxiliary networks", "", tables.md_table(tables.AUX_HEADER, aux)]

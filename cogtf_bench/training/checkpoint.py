@@ -9,6 +9,7 @@ interrupted save leaves the previous ``last.pt`` intact.
 from __future__ import annotations
 
 import io
+import os
 import platform
 import random
 from pathlib import Path
@@ -65,10 +66,30 @@ def set_rng_states(states: dict[str, Any]) -> None:
 
 
 def seed_everything(seed: int) -> None:
-    """Seed Python, numpy and torch (all devices): model initialisation and dropout follow."""
+    """Seed Python, numpy and torch (all devices) and ask for deterministic kernels: model
+    initialisation, dropout and every kernel's result follow from ``seed``.
+
+    ``use_deterministic_algorithms(warn_only=True)``: an op without a deterministic kernel warns
+    instead of failing (none on the CPU paths we use); cuDNN autotuning is off, and cuBLAS gets
+    the workspace setting its deterministic mode needs (before its first use). Results are
+    bit-identical for the same machine, torch build and thread count; a different
+    ``threads`` setting may change floating-point reduction order.
+    """
+    os.environ.setdefault("CUBLAS_WORKSPACE_CONFIG", ":4096:8")
     random.seed(seed)
     np.random.seed(seed % 2**32)
     torch.manual_seed(seed)
+    torch.use_deterministic_algorithms(True, warn_only=True)
+    torch.backends.cudnn.deterministic = True
+    torch.backends.cudnn.benchmark = False
+
+
+def seed_worker(worker_id: int) -> None:
+    """DataLoader ``worker_init_fn``: each worker's Python and numpy generators follow torch's
+    per-worker seed (itself drawn from the loader's seeded generator), not the fork's copy."""
+    seed = torch.initial_seed() % 2**32
+    random.seed(seed)
+    np.random.seed(seed)
 
 
 def dataset_fingerprint(root: str | Path, train_frames: int, val_frames: int) -> dict[str, Any]:

@@ -4,8 +4,9 @@
 optional per-epoch scheduler, validation every epoch, a CSV log (and TensorBoard event files when
 the ``tensorboard`` package is importable), plain progress lines, and a checkpoint per epoch:
 
-- ``<out_dir>/last.pt`` after every epoch, ``<out_dir>/best.pt`` when the validation loss is the
-  lowest so far, both written atomically;
+- ``<out_dir>/last.pt`` after every epoch, ``<out_dir>/best.pt`` when the validation metric
+  ``Task.select`` (default the loss; the waypoint L1 ``wp`` for waypoint models, as both released
+  codes choose) is the lowest so far, both written atomically;
 - ``<out_dir>/metrics.csv``: one row per epoch (rewritten atomically from the checkpoint's history,
   so a resumed run's CSV has no duplicate or missing rows).
 
@@ -15,7 +16,8 @@ Checkpoint contents (a ``torch.save`` dict)::
     model           state dict (frozen auxiliary networks included)
     optimizer, scheduler, scaler   their state dicts (scheduler None when ``scheduler: none``)
     epoch           epochs completed; global_step: optimiser steps taken
-    best_val_loss, val_loss        lowest validation loss so far, and this epoch's
+    best_val_loss, val_loss        lowest value of the selection metric so far, this epoch's loss
+    selection       the validation metric best.pt is chosen by (``Task.select``)
     history         the metrics.csv rows
     rng             python / numpy / torch / cuda generator states (checkpoint.rng_states)
     seed, training_config          the data-order seed and the TrainingConfig mapping
@@ -53,6 +55,7 @@ from cogtf_bench.training.checkpoint import (
     environment_info,
     load_training_checkpoint,
     rng_states,
+    seed_worker,
     set_rng_states,
 )
 from cogtf_bench.training.config import TrainingConfig
@@ -84,6 +87,7 @@ class Task:
     check: an invariant asserted before training and after every epoch (frozen networks).
     identity: stored in the checkpoint; a resumed run must match it (agent, profile, config).
     metadata: stored under the checkpoint's ``metadata``.
+    select: the validation term (a key of ``terms``) that picks ``best.pt``, lower is better.
     """
 
     name: str
@@ -96,6 +100,7 @@ class Task:
     check: Callable[[nn.Module], None] | None = None
     identity: dict[str, Any] = field(default_factory=dict)
     metadata: dict[str, Any] = field(default_factory=dict)
+    select: str = "loss"
 
 
 @dataclass
@@ -115,6 +120,7 @@ class TrainResult:
     epoch_seconds: float
     device: str
     model: nn.Module | None = None
+    selection: str = "loss"
 
 
 def resolve_device(name: str, local_rank: int = 0) -> torch.device:
@@ -191,6 +197,7 @@ def make_loader(
         pin_memory=device.type == "cuda",
         drop_last=drop_last,
         generator=torch.Generator().manual_seed(seed + epoch),
+        worker_init_fn=seed_worker if config.workers else None,
     )
 
 
@@ -398,8 +405,11 @@ def fit(
             rates.append(row["samples_per_second"])
             durations.append(epoch_seconds)
             history.append(row)
-            is_best = val["loss"] < best_val
-            best_val = min(best_val, val["loss"])
+            if task.select not in val:
+                raise ConfigError(f"{task.name}: no validation term {task.select!r} to select "
+                                  f"best.pt by (terms: {', '.join(sorted(val))})")  # fmt: skip
+            is_best = val[task.select] < best_val
+            best_val = min(best_val, val[task.select])
             payload = {
                 "format": CHECKPOINT_FORMAT,
                 **task.identity,
@@ -411,6 +421,7 @@ def fit(
                 "global_step": step,
                 "best_val_loss": best_val,
                 "val_loss": val["loss"],
+                "selection": task.select,
                 "history": history,
                 "rng": rng_states(),
                 "seed": seed,
@@ -458,4 +469,5 @@ def fit(
         epoch_seconds=sum(durations) / len(durations) if durations else math.nan,
         device=str(device_),
         model=model,
+        selection=task.select,
     )

@@ -240,6 +240,9 @@ def train(
             "model_config": mapping,
         },
         metadata=metadata,
+        # best.pt by the waypoint L1 alone (both released codes), so rows with auxiliary heads
+        # are picked by the same criterion as TransFuser; CILRS has no waypoints: its loss.
+        select="wp" if arch in ("transfuser", "aim") else "loss",
     )
     log(f"[{agent_name}] {metadata['row']} ({profile}): {len(train_set)} train / "
         f"{len(val_set)} val frames, batch {config.batch_size}, {config.epochs} epoch(s), "
