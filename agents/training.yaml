@@ -28,6 +28,14 @@ quick:  # minutes on a 2-core laptop CPU: ~3k frames, 128 px inputs, width x0.25
     image_size: 128
     workers: 0
     threads: 2
+  encoder:               # image-encoder pre-training on semantic labels (the ImageNet stand-in)
+    epochs: 1
+    max_steps_per_epoch: 150   # ≈2.4k samples: a minute or two on 2 cores
+    batch_size: 16
+    lr: 1.0e-3
+    in_memory: true
+    workers: 0
+    threads: 2
 
 paper:  # the paper's settings (Adam, lr 1e-4, batch 10); a GPU job
   model:
@@ -55,4 +63,12 @@ paper:  # the paper's settings (Adam, lr 1e-4, batch 10); a GPU job
     weight_decay: 1.0e-4
     scheduler: cosine
     image_size: 256
+    workers: 8
+  encoder:
+    epochs: 20
+    batch_size: 32
+    optimizer: adamw
+    lr: 1.0e-3
+    weight_decay: 1.0e-4
+    scheduler: cosine
     workers: 8

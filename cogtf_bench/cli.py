@@ -134,6 +134,10 @@ def _cmd_bench(args: argparse.Namespace) -> int:
         for line in result.lines():
             print(line)
         return 0
+    if args.what in ("throughput", "gpu", "learning"):  # training/inference benches (issue 14)
+        from cogtf_bench.benchmarks.learning_bench_cli import run_learning_bench
+
+        return run_learning_bench(args)
     raise SystemExit(f"unknown benchmark {args.what!r}")
 
 
@@ -269,7 +273,11 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=_cmd_drive)
 
     p = sub.add_parser("bench", help="speed benchmarks")
-    p.add_argument("what", choices=["env", "sensors", "collect", "models", "evaluate"])
+    p.add_argument("what", choices=["env", "sensors", "collect", "models", "evaluate",
+                                    "throughput", "gpu", "learning"])  # fmt: skip
+    from cogtf_bench.benchmarks.learning_bench_cli import add_learning_bench_arguments
+
+    add_learning_bench_arguments(p)
     p.add_argument("--preset", default="Town05Short")
     p.add_argument("--routes", type=int, default=4)
     p.add_argument("--steps", type=int, default=600)

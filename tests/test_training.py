@@ -236,3 +236,111 @@ def test_model_agent_drives_from_a_trained_checkpoint(run, runs, transfuser_run,
     action = agent.run_step(observation)
     assert action.shape == (3,) and np.all(np.isfinite(action))
     assert -1 <= action[0] <= 1 and 0 <= action[1] <= 1 and 0 <= action[2] <= 1
+
+
+def test_in_memory_dataset_gives_the_same_samples(data_root):
+    from cogtf_bench.data.dataset import InMemoryDataset
+
+    disk = DrivingDataset(data_root, "train", 128, 128, with_semantic=True, with_tl_boxes=True)
+    memory = InMemoryDataset(disk)
+    assert len(memory) == len(disk)
+    assert (
+        memory.fixed["rgb"].dtype == torch.uint8 and memory.fixed["semantics"].dtype == torch.uint8
+    )
+    for i in (0, len(disk) // 2, len(disk) - 1):
+        a, b = disk[i], memory[i]
+        assert set(a) == set(b)
+        for key, value in a.items():
+            assert value.dtype == b[key].dtype and torch.equal(value, b[key]), key
+    with pytest.raises(DatasetError, match="in_memory: false"):
+        InMemoryDataset(disk, max_bytes=1000)
+
+
+def test_training_from_memory_matches_training_from_disk(data_root, tmp_path):
+    # The in-memory path changes speed, not the run: same seed, same weights.
+    runs = [train("transfuser", data_root, tmp_path / str(flag), device="cpu",
+                  training_config=replace(TINY, in_memory=flag), **QUIET) for flag in (False, True)]  # fmt: skip
+    a, b = (r.model.state_dict() for r in runs)
+    assert all(torch.equal(a[k], b[k]) for k in a)
+
+
+def test_throughput_bench_runs_every_candidate(data_root):
+    from cogtf_bench.benchmarks.throughput_bench import report_lines, run_train_throughput
+
+    rows, cache_s = run_train_throughput(data_root, samples=8, rounds=1, threads=1,
+                                         log=lambda *_: None)  # fmt: skip
+    names = [r.candidate.name for r in rows]
+    assert names == ["baseline", "memory", "batch64", "channels_last", "bf16"]
+    assert all(r.rate > 0 and len(r.rates) == 1 for r in rows) and cache_s > 0
+    lines = report_lines(rows)
+    assert lines[0].split()[0] == "baseline" and "×" in lines[1]
+
+
+def test_model_agent_repeats_its_control_between_network_steps(runs, transfuser_run):
+    rng = np.random.default_rng(1)
+
+    def observation(speed):
+        return {"rgb": rng.integers(0, 256, (256, 256, 3), dtype=np.uint8),
+                "lidar": rng.random((2, 256, 256), dtype=np.float32),
+                "speed": np.array([speed], dtype=np.float32),
+                "target_point": np.array([12.0, -1.5], dtype=np.float32), "command": 3}  # fmt: skip
+
+    every2 = ModelAgent(checkpoint=transfuser_run.last, inference_every=2)
+    every2.setup(None)
+    first = every2.run_step(observation(3.0))
+    calls = []
+    every2._act = lambda obs: calls.append(obs) or np.zeros(3)
+    assert np.array_equal(every2.run_step(observation(5.0)), first) and not calls
+    every2.run_step(observation(5.0))
+    assert len(calls) == 1  # step 3: the network again
+    with pytest.raises(ConfigError, match="inference_every"):
+        ModelAgent(checkpoint=transfuser_run.last, inference_every=0)
+    bf16 = ModelAgent(checkpoint=transfuser_run.last, bf16=True, optimize=False)
+    action = bf16.run_step(observation(3.0))
+    assert action.shape == (3,) and np.all(np.isfinite(action))
+
+
+@pytest.mark.slow
+def test_learning_curve_checkpoints_evaluates_and_plots(data_root, tmp_path):
+    from cogtf_bench.benchmarks.learning_curve import run_learning_curve
+
+    # Episodes cut short by the route timeout (0.005 s/m + 1 s) and an empty town: this tests the
+    # bookkeeping, not the driving.
+    env = {"criteria": {"seconds_per_metre": 0.005, "timeout_offset_s": 1.0},
+           "traffic": {"vehicles": 0, "pedestrians": 0}, "scenarios": False}  # fmt: skip
+    routes = {"town05_short": ["0"], "town05_long": ["0"]}
+    kwargs = dict(chunk_samples=8, routes=routes, workers=1, env_overrides=env,
+                  overrides={"batch_size": 4, "max_val_batches": 1, "threads": 1}, log=lambda *_: None)  # fmt: skip
+    rows = run_learning_curve(data_root, tmp_path / "curve", [8, 16], plot=tmp_path / "c.png",
+                              **kwargs)  # fmt: skip
+    assert [r["samples"] for r in rows] == [8, 16]
+    assert 0 < rows[0]["train_minutes"] < rows[1]["train_minutes"]
+    for row in rows:
+        assert _state(row["checkpoint"])["global_step"] == row["samples"] // 4
+        assert all(0 <= row[k] <= 100 for k in ("short_ds", "short_rc", "long_ds", "long_rc"))
+        assert row["val_wp"] > 0 and row["short_red_per_km"] >= 0
+    table = list(csv.DictReader((tmp_path / "curve" / "learning_curve.csv").open()))
+    assert [int(r["samples"]) for r in table] == [8, 16]
+    assert (tmp_path / "c.png").read_bytes()[:4] == b"\x89PNG"
+    stamp = (tmp_path / "curve" / "checkpoints" / "16.pt").stat().st_mtime_ns
+    again = run_learning_curve(data_root, tmp_path / "curve", [8, 16], **kwargs)  # resumes
+    assert [r["short_ds"] for r in again] == [r["short_ds"] for r in rows]
+    assert (tmp_path / "curve" / "checkpoints" / "16.pt").stat().st_mtime_ns == stamp
+    with pytest.raises(ConfigError, match="multiple of the chunk"):
+        run_learning_curve(data_root, tmp_path / "bad", [10], **kwargs)
+
+
+def test_pretrained_encoder_initialises_a_trained_row(data_root, tmp_path):
+    from cogtf_bench.training.pretrain import pretrain_image_encoder
+
+    path, result = pretrain_image_encoder(data_root, tmp_path / "enc", training_config=replace(
+        TINY, in_memory=True, lr=1e-3), device="cpu", **QUIET)  # fmt: skip
+    saved = torch.load(path, weights_only=True)
+    assert np.isfinite(saved["val_loss"]) and saved["encoder"]["image_size"] == 128
+    assert any(k.startswith("layer4.") for k in saved["state_dict"])  # torchvision key names
+    run = train("aim", data_root, tmp_path / "aim", device="cpu", training_config=TINY,
+                image_init=path, **QUIET)  # fmt: skip
+    described = _state(run.last)["metadata"]["weights"]["image_encoder"]
+    assert (
+        described.startswith("pre-trained on collected semantic labels") and str(path) in described
+    )

@@ -5,7 +5,8 @@ Stages (each skips what is complete in its output folder and resumes what was in
 1. towns and route sets — checked, rebuilt if missing;
 2. data — the expert drives the collection profile (``cogtf-bench collect``);
 3. auxiliary networks — the segmentation net and the traffic-light detector are pre-trained on
-   that data (``cogtf-bench train-aux``);
+   that data (``cogtf-bench train-aux``), and so is the image encoder every row starts from (the
+   ImageNet stand-in, cogtf_bench/training/pretrain.py);
 4. agents — every model row is trained (``cogtf-bench train``);
 5. evaluation — every agent (the expert included) on Town05 Short and Long
    (``cogtf-bench evaluate``), plus the transfer sets;
@@ -169,6 +170,11 @@ def run_study(profile_name: str) -> int:
             write_text_atomic(
                 results / "aux_metrics" / f"{kind}.json", metrics.read_text(encoding="utf-8")
             )
+    from cogtf_bench.training.pretrain import pretrain_image_encoder
+
+    image_init, _ = pretrain_image_encoder(
+        data, aux_dir / "image_encoder", profile=profile.model_profile
+    )
     stage.done()
 
     stage = _Stage(
@@ -179,7 +185,7 @@ def run_study(profile_name: str) -> int:
     for number, (name, seed) in enumerate(jobs, start=1):
         print(f"   ({number}/{len(jobs)}) {specs[name].name}, seed {seed}", flush=True)
         result = train(name, data, seed_run_dir(runs, name, seed), profile=profile.model_profile,
-                       aux_dir=aux_dir, seed=seed)  # fmt: skip
+                       aux_dir=aux_dir, seed=seed, image_init=image_init)  # fmt: skip
         checkpoints[(name, seed)] = str(result.best)
     stage.done()
 

@@ -180,3 +180,49 @@ def collate(samples: list[dict[str, torch.Tensor]]) -> dict[str, Any]:
         if key in samples[0]:
             batch[key] = [s[key] for s in samples]
     return batch
+
+
+class InMemoryDataset(Dataset):
+    """Every sample of a dataset decoded once and held in memory (``rgb`` and ``semantics`` as
+    uint8, the rest as the source gives them), so a training step no longer decodes PNGs and
+    resizes. Samples are identical to the source's (``semantics`` comes back as int64).
+
+    Memory at quick size (128 px, LiDAR 128², with semantics): ≈ 200 kB per frame, ≈ 1 GB for
+    the quick collection's 4.8k frames; ``max_bytes`` refuses a dataset that would not fit.
+    """
+
+    def __init__(self, source: Dataset, max_bytes: int = 8 * 2**30) -> None:
+        first = source[0]
+        self.variable = {k: [] for k in first if k in VARIABLE_LENGTH_KEYS}
+        per_frame = sum(v.numel() * self._dtype(k, v).itemsize for k, v in first.items()
+                        if k not in self.variable)  # fmt: skip
+        if per_frame * len(source) > max_bytes:
+            raise DatasetError(
+                f"holding {len(source)} frames in memory needs ≈ {per_frame * len(source) / 2**30:.1f}"
+                f" GiB (limit {max_bytes / 2**30:.1f} GiB); set in_memory: false in agents/training.yaml"
+            )
+        self.fixed = {k: torch.empty((len(source), *v.shape), dtype=self._dtype(k, v))
+                      for k, v in first.items() if k not in self.variable}  # fmt: skip
+        for i in range(len(source)):
+            sample = first if i == 0 else source[i]
+            for key, value in sample.items():
+                if key in self.variable:
+                    self.variable[key].append(value)
+                else:
+                    self.fixed[key][i] = value
+        self.length = len(source)
+
+    @staticmethod
+    def _dtype(key: str, value: torch.Tensor) -> torch.dtype:
+        # Class ids (0-18, 255 ignore) fit a byte: an eighth of int64's memory.
+        return torch.uint8 if key == "semantics" else value.dtype
+
+    def __len__(self) -> int:
+        return self.length
+
+    def __getitem__(self, item: int) -> dict[str, torch.Tensor]:
+        out = {k: v[item] for k, v in self.fixed.items()}
+        if "semantics" in out:
+            out["semantics"] = out["semantics"].long()
+        out.update({k: v[item] for k, v in self.variable.items()})
+        return out

@@ -87,6 +87,10 @@ class ModelAgent(Agent):
         checkpoint: path of a trainer checkpoint (required).
         device: ``cpu``, ``cuda`` or ``auto``.
         threads: torch CPU threads (None: torch's default).
+        optimize: run the traced, frozen inference graph (eager if tracing fails).
+        inference_every: run the network every this many steps and repeat the last control in
+            between (the released TransFuser agent: 2; the first step always runs it).
+        bf16: inference in bfloat16 (the model's weights cast; CPU AMX-BF16 or a GPU).
     """
 
     privileged = False
@@ -97,6 +101,8 @@ class ModelAgent(Agent):
         device: str = "cpu",
         threads: int | None = None,
         optimize: bool = True,
+        inference_every: int = 2,
+        bf16: bool = False,
         **_: Any,
     ) -> None:
         from cogtf_bench.models.registry import build_model, model_config_from_mapping
@@ -118,6 +124,14 @@ class ModelAgent(Agent):
         self.model = build_model(self.model_config).to(self.device)
         self.model.load_state_dict(state["model"])
         self.model.eval()
+        if inference_every < 1:
+            raise ConfigError(f"inference_every must be >= 1, got {inference_every}")
+        self.inference_every = inference_every
+        self.dtype = torch.bfloat16 if bf16 else torch.float32
+        if bf16:
+            self.model = self.model.to(torch.bfloat16)
+        self._step = 0
+        self._last_action: np.ndarray | None = None
         self.architecture = self.model_config.architecture
         self.sensors = SENSORS_BY_ARCHITECTURE[self.architecture]
         parameters = inspect.signature(self.model.forward).parameters
@@ -135,6 +149,8 @@ class ModelAgent(Agent):
 
     def setup(self, route: DenseRoute) -> None:
         self.controller.reset()
+        self._step = 0
+        self._last_action = None
 
     def _forward(self, inputs: dict[str, torch.Tensor]) -> dict[str, torch.Tensor]:
         names = sorted(inputs)
@@ -156,10 +172,17 @@ class ModelAgent(Agent):
     def run_step(
         self, observation: dict[str, Any], privileged: dict[str, Any] | None = None
     ) -> np.ndarray:
+        step, self._step = self._step, self._step + 1
+        if self._last_action is not None and step % self.inference_every:
+            return self._last_action.copy()  # between network steps: the last control again
+        self._last_action = self._act(observation)
+        return self._last_action.copy()
+
+    def _act(self, observation: dict[str, Any]) -> np.ndarray:
         cfg = self.model_config
         lidar_size = getattr(cfg, "lidar_size", None) if "lidar" in self.sensors else None
         inputs = {
-            k: v.to(self.device)
+            k: v.to(self.device, self.dtype if v.is_floating_point() else v.dtype)
             for k, v in preprocess(observation, cfg.image_size, lidar_size).items()
             if k in self._accepts
         }

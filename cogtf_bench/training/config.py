@@ -6,6 +6,7 @@ Schema::
       model: {...}         # `cogtf-bench train`: every driving model row (TransFuser, variants, AIM, CILRS)
       ss: {...}            # `cogtf-bench train-aux ss`: the STDC-style segmentation network
       tl: {...}            # `cogtf-bench train-aux tl`: the traffic-light detector
+      encoder: {...}       # the image encoder's pre-training (training/pretrain.py)
     paper: {...}
 
 Each job section holds fields of :class:`TrainingConfig`; unknown keys raise
@@ -22,7 +23,7 @@ from cogtf_bench.configuration import ConfigError, from_mapping, load_yaml
 
 TRAINING_FILE = "training.yaml"
 PROFILES = ("quick", "paper")
-JOBS = ("model", "ss", "tl")
+JOBS = ("model", "ss", "tl", "encoder")
 
 
 @dataclass(frozen=True)
@@ -39,6 +40,10 @@ class TrainingConfig:
     workers: DataLoader worker processes (0: load in the main process).
     threads: torch CPU threads (0: torch's default).
     amp: mixed precision (float16 autocast + GradScaler) when on CUDA; ignored on CPU.
+    bf16: bfloat16 autocast on the CPU (AMX-BF16); ignored on CUDA (``amp`` applies there).
+    in_memory: decode the dataset once into memory (data.dataset.InMemoryDataset) instead of
+        reading PNGs every step; driving models only.
+    channels_last: model and image/LiDAR batches in NHWC memory order; driving models only.
     max_steps_per_epoch, max_val_batches: caps for smoke tests (0: the whole split).
     log_every: a progress line every this many optimiser steps.
     image_size: auxiliary networks only: input side, px (None: the recorded 256). Train it at
@@ -58,6 +63,9 @@ class TrainingConfig:
     workers: int = 0
     threads: int = 0
     amp: bool = True
+    bf16: bool = False
+    in_memory: bool = False
+    channels_last: bool = False
     max_steps_per_epoch: int = 0
     max_val_batches: int = 0
     log_every: int = 20
@@ -90,7 +98,7 @@ def training_config_path() -> Path:
 def load_training_config(
     profile: str, job: str = "model", path: str | Path | None = None, **overrides: object
 ) -> TrainingConfig:
-    """The ``job`` section (model | ss | tl) of ``profile`` in agents/training.yaml.
+    """The ``job`` section (model | ss | tl | encoder) of ``profile`` in agents/training.yaml.
 
     ``overrides`` replace single fields (e.g. ``epochs=3`` from the command line).
     """

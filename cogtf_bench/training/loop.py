@@ -251,6 +251,14 @@ def _duration(seconds: float) -> str:
     return f"{seconds // 60}m{seconds % 60:02d}s"
 
 
+def autocast_settings(config: TrainingConfig, device: torch.device) -> tuple[torch.dtype, bool]:
+    """(dtype, enabled) of the training autocast: float16 on CUDA with ``amp``, bfloat16 on the
+    CPU with ``bf16``; off otherwise."""
+    if device.type == "cuda":
+        return torch.float16, config.amp
+    return torch.bfloat16, config.bf16 and device.type == "cpu"
+
+
 @torch.no_grad()
 def validate(
     task: Task, config: TrainingConfig, device: torch.device, use_amp: bool
@@ -266,7 +274,8 @@ def validate(
         if config.max_val_batches and i >= config.max_val_batches:
             break
         batch = to_device(batch, device)
-        with torch.autocast(device.type, dtype=torch.float16, enabled=use_amp):
+        dtype, _ = autocast_settings(config, device)
+        with torch.autocast(device.type, dtype=dtype, enabled=use_amp):
             outputs, terms = task.step(model, batch)
         n = batch_size_of(batch)
         count += n
@@ -308,8 +317,9 @@ def fit(
     params = [p for p in model.parameters() if p.requires_grad]
     optimizer = make_optimizer(config, params)
     scheduler = make_scheduler(config, optimizer, epochs)
-    use_amp = config.amp and device_.type == "cuda"  # float16 autocast is for GPUs only
-    scaler = torch.amp.GradScaler(device_.type, enabled=use_amp)
+    amp_dtype, use_amp = autocast_settings(config, device_)
+    # Loss scaling is for float16 only: bfloat16 has float32's exponent range.
+    scaler = torch.amp.GradScaler(device_.type, enabled=use_amp and amp_dtype == torch.float16)
     if task.check:
         task.check(model)
 
@@ -366,7 +376,7 @@ def fit(
             if i >= n_steps:
                 break
             batch = to_device(batch, device_)
-            with torch.autocast(device_.type, dtype=torch.float16, enabled=use_amp):
+            with torch.autocast(device_.type, dtype=amp_dtype, enabled=use_amp):
                 _, terms = task.step(net, batch)
             optimizer.zero_grad(set_to_none=True)
             scaler.scale(terms["loss"]).backward()

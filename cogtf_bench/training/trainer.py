@@ -27,7 +27,7 @@ import torch
 import torch.nn as nn
 
 from cogtf_bench.configuration import ConfigError, from_mapping, to_mapping
-from cogtf_bench.data.dataset import DrivingDataset, collate
+from cogtf_bench.data.dataset import DrivingDataset, InMemoryDataset, collate
 from cogtf_bench.data.format import sha256_of
 from cogtf_bench.models.registry import build_model, load_model_config
 from cogtf_bench.models.registry import model_row_name as _row_name
@@ -38,6 +38,12 @@ from cogtf_bench.training.loop import Task, TrainResult, fit, resolve_device
 # Where train-aux puts each auxiliary network's plain weights file, relative to aux_dir.
 AUX_WEIGHTS = {"ss": Path("ss") / "ss_net.pt", "tl": Path("tl") / "tl_net.pt"}
 AUX_FIELDS = {"ss": ("ss_fusion", "ss_net_weights", "ss_net"), "tl": ("tl_fusion", "tl_net_weights", "tl_net")}  # fmt: skip
+
+
+def channels_last_batch(batch: Mapping[str, Any]) -> dict[str, Any]:
+    """4-D image/LiDAR tensors of a batch in NHWC memory order (shapes unchanged)."""
+    return {k: v.contiguous(memory_format=torch.channels_last)
+            if isinstance(v, torch.Tensor) and v.dim() == 4 else v for k, v in batch.items()}  # fmt: skip
 
 
 def model_inputs(architecture: str, batch: Mapping[str, Any]) -> dict[str, Any]:
@@ -160,6 +166,7 @@ def train(
     workers: int | None = None,
     batch_size: int | None = None,
     aux_dir: str | Path | None = None,
+    image_init: str | Path | None = None,
     training_config: TrainingConfig | str | Path | None = None,
     overrides: Mapping[str, Any] | None = None,
     log: Callable[..., None] = print,
@@ -174,6 +181,8 @@ def train(
     aux_dir: where ``train-aux`` wrote ``ss/ss_net.pt`` / ``tl/tl_net.pt`` (default
         ``out_dir/../aux``); used by the SS/TL fusion variants unless their config names a file.
     training_config: a TrainingConfig, or a training.yaml path (default: agents/training.yaml).
+    image_init: a pre-trained image-encoder file (training/pretrain.py) every row starts its image
+        branch from; ignored when the row's config names ``imagenet_weights`` (those win).
     """
     config = training_settings(
         profile,
@@ -196,8 +205,8 @@ def train(
     arch = model_config.architecture
     heads = model_config.heads if arch == "transfuser" else ()
 
-    def dataset(split: str) -> DrivingDataset:
-        return DrivingDataset(
+    def dataset(split: str) -> DrivingDataset | InMemoryDataset:
+        data = DrivingDataset(
             data_root,
             split,
             image_size=model_config.image_size,
@@ -205,12 +214,21 @@ def train(
             with_semantic="ss" in heads,
             with_lidar=arch == "transfuser",
         )
+        return InMemoryDataset(data) if config.in_memory else data
 
     train_set, val_set = dataset("train"), dataset("val")
     seed_everything(seed)  # before building: the initialisation is part of the run
     model = build_model(model_config)
+    if image_init is not None and not getattr(model_config, "imagenet_weights", None):
+        from cogtf_bench.training.pretrain import load_image_init
+
+        model.weights_info["image_encoder"] = load_image_init(model, image_init)
+    if config.channels_last:
+        model = model.to(memory_format=torch.channels_last)
 
     def step(net: nn.Module, batch: dict[str, Any]):
+        if config.channels_last:
+            batch = channels_last_batch(batch)
         outputs = net(**model_inputs(arch, batch))
         return outputs, model.loss(outputs, batch)
 
