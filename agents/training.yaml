@@ -6,9 +6,13 @@
 
 quick:  # minutes on a 2-core laptop CPU: ~3k frames, 128 px inputs, width x0.25
   model:
-    epochs: 1            # TransFuser quick: 40-50 samples/s on 2 cores, so ≈1.5 min per epoch on ~4k frames
-    max_steps_per_epoch: 160   # ≈2.6k samples of the ≈3.8k: keeps 11 rows under ≈12 min (the hour budget)
-    batch_size: 16
+    # Batch 64 trains ≈2.3x the samples/s of batch 16 on this CPU (`cogtf-bench bench throughput`,
+    # docs/benchmarks.md): 2 x 46 steps x 64 ≈ 5.9k samples (≈1.5 passes over ≈3.8k frames) in
+    # the wall time 160 x 16 took, so every row sees 2.3x the data within the hour budget.
+    epochs: 2
+    max_steps_per_epoch: 46
+    batch_size: 64
+    in_memory: true      # decode once: with more than one pass over the frames it costs less than PNGs per step
     optimizer: adam
     lr: 5.0e-4           # one epoch of a small model from scratch: 5x the paper's 1e-4 (quick only)
     workers: 0           # loading is ~10% of a step; on 2 cores a loader process only competes (measured 40 → 25 samples/s)
@@ -33,7 +37,7 @@ quick:  # minutes on a 2-core laptop CPU: ~3k frames, 128 px inputs, width x0.25
     max_steps_per_epoch: 150   # ≈2.4k samples: a minute or two on 2 cores
     batch_size: 16
     lr: 1.0e-3
-    in_memory: true
+    in_memory: false     # less than one pass: decoding everything first would cost more
     workers: 0
     threads: 2
 

@@ -16,7 +16,7 @@ that change brings on top:
 - ``compile`` (with ``--compile``): ``torch.compile`` of the model.
 
 A step is what :func:`cogtf_bench.training.loop.fit` times: the batch from the loader, forward,
-loss, backward and an Adam step. Rounds interleave the candidates (A B C … A B C …) so a load
+loss, backward and an Adam step. Steps interleave the candidates (A B C … A B C …) so a load
 change on a shared machine hits all of them alike; each figure is the median over rounds.
 """
 
@@ -129,22 +129,37 @@ def run_train_throughput(
             model = model.to(memory_format=torch.channels_last)
         states.append((model, _stepper(model, arch, cand)))
     rows = [ThroughputRow(c, []) for c in chain]
+    feeds = []
+    for row, (_, step) in zip(rows, states, strict=True):
+        cand = row.candidate
+        loader = DataLoader(memory if cand.in_memory else disk, batch_size=cand.batch_size,
+                            shuffle=True, collate_fn=collate,
+                            drop_last=len(memory) > cand.batch_size,
+                            generator=torch.Generator().manual_seed(0))  # fmt: skip
+        batches = _forever(loader)
+        for _ in range(2):  # warm-up (allocator; compile traces here), not timed
+            step(next(batches))
+        feeds.append(batches)
+    # Step-level interleaving (A B C … A B C …): on a shared machine a load change hits every
+    # candidate alike; a round is about `samples` samples of each.
     for round_ in range(rounds):
-        for row, (_, step) in zip(rows, states, strict=True):
-            cand = row.candidate
-            loader = DataLoader(memory if cand.in_memory else disk, batch_size=cand.batch_size,
-                                shuffle=True, collate_fn=collate,
-                                drop_last=len(memory) > cand.batch_size,
-                                generator=torch.Generator().manual_seed(round_))  # fmt: skip
-            batches = _forever(loader)
-            for _ in range(2):  # warm-up (compile traces here), not timed
-                step(next(batches))
-            done, start = 0, time.perf_counter()
-            while done < samples:
-                step(next(batches))
-                done += cand.batch_size
-            row.rates.append(done / (time.perf_counter() - start))
-            log(f"round {round_ + 1}/{rounds} {cand.name:14s} {row.rates[-1]:7.1f} samples/s")
+        spent = [0.0] * len(rows)
+        done = [0] * len(rows)
+        cycles = -(-samples // min(r.candidate.batch_size for r in rows))
+        for cycle in range(cycles):
+            for i, (row, (_, step)) in enumerate(zip(rows, states, strict=True)):
+                # Large-batch candidates step less often, spread evenly over the round.
+                if done[i] >= min(samples, samples * (cycle + 1) / cycles):
+                    continue
+                start = time.perf_counter()
+                step(next(feeds[i]))  # loading timed too: that is the disk candidate's cost
+                spent[i] += time.perf_counter() - start
+                done[i] += row.candidate.batch_size
+        for i, row in enumerate(rows):
+            row.rates.append(done[i] / spent[i])
+            log(
+                f"round {round_ + 1}/{rounds} {row.candidate.name:14s} {row.rates[-1]:7.1f} samples/s"
+            )
     return rows, cache_s
 
 
