@@ -6,9 +6,9 @@
 
 quick:  # minutes on a 2-core laptop CPU: ~3k frames, 128 px inputs, width x0.25
   model:
-    # Batch 64 trains ≈2.3x the samples/s of batch 16 on this CPU (`cogtf-bench bench throughput`,
+    # Batch 64 trains ≈2.6x the samples/s of batch 16 on this CPU (`cogtf-bench bench throughput`,
     # docs/benchmarks.md): 2 x 46 steps x 64 ≈ 5.9k samples (≈1.5 passes over ≈3.8k frames) in
-    # the wall time 160 x 16 took, so every row sees 2.3x the data within the hour budget.
+    # about the wall time 160 x 16 took (2.3x the data, some margin), within the hour budget.
     epochs: 2
     max_steps_per_epoch: 46
     batch_size: 64
