@@ -152,6 +152,19 @@ def _bench_env(args: argparse.Namespace) -> int:
                         f"--steps {args.steps}", result.lines())  # fmt: skip
 
 
+def _bench_learning(args: argparse.Namespace) -> int:
+    """`bench throughput|gpu|learning`: training/inference speed, the GPU bench, the curve."""
+    from cogtf_bench.benchmarks.learning_bench_cli import run_learning_bench
+
+    return run_learning_bench(args)
+
+
+def _add_learning_bench_arguments(p: argparse.ArgumentParser) -> None:
+    from cogtf_bench.benchmarks.learning_bench_cli import add_learning_bench_arguments
+
+    add_learning_bench_arguments(p)
+
+
 @dataclass(frozen=True)
 class Bench:
     """One `cogtf-bench bench NAME`: ``run`` prints its figures and returns the exit code;
@@ -169,6 +182,11 @@ BENCHES: tuple[Bench, ...] = (
     Bench("collect", _bench_collect),
     Bench("models", _bench_models),
     Bench("evaluate", _bench_evaluate),
+    # Training and inference throughput, the GPU bench and the learning curve share one set of
+    # flags (benchmarks/learning_bench_cli.py), added once.
+    Bench("throughput", _bench_learning, _add_learning_bench_arguments),
+    Bench("gpu", _bench_learning),
+    Bench("learning", _bench_learning),
 )
 
 
@@ -226,7 +244,7 @@ def _cmd_train(args: argparse.Namespace) -> int:
                    resume=not args.no_resume, epochs=args.epochs, seed=args.seed, workers=args.workers,
                    batch_size=args.batch_size, aux_dir=args.aux_dir, training_config=args.training_config,
                    log=say)  # fmt: skip
-    say(f"best checkpoint: {result.best} (validation loss {result.best_val_loss:.4f})")
+    say(f"best checkpoint: {result.best} (val {result.selection} {result.best_val_loss:.4f})")
     return 0
 
 

@@ -51,4 +51,7 @@ def test_every_command_and_benchmark_is_listed_once():
         "collect",
         "models",
         "evaluate",
+        "throughput",
+        "gpu",
+        "learning",
     ]

@@ -6,9 +6,13 @@
 
 quick:  # minutes on a 2-core laptop CPU: ~3k frames, 128 px inputs, width x0.25
   model:
-    epochs: 1            # TransFuser quick: 40-50 samples/s on 2 cores, so ≈1.5 min per epoch on ~4k frames
-    max_steps_per_epoch: 160   # ≈2.6k samples of the ≈3.8k: keeps 11 rows under ≈12 min (the hour budget)
-    batch_size: 16
+    # Batch 64 trains ≈2.6x the samples/s of batch 16 on this CPU (`cogtf-bench bench throughput`,
+    # docs/benchmarks.md): 2 x 46 steps x 64 ≈ 5.9k samples (≈1.5 passes over ≈3.8k frames) in
+    # about the wall time 160 x 16 took (2.3x the data, some margin), within the hour budget.
+    epochs: 2
+    max_steps_per_epoch: 46
+    batch_size: 64
+    in_memory: true      # decode once: with more than one pass over the frames it costs less than PNGs per step
     optimizer: adam
     lr: 5.0e-4           # one epoch of a small model from scratch: 5x the paper's 1e-4 (quick only)
     workers: 0           # loading is ~10% of a step; on 2 cores a loader process only competes (measured 40 → 25 samples/s)
@@ -26,6 +30,14 @@ quick:  # minutes on a 2-core laptop CPU: ~3k frames, 128 px inputs, width x0.25
     batch_size: 16
     lr: 1.0e-3
     image_size: 128
+    workers: 0
+    threads: 2
+  encoder:               # image-encoder pre-training on semantic labels (the ImageNet stand-in)
+    epochs: 1
+    max_steps_per_epoch: 150   # ≈2.4k samples: a minute or two on 2 cores
+    batch_size: 16
+    lr: 1.0e-3
+    in_memory: false     # less than one pass: decoding everything first would cost more
     workers: 0
     threads: 2
 
@@ -55,4 +67,12 @@ paper:  # the paper's settings (Adam, lr 1e-4, batch 10); a GPU job
     weight_decay: 1.0e-4
     scheduler: cosine
     image_size: 256
+    workers: 8
+  encoder:
+    epochs: 20
+    batch_size: 32
+    optimizer: adamw
+    lr: 1.0e-3
+    weight_decay: 1.0e-4
+    scheduler: cosine
     workers: 8

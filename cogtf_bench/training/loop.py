@@ -4,8 +4,9 @@
 optional per-epoch scheduler, validation every epoch, a CSV log (and TensorBoard event files when
 the ``tensorboard`` package is importable), plain progress lines, and a checkpoint per epoch:
 
-- ``<out_dir>/last.pt`` after every epoch, ``<out_dir>/best.pt`` when the validation loss is the
-  lowest so far, both written atomically;
+- ``<out_dir>/last.pt`` after every epoch, ``<out_dir>/best.pt`` when the validation metric
+  ``Task.select`` (default the loss; the waypoint L1 ``wp`` for waypoint models, as both released
+  codes choose) is the lowest so far, both written atomically;
 - ``<out_dir>/metrics.csv``: one row per epoch (rewritten atomically from the checkpoint's history,
   so a resumed run's CSV has no duplicate or missing rows).
 
@@ -15,7 +16,8 @@ Checkpoint contents (a ``torch.save`` dict)::
     model           state dict (frozen auxiliary networks included)
     optimizer, scheduler, scaler   their state dicts (scheduler None when ``scheduler: none``)
     epoch           epochs completed; global_step: optimiser steps taken
-    best_val_loss, val_loss        lowest validation loss so far, and this epoch's
+    best_val_loss, val_loss        lowest value of the selection metric so far, this epoch's loss
+    selection       the validation metric best.pt is chosen by (``Task.select``)
     history         the metrics.csv rows
     rng             python / numpy / torch / cuda generator states (checkpoint.rng_states)
     seed, training_config          the data-order seed and the TrainingConfig mapping
@@ -59,6 +61,7 @@ from cogtf_bench.training.checkpoint import (
     environment_info,
     load_training_checkpoint,
     rng_states,
+    seed_worker,
     set_rng_states,
 )
 from cogtf_bench.training.config import TrainingConfig
@@ -91,6 +94,7 @@ class Task:
     check: an invariant asserted before training and after every epoch (frozen networks).
     identity: stored in the checkpoint; a resumed run must match it (agent, profile, config).
     metadata: stored under the checkpoint's ``metadata``.
+    select: the validation term (a key of ``terms``) that picks ``best.pt``, lower is better.
     """
 
     name: str
@@ -103,6 +107,7 @@ class Task:
     check: Callable[[nn.Module], None] | None = None
     identity: dict[str, Any] = field(default_factory=dict)
     metadata: dict[str, Any] = field(default_factory=dict)
+    select: str = "loss"
 
 
 @dataclass
@@ -122,6 +127,7 @@ class TrainResult:
     epoch_seconds: float
     device: str
     model: nn.Module | None = None
+    selection: str = "loss"
 
 
 def resolve_device(name: str, local_rank: int = 0) -> torch.device:
@@ -201,6 +207,7 @@ def make_loader(
         pin_memory=device.type == "cuda",
         drop_last=drop_last,
         generator=torch.Generator().manual_seed(seed + epoch),
+        worker_init_fn=seed_worker if config.workers else None,
     )
 
 
@@ -269,6 +276,14 @@ def _global_sums(
     return dict(zip(keys, packed[:-1], strict=True)), int(packed[-1].item())
 
 
+def autocast_settings(config: TrainingConfig, device: torch.device) -> tuple[torch.dtype, bool]:
+    """(dtype, enabled) of the training autocast: float16 on CUDA with ``amp``, bfloat16 on the
+    CPU with ``bf16``; off otherwise."""
+    if device.type == "cuda":
+        return torch.float16, config.amp
+    return torch.bfloat16, config.bf16 and device.type == "cpu"
+
+
 @torch.no_grad()
 def validate(
     task: Task, config: TrainingConfig, device: torch.device, use_amp: bool
@@ -284,7 +299,8 @@ def validate(
         if config.max_val_batches and i >= config.max_val_batches:
             break
         batch = to_device(batch, device)
-        with torch.autocast(device.type, dtype=torch.float16, enabled=use_amp):
+        dtype, _ = autocast_settings(config, device)
+        with torch.autocast(device.type, dtype=dtype, enabled=use_amp):
             outputs, terms = task.step(model, batch)
         n = batch_size_of(batch)
         count += n
@@ -334,8 +350,9 @@ def _fit(task, config, out_dir, device, resume, seed, log) -> TrainResult:
     params = [p for p in model.parameters() if p.requires_grad]
     optimizer = make_optimizer(config, params)
     scheduler = make_scheduler(config, optimizer, epochs)
-    use_amp = config.amp and device_.type == "cuda"  # float16 autocast is for GPUs only
-    scaler = torch.amp.GradScaler(device_.type, enabled=use_amp)
+    amp_dtype, use_amp = autocast_settings(config, device_)
+    # Loss scaling is for float16 only: bfloat16 has float32's exponent range.
+    scaler = torch.amp.GradScaler(device_.type, enabled=use_amp and amp_dtype == torch.float16)
     if task.check:
         task.check(model)
 
@@ -392,7 +409,7 @@ def _fit(task, config, out_dir, device, resume, seed, log) -> TrainResult:
             if i >= n_steps:
                 break
             batch = to_device(batch, device_)
-            with torch.autocast(device_.type, dtype=torch.float16, enabled=use_amp):
+            with torch.autocast(device_.type, dtype=amp_dtype, enabled=use_amp):
                 _, terms = task.step(net, batch)
             optimizer.zero_grad(set_to_none=True)
             scaler.scale(terms["loss"]).backward()
@@ -434,8 +451,11 @@ def _fit(task, config, out_dir, device, resume, seed, log) -> TrainResult:
             rates.append(row["samples_per_second"])
             durations.append(epoch_seconds)
             history.append(row)
-            is_best = val["loss"] < best_val
-            best_val = min(best_val, val["loss"])
+            if task.select not in val:
+                raise ConfigError(f"{task.name}: no validation term {task.select!r} to select "
+                                  f"best.pt by (terms: {', '.join(sorted(val))})")  # fmt: skip
+            is_best = val[task.select] < best_val
+            best_val = min(best_val, val[task.select])
             payload = {
                 "format": CHECKPOINT_FORMAT,
                 **task.identity,
@@ -447,6 +467,7 @@ def _fit(task, config, out_dir, device, resume, seed, log) -> TrainResult:
                 "global_step": step,
                 "best_val_loss": best_val,
                 "val_loss": val["loss"],
+                "selection": task.select,
                 "history": history,
                 "rng": rng_states(),
                 "seed": seed,
@@ -494,4 +515,5 @@ def _fit(task, config, out_dir, device, resume, seed, log) -> TrainResult:
         epoch_seconds=sum(durations) / len(durations) if durations else math.nan,
         device=str(device_),
         model=model,
+        selection=task.select,
     )
