@@ -46,6 +46,7 @@ from cogtf_bench.planning.road_option import RoadOption
 from cogtf_bench.planning.route_files import RouteDefinition, load_route_set
 from cogtf_bench.sensors.scene import StaticScene
 from cogtf_bench.sensors.suite import SensorSuite, choose_weather
+from cogtf_bench.world.body import SumoEgoBody
 from cogtf_bench.world.ego import EgoState, KinematicBicycle
 from cogtf_bench.world.layout import StaticLayout
 from cogtf_bench.world.road_network import JUNCTION, OFF_ROAD, RoadNetwork
@@ -223,6 +224,7 @@ class CogTFEnv(gym.Env):
         self.scenarios = ScenarioPlayer(
             self.sim, self._scenarios.get(route_id, []), world_rng, self.network
         )
+        self.body = SumoEgoBody(self.sim, self.network, self.layout, cfg.ego, self.scenarios)
         self._route_link = {lane_id: link for _, _, link, lane_id in route.stop_lines}
         self._front = self._front_of(self.ego)
         self._actors = self.sim.nearby_actors()
@@ -242,14 +244,18 @@ class CogTFEnv(gym.Env):
         cfg = self.config
         ego = self.ego
         steer += self.scenarios.steer_noise()
+        before = (ego.x, ego.y, ego.yaw)
         before_x, before_y = ego.x, ego.y
         progress_before = self.criteria.progress.progress_m
         self.bicycle.step(ego, steer, throttle, brake, cfg.step_length)
+        self.body.resolve(ego, before, self._actors, cfg.step_length)  # rigid contact
         try:
             self.sim.move_ego(ego.x, ego.y, ego.yaw)
+            self.body.occupy(ego)
             self.sim.step()
             actors = self.sim.nearby_actors().extended(self.scenarios.props())
             self._actors = actors
+            self.body.hold(ego, actors, self.sim.time)
             crossings = self._stop_line_crossings()
             self.scenarios.step(self.criteria.route_index)
             self.traffic.maintain((ego.x, ego.y))

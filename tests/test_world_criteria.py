@@ -147,7 +147,7 @@ def test_driving_against_traffic_counts_as_outside_route_lanes(env):
 
 def test_leaving_the_route_by_30_m_ends_it_as_a_deviation(env):
     env.reset(seed=0)
-    env.ego.yaw = math.pi / 2
+    env.ego.yaw = math.pi  # back west along the road: north, a building stops the car
     info = hold(env, [0.0, 1.0, 0.0], 400)
     assert info["route_record"]["status"] == "Failed - Agent deviated from the route"
     assert info["route_record"]["infractions"]["route_dev"]

@@ -81,6 +81,7 @@ class _ScriptedActor:
     speed: float
     start_time: float
     cumulative: np.ndarray = field(init=False)
+    paused: bool = False  # hit by the ego: stands still (its script's clock stops)
 
     def __post_init__(self) -> None:
         steps = np.hypot(*np.diff(self.path, axis=0).T) if len(self.path) > 1 else np.zeros(0)
@@ -260,9 +261,23 @@ class ScenarioPlayer:
         )
         self.active.append(actor_id)
 
+    def is_prop(self, actor_id: str) -> bool:
+        """Whether ``actor_id`` is a static prop of this player (not a SUMO actor)."""
+        return any(prop_id == actor_id for prop_id, _ in self._props)
+
+    def set_paused(self, actor_id: str, paused: bool) -> bool:
+        """Stop (or restart) a scripted actor where it is; False if it is not scripted."""
+        for actor in self._scripted:
+            if actor.actor_id == actor_id:
+                actor.paused = paused
+                return True
+        return False
+
     def _move_scripted(self) -> None:
         remaining = []
         for actor in self._scripted:
+            if actor.paused:  # its clock stops: it resumes from here when released
+                actor.start_time += self.sim.step_length
             pose = actor.pose(self.sim.time)
             if pose is None:  # finished its crossing: leave it standing at the far end
                 pose = (

@@ -43,6 +43,9 @@ EGO_ID = "ego"
 # criteria see (cogtf_bench/world/scenarios.py).
 HIDDEN_PREFIX = "hidden_"
 EGO_TYPE = "ego_type"
+SHADOW_TYPE = "ego_shadow_type"  # the ego's shadows on further lanes (world/occupancy.py)
+# SUMO's default speed mode (all checks on): restored when a held vehicle is released.
+DEFAULT_SPEED_MODE = 31
 
 
 class SimulationError(RuntimeError):
@@ -175,6 +178,7 @@ class SumoSimulation:
         self._api: Any = None
         self._connection_label = f"cogtf-{id(self)}"
         self._type_dims: dict[str, tuple[float, float, float, int]] = {}
+        self._held: dict[str, float] = {}  # held actor -> speed mode (vehicle) or speed (person)
         self.time = 0.0
 
     # ----------------------------------------------------------------------------- lifecycle
@@ -194,6 +198,8 @@ class SumoSimulation:
         raise ValueError(f"unknown SUMO backend {self.backend!r}; use 'libsumo' or 'traci'")
 
     def _command_line(self, seed: int) -> list[str]:
+        # SUMO refuses an option given twice: a user's extra argument replaces our default.
+        lateral = () if "--lateral-resolution" in self.extra_args else ("--lateral-resolution", "0")
         return [
             sumo_binary("sumo"),
             "--net-file", str(self.net_path),
@@ -209,7 +215,7 @@ class SumoSimulation:
             "--collision.check-junctions", "false",
             "--pedestrian.model", "striping",
             "--default.speeddev", "0.1",
-            "--lateral-resolution", "0",
+            *lateral,
             *self.extra_args,
         ]  # fmt: skip
 
@@ -247,6 +253,7 @@ class SumoSimulation:
             raise SimulationError(f"SUMO failed to start on {self.net_path}: {error}") from error
         self.time = 0.0
         self._type_dims = {}
+        self._held = {}
         self._define_vehicle_types()
 
     def close(self) -> None:
@@ -293,6 +300,7 @@ class SumoSimulation:
         api.vehicletype.setLength(EGO_TYPE, length)
         api.vehicletype.setWidth(EGO_TYPE, width)
         api.vehicletype.setHeight(EGO_TYPE, height)
+        api.vehicletype.copy(EGO_TYPE, SHADOW_TYPE)
         api.route.add("ego_route", [edge_id])
         api.vehicle.add(EGO_ID, "ego_route", typeID=EGO_TYPE, depart="now")
         api.vehicle.setSpeedMode(EGO_ID, 0)
@@ -307,6 +315,11 @@ class SumoSimulation:
             [_VAR_POSITION, _VAR_ANGLE, _VAR_SPEED],
         )
         self._ego_length = length
+
+    @property
+    def shadow_type(self) -> str:
+        """The vehicle type of the ego's shadows (the ego's dimensions)."""
+        return SHADOW_TYPE
 
     def move_ego(self, x: float, y: float, yaw: float) -> None:
         """Place the ego's twin with its bounding-box centre at (x, y) m and heading ``yaw`` rad."""
@@ -328,6 +341,48 @@ class SumoSimulation:
         front_x = x + 0.5 * length * math.cos(yaw)
         front_y = y + 0.5 * length * math.sin(yaw)
         api.vehicle.moveToXY(vehicle_id, "", 0, front_x, front_y, yaw_to_sumo_angle(yaw), 2)
+
+    def place_front(
+        self, vehicle_id: str, edge_id: str, lane_index: int, x: float, y: float, yaw: float
+    ) -> None:
+        """Move a vehicle's front bumper to (x, y) m heading ``yaw``, on the hinted lane."""
+        try:
+            self.api.vehicle.moveToXY(
+                vehicle_id, edge_id, lane_index, x, y, yaw_to_sumo_angle(yaw), 2
+            )
+        except Exception as error:
+            raise SimulationError(f"SUMO could not move {vehicle_id}: {error}") from error
+
+    def hold_vehicle(self, vehicle_id: str) -> None:
+        """Stop a SUMO-driven vehicle at once and keep it standing (it was hit: a rigid body
+        does not drive on through the ego) until :meth:`release_vehicle`."""
+        api = self.api
+        if vehicle_id not in self._held:
+            self._held[vehicle_id] = api.vehicle.getSpeedMode(vehicle_id)
+            api.vehicle.setSpeedMode(vehicle_id, 0)  # no deceleration bound: stop this step
+        api.vehicle.setSpeed(vehicle_id, 0.0)
+
+    def release_vehicle(self, vehicle_id: str) -> None:
+        """Give a held vehicle back to SUMO's driver model (no-op if it has left)."""
+        mode = self._held.pop(vehicle_id, None)
+        api = self.api
+        if mode is None or vehicle_id not in api.vehicle.getIDList():
+            return
+        api.vehicle.setSpeedMode(vehicle_id, int(mode))
+        api.vehicle.setSpeed(vehicle_id, -1.0)
+
+    def hold_person(self, person_id: str) -> None:
+        """Stop a SUMO pedestrian where it stands (it was hit) until :meth:`release_person`."""
+        api = self.api
+        if person_id not in self._held:
+            self._held[person_id] = api.person.getMaxSpeed(person_id)
+            api.person.setSpeed(person_id, 0.0)
+
+    def release_person(self, person_id: str) -> None:
+        """Let a held pedestrian walk on at its own speed (no-op if it has left)."""
+        speed = self._held.pop(person_id, None)
+        if speed is not None and person_id in self.api.person.getIDList():
+            self.api.person.setSpeed(person_id, speed)
 
     def place_person(self, person_id: str, x: float, y: float, yaw: float) -> None:
         """Move a (scripted) pedestrian to (x, y) m facing ``yaw``, anywhere (keepRoute=2)."""
