@@ -45,6 +45,7 @@ from cogtf_bench.world.simulation import KIND_PEDESTRIAN, ActorSnapshot
 DT = 0.05  # s per simulation step (20 Hz, DESIGN.md §3)
 YELLOW_SIGNALS = frozenset("yY")
 TURN_OPTIONS = (int(RoadOption.LEFT), int(RoadOption.RIGHT))
+CHANGE_OPTIONS = (int(RoadOption.CHANGE_LANE_LEFT), int(RoadOption.CHANGE_LANE_RIGHT))
 
 
 @dataclass(frozen=True)
@@ -74,6 +75,10 @@ class ExpertConfig:
     Deadlock: after ``deadlock_time`` s standing for a stationary vehicle, re-check with
     ``deadlock_margin`` (tighter) and no prediction; creep at ``creep_speed`` if clear, for the
     next ``creep_distance`` m of route.
+
+    Lane changes: a stop that would leave the ego standing across two lanes (its centre between
+    a change's start and ``lane_change_margin`` m plus half a car past its end) waits before the
+    change instead (:meth:`ExpertAgent._whole_lane_change`).
     """
 
     target_speed: float = 7.0
@@ -105,6 +110,7 @@ class ExpertConfig:
     deadlock_margin: float = -0.2
     creep_speed: float = 2.0
     creep_distance: float = 10.0
+    lane_change_margin: float = 2.0
 
     def validate(self) -> None:
         for name in ("target_speed", "turn_speed", "aim_distance", "comfort_deceleration",
@@ -163,6 +169,7 @@ class ExpertAgent(Agent):
         cfg = self.config
         self.route = route
         self._index = 0
+        self._changing = np.isin(route.road_options, CHANGE_OPTIONS)
         self._turn_pid = WindowPID(cfg.steer_pid, cfg.pid_window)
         self._speed_pid = WindowPID(cfg.speed_pid, cfg.pid_window)
         self._time = 0.0
@@ -216,6 +223,8 @@ class ExpertAgent(Agent):
 
         stops = [h.distance for h in (light, vehicle, pedestrian) if h is not None]
         free = min(stops) if stops else math.inf
+        if stops:
+            free = self._whole_lane_change(free, station, speed)
         desired = cruise
         if stops:
             desired = min(cruise, math.sqrt(2.0 * cfg.comfort_deceleration * max(free, 0.0)))
@@ -311,6 +320,37 @@ class ExpertAgent(Agent):
             (x - route.points[i, 0]) * tangent[0] + (y - route.points[i, 1]) * tangent[1]
         ) / max(float(np.hypot(*tangent)), 1e-6)
         return float(route.cumulative[i] + offset)
+
+    def _whole_lane_change(self, free: float, station: float, speed: float) -> float:
+        """The stop distance (m, from the front bumper), moved back to where the next lane
+        change begins when stopping there would leave the ego standing across two lanes.
+
+        A stop whose centre falls between a lane change's start and its end (plus half a car and
+        ``lane_change_margin`` m for the body to straighten) waits before the change instead,
+        unless the ego has already begun it or cannot stop comfortably before it.
+        """
+        route = self.route
+        centre_stop = station + free
+        changing = self._changing
+        lo = max(0, self._index - 1)
+        hi = int(np.searchsorted(route.cumulative, centre_stop, side="right"))
+        ahead = np.flatnonzero(changing[lo:hi])
+        if not len(ahead):
+            return free
+        start = lo + int(ahead[0])
+        end = start
+        while end + 1 < len(route) and changing[end + 1]:
+            end += 1
+        start_m = float(route.cumulative[start])
+        end_m = (
+            float(route.cumulative[end]) + 0.5 * self.ego.length + self.config.lane_change_margin
+        )
+        if station > start_m + 0.5 or centre_stop >= end_m:
+            return free  # already changing (finish it), or the stop lies beyond the change
+        before = start_m - station
+        if speed * speed > 2.0 * self.ego.max_deceleration * max(before, 0.0) * 0.8:
+            return free  # too late to wait before it
+        return min(free, before)
 
     def _in_turn(self) -> bool:
         """Whether a LEFT/RIGHT option or a sharp bend lies near the ego on the route."""

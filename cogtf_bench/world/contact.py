@@ -35,6 +35,8 @@ from cogtf_bench.world.simulation import KIND_PEDESTRIAN, ActorSnapshot
 SKIN = 0.05  # m: how far the ego's box may rest inside what it touches
 MAX_PUSH = 0.5  # m per step: a push-out never teleports the ego
 CONTACT_RANGE = 12.0  # m: actors farther than this cannot touch the ego (longest bus + ego)
+_LONGEST_HALF_DIAGONAL = 6.5  # m: a 12 m bus's, plus a margin
+_NONE = np.zeros(0, dtype=np.int64)
 _BISECTIONS = 8  # the contact point to 1/256 of a step (< 1 cm at 20 m/s)
 
 
@@ -64,10 +66,13 @@ def _within_reach(actors: ActorSnapshot, x: float, y: float, radius: float) -> n
     """Indices of actors whose bounding circle reaches the circle of ``radius`` m round (x, y):
     the only ones whose boxes can touch the ego's (the box test is the costly part)."""
     if not len(actors):
-        return np.zeros(0, dtype=np.int64)
+        return _NONE
     boxes = actors.boxes
+    d2 = (boxes[:, 0] - x) ** 2 + (boxes[:, 1] - y) ** 2
+    if d2.min() > (radius + _LONGEST_HALF_DIAGONAL) ** 2:
+        return _NONE  # the usual case, in three array operations
     reach = radius + np.hypot(boxes[:, 3], boxes[:, 4])
-    return np.flatnonzero((boxes[:, 0] - x) ** 2 + (boxes[:, 1] - y) ** 2 <= reach * reach)
+    return np.flatnonzero(d2 <= reach * reach)
 
 
 class EgoContact:
@@ -98,20 +103,23 @@ class EgoContact:
         self.max_push = max_push
         self.blocked = False  # whether the last resolve() cut or pushed the ego
 
-    def _solid(self, actors: ActorSnapshot, x: float, y: float) -> np.ndarray:
-        """(M, 5) boxes of the solid obstacles near (x, y): static ones and vehicles."""
-        reach = CONTACT_RANGE
+    def _solid(
+        self, actors: ActorSnapshot, state: EgoState, before: tuple[float, float, float]
+    ) -> np.ndarray:
+        """(M, 5) boxes of the solid obstacles (static ones and vehicles) that the ego's core
+        can meet on its way from ``before`` to ``state``."""
+        bx, by, _ = before
         hl, hw = self._core
-        query = (x, y, 0.0, hl + reach, hw + reach)
-        rows = [self._static_boxes[list(self._static_overlapping(query))]]
-        if len(actors):
-            boxes = actors.boxes
-            near = (
-                (np.abs(boxes[:, 0] - x) < reach)
-                & (np.abs(boxes[:, 1] - y) < reach)
-                & (actors.kinds != KIND_PEDESTRIAN)
-            )
-            rows.append(boxes[near])
+        step = math.hypot(state.x - bx, state.y - by)
+        # A box round both poses (the step turns the ego by a few degrees at most).
+        swept = (0.5 * (state.x + bx), 0.5 * (state.y + by), state.yaw,
+                 hl + 0.5 * step + 0.5, hw + 0.5)  # fmt: skip
+        rows = [self._static_boxes[list(self._static_overlapping(swept))]]
+        near = _within_reach(actors, swept[0], swept[1], math.hypot(swept[3], swept[4]))
+        near = near[actors.kinds[near] != KIND_PEDESTRIAN]
+        if len(near):
+            boxes = actors.boxes[near]
+            rows.append(boxes[boxes_overlap_many(swept, boxes)])
         return np.concatenate(rows) if len(rows) > 1 else rows[0]
 
     def _core_touches(self, state: EgoState, actors: ActorSnapshot) -> bool:
@@ -124,11 +132,9 @@ class EgoContact:
 
     def _depth(self, solid: np.ndarray, x: float, y: float, yaw: float) -> float:
         """The deepest overlap (m) of the ego's core at (x, y, yaw) with ``solid``."""
-        if not len(solid):
-            return 0.0
         core = (x, y, yaw, *self._core)
-        hits = np.flatnonzero(boxes_overlap_many(core, solid))
-        return max((penetration(core, tuple(solid[i]))[0] for i in hits), default=0.0)
+        # Few boxes (the usual one or two): the scalar test is cheaper than numpy's.
+        return max((penetration(core, tuple(box))[0] for box in solid.tolist()), default=0.0)
 
     def resolve(
         self, state: EgoState, before: tuple[float, float, float], actors: ActorSnapshot,
@@ -139,7 +145,7 @@ class EgoContact:
         self.blocked = False
         if not self._core_touches(state, actors):
             return False  # the hot path: nothing solid under the ego
-        solid = self._solid(actors, state.x, state.y)
+        solid = self._solid(actors, state, before)
         depth = self._depth(solid, state.x, state.y, state.yaw)
         if depth <= 0.0:
             return False
@@ -172,8 +178,8 @@ class EgoContact:
         """Move the ego out of what overlaps its core, along each overlap's shortest way."""
         core = (state.x, state.y, state.yaw, *self._core)
         push_x = push_y = 0.0
-        for i in np.flatnonzero(boxes_overlap_many(core, solid)):
-            depth, ux, uy = penetration(core, tuple(solid[i]))
+        for box in solid.tolist():
+            depth, ux, uy = penetration(core, tuple(box))
             push_x += depth * ux
             push_y += depth * uy
         norm = math.hypot(push_x, push_y)

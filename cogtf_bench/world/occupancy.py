@@ -74,6 +74,8 @@ class LaneOccupancy:
         :meth:`SumoSimulation.move_ego` with the same pose)."""
         c, s = math.cos(yaw), math.sin(yaw)
         network = self.network
+        if not self._shadows and self._one_lane(x, y, c, s):
+            return  # the usual case: the four corners on one lane (or off the lanes)
         front_most: dict[int, tuple[float, float, float]] = {}  # lane -> (forward, x, y)
         for fx, fy in self._offsets:
             px, py = x + c * fx - s * fy, y + s * fx + c * fy
@@ -99,6 +101,17 @@ class LaneOccupancy:
                 self._remove(lane)
         for lane, (_, px, py) in front_most.items():
             self._place(lane, px, py)
+
+    def _one_lane(self, x: float, y: float, c: float, s: float) -> bool:
+        """Whether the footprint's corners all lie on one lane (or none on a lane)."""
+        hl, hw = self._offsets[0]
+        lane_at = self.network.lane_at
+        first = lane_at(x + c * hl - s * hw, y + s * hl + c * hw)
+        for fx, fy in ((hl, -hw), (-hl, hw), (-hl, -hw)):
+            lane = lane_at(x + c * fx - s * fy, y + s * fx + c * fy)
+            if lane != first and (lane >= 0 or first >= 0):
+                return False
+        return True
 
     def _place(self, lane_index: int, px: float, py: float) -> None:
         lane = self.network.lanes[lane_index]
