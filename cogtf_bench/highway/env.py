@@ -45,7 +45,7 @@ from cogtf_bench.highway.routes import (
     load_highway_routes,
 )
 from cogtf_bench.highway.scene import HighwayScene
-from cogtf_bench.highway.traffic import HighwayWorld, highway_keys
+from cogtf_bench.highway.traffic import HighwayEgoBody, HighwayWorld, highway_keys
 from cogtf_bench.planning.dense_route import DenseRoute
 from cogtf_bench.planning.road_option import RoadOption
 from cogtf_bench.sensors.suite import SensorSuite, choose_weather
@@ -196,6 +196,7 @@ class HighwayCogTFEnv(gym.Env):
         )
         self.ego = EgoState(start_x, start_y, start_yaw)
         self.world.start(traffic_seed, start_x, start_y, start_yaw)
+        self.body = HighwayEgoBody(self.scene, 0.5 * cfg.ego.length, 0.5 * cfg.ego.width)
         for _ in range(int(round(cfg.warmup / cfg.step_length))):
             self.world.ego.set_pose(start_x, start_y, start_yaw, 0.0)
             self.world.step(cfg.step_length, self._spawn_probability)
@@ -222,9 +223,11 @@ class HighwayCogTFEnv(gym.Env):
         self._step_count += 1
         cfg = self.config
         ego = self.ego
+        before = (ego.x, ego.y, ego.yaw)
         before_x, before_y = ego.x, ego.y
         progress_before = self.criteria.progress.progress_m
         self.bicycle.step(ego, steer, throttle, brake, cfg.step_length)
+        self.body.resolve(ego, before, self._actors, cfg.step_length)  # rigid contact
         self.world.ego.set_pose(ego.x, ego.y, ego.yaw, ego.speed)
         self.world.step(cfg.step_length, self._spawn_probability)
         self._time += cfg.step_length

@@ -17,10 +17,13 @@ import numpy as np
 from highway_env import utils as he_utils
 from highway_env.envs.intersection_env import ContinuousIntersectionEnv
 from highway_env.envs.roundabout_env import RoundaboutEnv
+from highway_env.road.regulation import RegulatedRoad
 from highway_env.vehicle.kinematics import Vehicle
 
 from cogtf_bench.highway.frames import heading_to_yaw, to_highway, to_world, yaw_to_heading
-from cogtf_bench.highway.routes import ROUNDABOUT_ARMS
+from cogtf_bench.highway.routes import RING_NODES, ROUNDABOUT_ARMS
+from cogtf_bench.world.contact import EgoContact
+from cogtf_bench.world.ego import EgoState
 from cogtf_bench.world.simulation import KIND_VEHICLE, VEHICLE_TYPE_BY_NAME, ActorSnapshot
 
 SCENARIO_CLASSES = {"intersection": ContinuousIntersectionEnv, "roundabout": RoundaboutEnv}
@@ -71,6 +74,71 @@ class MirroredEgo(Vehicle):
         return positions, [self.heading] * len(positions)
 
 
+def _predicted(vehicle: Any, times: np.ndarray) -> tuple[list, list]:
+    """highway-env's constant-speed prediction along the vehicle's route; a straight line where
+    that route names a lane its next road lacks (highway-env's roundabout exits have one lane
+    where the ring has two, and its route walk then fails)."""
+    try:
+        return vehicle.predict_trajectory_constant_speed(times)
+    except IndexError:
+        direction = np.array([math.cos(vehicle.heading), math.sin(vehicle.heading)])
+        positions = [vehicle.position + direction * vehicle.speed * float(t) for t in times]
+        return positions, [vehicle.heading] * len(times)
+
+
+class _RoundaboutRoad(RegulatedRoad):
+    """highway-env's ``RegulatedRoad`` with a prediction that survives its roundabout's routes."""
+
+    @staticmethod
+    def is_conflict_possible(v1: Any, v2: Any, horizon: int = 3, step: float = 0.25) -> bool:
+        times = np.arange(step, horizon, step)
+        positions_1, headings_1 = _predicted(v1, times)
+        positions_2, headings_2 = _predicted(v2, times)
+        for p1, h1, p2, h2 in zip(positions_1, headings_1, positions_2, headings_2, strict=False):
+            if np.linalg.norm(p2 - p1) > v1.LENGTH:
+                continue
+            if he_utils.rotated_rectangles_intersect(
+                (p1, 1.5 * v1.LENGTH, 0.9 * v1.WIDTH, h1), (p2, 1.5 * v2.LENGTH, 0.9 * v2.WIDTH, h2)
+            ):
+                return True
+        return False
+
+
+def _yield_at_roundabout_entries(env: RoundaboutEnv) -> None:
+    """Give the roundabout's traffic the rule road users follow there: entering vehicles yield
+    to those on the ring. highway-env's roundabout road has no regulation (its IDM vehicles
+    drive into the ring whoever comes); its intersection's ``RegulatedRoad`` does this with lane
+    priorities, so the roundabout gets one too, the ring's lanes ranking above the entries'.
+    A background vehicle whose predicted path meets a ring vehicle's (the ego's included) then
+    stops until the way is clear; the ego itself is never made to yield (the agent drives it)."""
+    road = env.road
+    for start, ends in road.network.graph.items():
+        for end, lanes in ends.items():
+            for lane in lanes:
+                lane.priority = 1 if start in RING_NODES and end in RING_NODES else 0
+    regulated = _RoundaboutRoad(network=road.network, vehicles=road.vehicles,
+                              obstacles=road.objects, np_random=road.np_random,
+                              record_history=road.record_history)  # fmt: skip
+    for vehicle in regulated.vehicles:
+        vehicle.road = regulated
+    env.road = regulated
+
+
+class HighwayEgoBody:
+    """The ego as a rigid body in highway-env (:mod:`cogtf_bench.world.contact`): roadside
+    objects and vehicles stop it. highway-env stops the vehicles that touch it by itself (they
+    are marked crashed and brake to a standstill)."""
+
+    def __init__(self, scene: Any, half_length: float, half_width: float) -> None:
+        self.contact = EgoContact(half_length, half_width, scene.overlapping, scene.layout_boxes)
+
+    def resolve(
+        self, ego: EgoState, before: tuple[float, float, float], actors: ActorSnapshot, dt: float
+    ) -> bool:
+        """Cut the ego's last move at what it hit; True if it was stopped."""
+        return self.contact.resolve(ego, before, actors, dt)
+
+
 class HighwayWorld:
     """One highway-env scenario: its road network and traffic, with the ego mirrored in.
 
@@ -105,6 +173,8 @@ class HighwayWorld:
     def start(self, seed: int, x: float, y: float, yaw: float) -> None:
         """Build the scenario's traffic with ``seed`` and put the ego at world pose (x, y, yaw)."""
         self.env.reset(seed=seed)
+        if self.scenario == "roundabout":
+            _yield_at_roundabout_entries(self.env)
         road = self.env.road
         self.network = road.network
         # highway-env placed its own controlled vehicle: ours replaces it.

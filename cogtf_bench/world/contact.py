@@ -124,7 +124,7 @@ class EgoContact:
 
     def _core_touches(self, state: EgoState, actors: ActorSnapshot) -> bool:
         core = (state.x, state.y, state.yaw, *self._core)
-        if self._static_overlapping(core):
+        if len(self._static_overlapping(core)):
             return True
         near = _within_reach(actors, state.x, state.y, self._radius)
         near = near[actors.kinds[near] != KIND_PEDESTRIAN]
