@@ -129,3 +129,45 @@ def test_stops_for_a_pedestrian_on_its_lane(straight_env):
     actions = agent.last_decision
     assert actions["brake"] > 0 and actions["throttle"] == 0
     assert np.isfinite(actions["hazard_distance"])
+
+
+def _standing_lanes(lane_change_margin):
+    """Town05 Short route 5 changes lanes right at 19–34 m; a car stands in the target lane just
+    past the change. The lanes under the ego's four corners whenever it stands still."""
+    env = CogTFEnv("Town05Short", config={**NO_TRAFFIC, "sensors": {"observations": []}})
+    try:
+        observation, info = env.reset(seed=0, options={"route": "5"})
+        route, network = env.route, env.network
+        changing = np.flatnonzero(np.isin(route.road_options, (4, 5)))
+        assert len(changing) and changing[0] > 10, "route 5 no longer changes lanes early"
+        k = int(changing[-1]) + 2  # just past the change's end
+        lane_index, position, _ = network.nearest_lane(*route.points[k], route.yaw[k])
+        lane = network.lanes[lane_index]
+        api = env.sim.api
+        api.route.add("blocker_route", [lane.edge_id])
+        api.vehicle.add("blocker", "blocker_route", typeID="car_sedan",
+                        departLane=str(lane.lane_index), departPos=str(position + 4.7),
+                        departSpeed="0")  # fmt: skip
+        api.vehicle.setStop("blocker", lane.edge_id, position + 4.7, lane.lane_index, 1.0e6)
+        agent = ExpertAgent(ego=env.config.ego, lane_change_margin=lane_change_margin)
+        agent.setup(route)
+        hl, hw = 0.5 * env.config.ego.length, 0.5 * env.config.ego.width
+        standing = set()
+        for step in range(300):  # 15 s
+            observation, _, _, _, info = env.step(agent.run_step(observation, info["privileged"]))
+            ego = env.ego
+            if step > 20 and ego.speed < 0.05:
+                c, s = math.cos(ego.yaw), math.sin(ego.yaw)
+                standing |= {
+                    network.lane_at(ego.x + c * fx - s * fy, ego.y + s * fx + c * fy)
+                    for fx in (hl, -hl) for fy in (hw, -hw)
+                }  # fmt: skip
+        return standing
+    finally:
+        env.close()
+
+
+def test_waits_before_a_lane_change_rather_than_standing_across_two_lanes():
+    assert len(_standing_lanes(2.0)) == 1  # it stood, wholly on one lane
+    # The control: with the guard reaching nowhere it stops mid-change, across both lanes.
+    assert len(_standing_lanes(-100.0)) == 2

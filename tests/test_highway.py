@@ -252,3 +252,37 @@ def test_route_files_export(tmp_path):
     routes = load_route_set(tmp_path / "highway_intersection.xml")
     assert [p.name for p in paths] == ["highway_intersection.xml", "highway_roundabout.xml"]
     assert [r.id for r in routes] == make(INTERSECTION).route_ids
+
+
+def _merging_crashes(monkeypatch, regulated: bool) -> int:
+    """Crashes among 15 timings of a car entering the roundabout from the east while another
+    circulates towards the same merge point (highway-env's IDM vehicles, the ego far away)."""
+    from highway_env.vehicle.behavior import IDMVehicle
+
+    from cogtf_bench.highway import traffic
+
+    if not regulated:
+        monkeypatch.setattr(traffic, "_yield_at_roundabout_entries", lambda env: None)
+    world = traffic.HighwayWorld("roundabout", {}, 4.9, 2.12)
+    crashes = 0
+    for entering_at in (100.0, 105.0, 110.0, 115.0, 120.0):
+        for ring_at in (0.0, 5.0, 10.0):
+            world.start(0, 500.0, 500.0, 0.0)
+            road = world.env.road
+            road.vehicles = [world.ego]
+            entering = IDMVehicle.make_on_lane(road, ("eer", "ees", 0), entering_at, speed=8.0)
+            entering.plan_route_to("wxr")
+            circulating = IDMVehicle.make_on_lane(road, ("se", "ex", 1), ring_at, speed=8.0)
+            circulating.plan_route_to("nxr")
+            entering.target_speed = circulating.target_speed = 8.0
+            road.vehicles += [entering, circulating]
+            for _ in range(300):  # 15 s: both pass the merge point
+                world.step(0.05, 0.0)
+            crashes += entering.crashed or circulating.crashed
+    return crashes
+
+
+def test_roundabout_entries_yield_to_the_ring(monkeypatch):
+    assert _merging_crashes(monkeypatch, regulated=True) == 0
+    # The control: highway-env's own roundabout lets them drive into each other.
+    assert _merging_crashes(monkeypatch, regulated=False) >= 2

@@ -213,7 +213,9 @@ class ExpertAgent(Agent):
             self._stopped_for_vehicle = 0.0
             self._creep_until = station + cfg.creep_distance
         creeping = station < self._creep_until
-        vehicle = self._actor_hazard(actors, velocities, x, y, hazard_range, pedestrians=False,
+        vehicle = self._actor_hazard(actors, velocities, x, y,
+                                     self._lane_change_reach(hazard_range, station),
+                                     pedestrians=False,
                                      relaxed=creeping)  # fmt: skip
         pedestrian = self._actor_hazard(actors, velocities, x, y,
                                         hazard_range + cfg.pedestrian_extra_range,
@@ -320,6 +322,20 @@ class ExpertAgent(Agent):
             (x - route.points[i, 0]) * tangent[0] + (y - route.points[i, 1]) * tangent[1]
         ) / max(float(np.hypot(*tangent)), 1e-6)
         return float(route.cumulative[i] + offset)
+
+    def _lane_change_reach(self, hazard_range: float, station: float) -> float:
+        """The vehicle hazard range (m), stretched over a lane change that begins within it, so
+        that a queue just past the change is seen while the ego can still wait before it."""
+        route = self.route
+        hi = int(np.searchsorted(route.cumulative, station + hazard_range, side="right"))
+        ahead = np.flatnonzero(self._changing[self._index : hi])
+        if not len(ahead):
+            return hazard_range
+        end = self._index + int(ahead[-1])
+        while end + 1 < len(route) and self._changing[end + 1]:
+            end += 1
+        reach = float(route.cumulative[end]) - station + self.ego.length
+        return max(hazard_range, reach + self.config.lane_change_margin + self.config.vehicle_gap)
 
     def _whole_lane_change(self, free: float, station: float, speed: float) -> float:
         """The stop distance (m, from the front bumper), moved back to where the next lane

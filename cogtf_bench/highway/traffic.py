@@ -87,7 +87,11 @@ def _predicted(vehicle: Any, times: np.ndarray) -> tuple[list, list]:
 
 
 class _RoundaboutRoad(RegulatedRoad):
-    """highway-env's ``RegulatedRoad`` with a prediction that survives its roundabout's routes."""
+    """highway-env's ``RegulatedRoad`` with a prediction that survives its roundabout's routes,
+    checked 5 times a second (highway-env's 2 Hz notices a merging conflict too late at the
+    ring's short entries)."""
+
+    REGULATION_FREQUENCY = 5
 
     @staticmethod
     def is_conflict_possible(v1: Any, v2: Any, horizon: int = 3, step: float = 0.25) -> bool:
