@@ -276,12 +276,13 @@ def _merging_crashes(monkeypatch, regulated: bool) -> int:
             circulating.plan_route_to("nxr")
             entering.target_speed = circulating.target_speed = 8.0
             road.vehicles += [entering, circulating]
-            for _ in range(300):  # 15 s: both pass the merge point
+            for _ in range(160):  # 8 s: both reach the merge point by then
                 world.step(0.05, 0.0)
             crashes += entering.crashed or circulating.crashed
     return crashes
 
 
+@pytest.mark.slow
 def test_roundabout_entries_yield_to_the_ring(monkeypatch):
     assert _merging_crashes(monkeypatch, regulated=True) == 0
     # The control: highway-env's own roundabout lets them drive into each other.

@@ -168,4 +168,6 @@ def test_a_vehicle_the_ego_runs_into_stops_and_so_does_the_ego(make_env):
         if "collisions_vehicle" in events:
             speeds.append((ego.speed, float(actors.speeds[actors.ids.index("slow")])))
     assert events.count("collisions_vehicle") == 1
-    assert speeds and speeds[-1] == pytest.approx((0.0, 0.0), abs=1e-6)
+    # Both stand for the hold's 2 s after the hit (then the car drives on, and the ego after it).
+    assert len(speeds) > 30 and np.allclose(speeds[:30], 0.0)
+    assert any(v > 0.5 for _, v in speeds[45:])

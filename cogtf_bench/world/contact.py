@@ -198,10 +198,13 @@ class EgoContact:
 
 
 class ContactHolds:
-    """Stops the actors the ego hit, and lets them go ``hold_s`` seconds after the last contact.
+    """Stops the actors the ego hit for ``hold_s`` seconds from the first contact.
 
-    ``hold(ids, kinds, time)`` each step with the touched actors; ``stop(actor_id, kind)`` and
-    ``release(actor_id, kind)`` are the world's (SUMO's or highway-env's) ways to do it.
+    A hit vehicle stops rather than driving on through the ego; it is not held for as long as
+    it touches, since a vehicle that cannot move and an ego that cannot pass through it would
+    stand locked together for ever. Once let go it is not stopped again until it has been clear
+    of the ego for a step. ``stop(actor_id, kind)`` and ``release(actor_id, kind)`` are the
+    world's (SUMO's) ways to do it.
     """
 
     def __init__(
@@ -213,14 +216,20 @@ class ContactHolds:
         self._stop, self._release = stop, release
         self.hold_s = hold_s
         self.held: dict[str, tuple[int, float]] = {}  # id -> (kind, release time)
+        self._let_go: set[str] = set()  # released while still touching
 
     def update(self, ids: Sequence[str], kinds: Sequence[int], time: float) -> None:
-        """Hold ``ids`` (touched now) and release those untouched for ``hold_s`` s."""
+        """Stop the newly touched ``ids`` (touching now) and release holds older than
+        ``hold_s``."""
+        touching = set(ids)
+        self._let_go &= touching
         for actor_id, kind in zip(ids, kinds, strict=True):
-            if actor_id not in self.held:
+            if actor_id not in self.held and actor_id not in self._let_go:
                 self._stop(actor_id, int(kind))
-            self.held[actor_id] = (int(kind), time + self.hold_s)
+                self.held[actor_id] = (int(kind), time + self.hold_s)
         for actor_id, (kind, until) in list(self.held.items()):
-            if until < time:
+            if until <= time:
                 del self.held[actor_id]
                 self._release(actor_id, kind)
+                if actor_id in touching:
+                    self._let_go.add(actor_id)
