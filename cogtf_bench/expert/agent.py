@@ -78,7 +78,10 @@ class ExpertConfig:
 
     Lane changes: a stop that would leave the ego standing across two lanes (its centre between
     a change's start and ``lane_change_margin`` m plus half a car past its end) waits before the
-    change instead (:meth:`ExpertAgent._whole_lane_change`).
+    change instead (:meth:`ExpertAgent._whole_lane_change`). Crossings: waiting for a
+    pedestrian, the ego stops short of the pedestrian crossings at a junction's entry and exit
+    (the first and last ``crossing_depth`` m of the route's junction-internal lanes), where its
+    front has not reached them yet (:meth:`ExpertAgent._off_crossings`).
     """
 
     target_speed: float = 7.0
@@ -111,6 +114,7 @@ class ExpertConfig:
     creep_speed: float = 2.0
     creep_distance: float = 10.0
     lane_change_margin: float = 2.0
+    crossing_depth: float = 5.0
 
     def validate(self) -> None:
         for name in ("target_speed", "turn_speed", "aim_distance", "comfort_deceleration",
@@ -134,6 +138,25 @@ class _Hazard:
     distance: float
     actor_id: str
     actor_speed: float
+
+
+def _crossing_zones(route: DenseRoute, depth: float) -> np.ndarray:
+    """(N,) bool: the route points within ``depth`` m of the start or end of a junction (a run
+    of SUMO-internal lanes, ids starting with ':'), where SUMO puts its pedestrian crossings."""
+    internal = np.array([lane.startswith(":") for lane in route.lane_ids], dtype=bool)
+    zone = np.zeros(len(internal), dtype=bool)
+    edges = np.flatnonzero(np.diff(internal.astype(np.int8)))  # last index before a change
+    starts = [0] if len(internal) and internal[0] else []
+    starts += [int(i) + 1 for i in edges if internal[i + 1]]
+    for start in starts:
+        end = start
+        while end + 1 < len(internal) and internal[end + 1]:
+            end += 1
+        s0, s1 = route.cumulative[start], route.cumulative[end]
+        run = slice(start, end + 1)
+        metres = route.cumulative[run]
+        zone[run] = (metres <= s0 + depth) | (metres >= s1 - depth)
+    return zone
 
 
 class ExpertAgent(Agent):
@@ -170,6 +193,7 @@ class ExpertAgent(Agent):
         self.route = route
         self._index = 0
         self._changing = np.isin(route.road_options, CHANGE_OPTIONS)
+        self._crossing_zone = _crossing_zones(route, cfg.crossing_depth)
         self._turn_pid = WindowPID(cfg.steer_pid, cfg.pid_window)
         self._speed_pid = WindowPID(cfg.speed_pid, cfg.pid_window)
         self._time = 0.0
@@ -227,6 +251,8 @@ class ExpertAgent(Agent):
         free = min(stops) if stops else math.inf
         if stops:
             free = self._whole_lane_change(free, station, speed)
+            if pedestrian is not None and pedestrian.distance <= free:
+                free = self._off_crossings(free, station)
         desired = cruise
         if stops:
             desired = min(cruise, math.sqrt(2.0 * cfg.comfort_deceleration * max(free, 0.0)))
@@ -322,6 +348,27 @@ class ExpertAgent(Agent):
             (x - route.points[i, 0]) * tangent[0] + (y - route.points[i, 1]) * tangent[1]
         ) / max(float(np.hypot(*tangent)), 1e-6)
         return float(route.cumulative[i] + offset)
+
+    def _off_crossings(self, free: float, station: float) -> float:
+        """The stop distance (m, from the front bumper) for a pedestrian, moved back to where
+        the next pedestrian crossing begins when the ego would stand on it while it waits
+        (people cross round a car standing on their crossing, and SUMO's walk into it)."""
+        route = self.route
+        half = 0.5 * self.ego.length
+        front_now = station + half
+        front_stop = station + half + free
+        lo = int(np.searchsorted(route.cumulative, front_stop - self.ego.length))
+        hi = int(np.searchsorted(route.cumulative, front_stop, side="right"))
+        zone = np.flatnonzero(self._crossing_zone[lo:hi])
+        if not len(zone):
+            return free
+        first = lo + int(zone[0])
+        while first > 0 and self._crossing_zone[first - 1]:
+            first -= 1
+        start_m = float(route.cumulative[first]) - self.config.stop_line_margin
+        if start_m <= front_now:
+            return free  # already on (or at) it: stopping short of it is not possible
+        return min(free, start_m - front_now)
 
     def _lane_change_reach(self, hazard_range: float, station: float) -> float:
         """The vehicle hazard range (m), stretched over a lane change that begins within it, so
