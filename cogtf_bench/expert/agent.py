@@ -366,9 +366,9 @@ class ExpertAgent(Agent):
         while first > 0 and self._crossing_zone[first - 1]:
             first -= 1
         start_m = float(route.cumulative[first]) - self.config.stop_line_margin
-        if start_m <= front_now:
-            return free  # already on (or at) it: stopping short of it is not possible
-        return min(free, start_m - front_now)
+        if start_m < front_now - 0.5:
+            return free  # already on it: stopping short of it is not possible
+        return min(free, max(start_m - front_now, 0.0))
 
     def _lane_change_reach(self, hazard_range: float, station: float) -> float:
         """The vehicle hazard range (m), stretched over a lane change that begins within it, so

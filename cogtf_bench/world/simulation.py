@@ -214,6 +214,10 @@ class SumoSimulation:
             "--collision.action", "none",
             "--collision.check-junctions", "false",
             "--pedestrian.model", "striping",
+            # SUMO's pedestrians do not walk through a vehicle standing in their way (the ego
+            # waiting on a crossing); after 20 s they squeeze past, as people do, instead of
+            # standing there for SUMO's default 300 s while the ego waits for them.
+            "--pedestrian.striping.jamtime", "20",
             "--default.speeddev", "0.1",
             *lateral,
             *self.extra_args,
