@@ -179,6 +179,10 @@ class HighwayWorld:
         self.env.reset(seed=seed)
         if self.scenario == "roundabout":
             _yield_at_roundabout_entries(self.env)
+        else:
+            # Right of way checked 5 times a second (highway-env: 2), as at the roundabout: at
+            # 2 Hz a crossing car notices the ego it must yield to too late to stop.
+            self.env.road.REGULATION_FREQUENCY = _RoundaboutRoad.REGULATION_FREQUENCY
         road = self.env.road
         self.network = road.network
         # highway-env placed its own controlled vehicle: ours replaces it.
