@@ -81,7 +81,9 @@ class ExpertConfig:
     change instead (:meth:`ExpertAgent._whole_lane_change`). Crossings: waiting for a
     pedestrian, the ego stops short of the pedestrian crossings at a junction's entry and exit
     (the first and last ``crossing_depth`` m of the route's junction-internal lanes), where its
-    front has not reached them yet (:meth:`ExpertAgent._off_crossings`).
+    front has not reached them yet (:meth:`ExpertAgent._off_crossings`). Unsignalised
+    junctions: the vehicle hazard range reaches ``junction_margin`` m past a junction that
+    begins within it (:meth:`ExpertAgent._junction_reach`).
     """
 
     target_speed: float = 7.0
@@ -115,6 +117,7 @@ class ExpertConfig:
     creep_distance: float = 10.0
     lane_change_margin: float = 2.0
     crossing_depth: float = 5.0
+    junction_margin: float = 5.0
 
     def validate(self) -> None:
         for name in ("target_speed", "turn_speed", "aim_distance", "comfort_deceleration",
@@ -140,18 +143,33 @@ class _Hazard:
     actor_speed: float
 
 
+def _internal_runs(route: DenseRoute) -> list[tuple[int, int]]:
+    """(first, last) dense indices of each run of SUMO-internal lanes (ids starting with ':')."""
+    internal = [lane.startswith(":") for lane in route.lane_ids]
+    runs, i = [], 0
+    while i < len(internal):
+        if internal[i]:
+            j = i
+            while j + 1 < len(internal) and internal[j + 1]:
+                j += 1
+            runs.append((i, j))
+            i = j + 1
+        else:
+            i += 1
+    return runs
+
+
+def _unsignalised_junctions(route: DenseRoute) -> list[tuple[int, int]]:
+    """The route's junction runs (as :func:`_internal_runs`) with no traffic light at entry."""
+    lit = [index for index, _, _, _ in route.stop_lines]
+    return [(a, b) for a, b in _internal_runs(route) if not any(abs(a - k) <= 3 for k in lit)]
+
+
 def _crossing_zones(route: DenseRoute, depth: float) -> np.ndarray:
     """(N,) bool: the route points within ``depth`` m of the start or end of a junction (a run
     of SUMO-internal lanes, ids starting with ':'), where SUMO puts its pedestrian crossings."""
-    internal = np.array([lane.startswith(":") for lane in route.lane_ids], dtype=bool)
-    zone = np.zeros(len(internal), dtype=bool)
-    edges = np.flatnonzero(np.diff(internal.astype(np.int8)))  # last index before a change
-    starts = [0] if len(internal) and internal[0] else []
-    starts += [int(i) + 1 for i in edges if internal[i + 1]]
-    for start in starts:
-        end = start
-        while end + 1 < len(internal) and internal[end + 1]:
-            end += 1
+    zone = np.zeros(len(route.lane_ids), dtype=bool)
+    for start, end in _internal_runs(route):
         s0, s1 = route.cumulative[start], route.cumulative[end]
         run = slice(start, end + 1)
         metres = route.cumulative[run]
@@ -194,6 +212,7 @@ class ExpertAgent(Agent):
         self._index = 0
         self._changing = np.isin(route.road_options, CHANGE_OPTIONS)
         self._crossing_zone = _crossing_zones(route, cfg.crossing_depth)
+        self._junctions = _unsignalised_junctions(route)
         self._turn_pid = WindowPID(cfg.steer_pid, cfg.pid_window)
         self._speed_pid = WindowPID(cfg.speed_pid, cfg.pid_window)
         self._time = 0.0
@@ -237,8 +256,9 @@ class ExpertAgent(Agent):
             self._stopped_for_vehicle = 0.0
             self._creep_until = station + cfg.creep_distance
         creeping = station < self._creep_until
-        vehicle = self._actor_hazard(actors, velocities, x, y,
-                                     self._lane_change_reach(hazard_range, station),
+        vehicle_range = self._junction_reach(self._lane_change_reach(hazard_range, station),
+                                             station)  # fmt: skip
+        vehicle = self._actor_hazard(actors, velocities, x, y, vehicle_range,
                                      pedestrians=False,
                                      relaxed=creeping)  # fmt: skip
         pedestrian = self._actor_hazard(actors, velocities, x, y,
@@ -369,6 +389,20 @@ class ExpertAgent(Agent):
         if start_m < front_now - 0.5:
             return free  # already on it: stopping short of it is not possible
         return min(free, max(start_m - front_now, 0.0))
+
+    def _junction_reach(self, hazard_range: float, station: float) -> float:
+        """The vehicle hazard range (m), stretched over the whole of an unsignalised junction
+        that begins within it (plus ``junction_margin`` m), so that cross traffic with the right
+        of way is seen before the ego enters (at low speed the range would end mid-junction)."""
+        route = self.route
+        for start, end in self._junctions:
+            start_m, end_m = float(route.cumulative[start]), float(route.cumulative[end])
+            if end_m < station:
+                continue
+            if start_m > station + hazard_range:
+                break
+            return max(hazard_range, end_m - station + self.config.junction_margin)
+        return hazard_range
 
     def _lane_change_reach(self, hazard_range: float, station: float) -> float:
         """The vehicle hazard range (m), stretched over a lane change that begins within it, so
