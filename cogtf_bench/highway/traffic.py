@@ -17,11 +17,10 @@ import numpy as np
 from highway_env import utils as he_utils
 from highway_env.envs.intersection_env import ContinuousIntersectionEnv
 from highway_env.envs.roundabout_env import RoundaboutEnv
-from highway_env.road.regulation import RegulatedRoad
 from highway_env.vehicle.kinematics import Vehicle
 
 from cogtf_bench.highway.frames import heading_to_yaw, to_highway, to_world, yaw_to_heading
-from cogtf_bench.highway.routes import RING_NODES, ROUNDABOUT_ARMS
+from cogtf_bench.highway.routes import ROUNDABOUT_ARMS
 from cogtf_bench.world.contact import EgoContact
 from cogtf_bench.world.ego import EgoState
 from cogtf_bench.world.simulation import KIND_VEHICLE, VEHICLE_TYPE_BY_NAME, ActorSnapshot
@@ -33,6 +32,7 @@ ACTOR_TYPE = "car_sedan"
 ACTOR_HEIGHT = VEHICLE_TYPE_BY_NAME[ACTOR_TYPE].height
 CLEAR_DISTANCE = 15.0  # m: background vehicles this close to the ego's start are removed
 ROUNDABOUT_CLEAR_RADIUS = 200.0  # m from the centre: vehicles beyond have left the map
+REGULATION_FREQUENCY = 5  # Hz: right-of-way checks at the intersection
 
 
 def highway_keys(scenario: str) -> set[str]:
@@ -72,60 +72,6 @@ class MirroredEgo(Vehicle):
         direction = np.array([math.cos(self.heading), math.sin(self.heading)])
         positions = [self.position + direction * self.speed * float(t) for t in times]
         return positions, [self.heading] * len(positions)
-
-
-def _predicted(vehicle: Any, times: np.ndarray) -> tuple[list, list]:
-    """highway-env's constant-speed prediction along the vehicle's route; a straight line where
-    that route names a lane its next road lacks (highway-env's roundabout exits have one lane
-    where the ring has two, and its route walk then fails)."""
-    try:
-        return vehicle.predict_trajectory_constant_speed(times)
-    except IndexError:
-        direction = np.array([math.cos(vehicle.heading), math.sin(vehicle.heading)])
-        positions = [vehicle.position + direction * vehicle.speed * float(t) for t in times]
-        return positions, [vehicle.heading] * len(times)
-
-
-class _RoundaboutRoad(RegulatedRoad):
-    """highway-env's ``RegulatedRoad`` with a prediction that survives its roundabout's routes,
-    checked 5 times a second (highway-env's 2 Hz notices a merging conflict too late at the
-    ring's short entries)."""
-
-    REGULATION_FREQUENCY = 5
-
-    @staticmethod
-    def is_conflict_possible(v1: Any, v2: Any, horizon: int = 3, step: float = 0.25) -> bool:
-        times = np.arange(step, horizon, step)
-        positions_1, headings_1 = _predicted(v1, times)
-        positions_2, headings_2 = _predicted(v2, times)
-        for p1, h1, p2, h2 in zip(positions_1, headings_1, positions_2, headings_2, strict=False):
-            if np.linalg.norm(p2 - p1) > v1.LENGTH:
-                continue
-            if he_utils.rotated_rectangles_intersect(
-                (p1, 1.5 * v1.LENGTH, 0.9 * v1.WIDTH, h1), (p2, 1.5 * v2.LENGTH, 0.9 * v2.WIDTH, h2)
-            ):
-                return True
-        return False
-
-
-def _yield_at_roundabout_entries(env: RoundaboutEnv) -> None:
-    """Give the roundabout's traffic the rule road users follow there: entering vehicles yield
-    to those on the ring. highway-env's roundabout road has no regulation (its IDM vehicles
-    drive into the ring whoever comes); its intersection's ``RegulatedRoad`` does this with lane
-    priorities, so the roundabout gets one too, the ring's lanes ranking above the entries'.
-    A background vehicle whose predicted path meets a ring vehicle's (the ego's included) then
-    stops until the way is clear; the ego itself is never made to yield (the agent drives it)."""
-    road = env.road
-    for start, ends in road.network.graph.items():
-        for end, lanes in ends.items():
-            for lane in lanes:
-                lane.priority = 1 if start in RING_NODES and end in RING_NODES else 0
-    regulated = _RoundaboutRoad(network=road.network, vehicles=road.vehicles,
-                              obstacles=road.objects, np_random=road.np_random,
-                              record_history=road.record_history)  # fmt: skip
-    for vehicle in regulated.vehicles:
-        vehicle.road = regulated
-    env.road = regulated
 
 
 class HighwayEgoBody:
@@ -177,12 +123,10 @@ class HighwayWorld:
     def start(self, seed: int, x: float, y: float, yaw: float) -> None:
         """Build the scenario's traffic with ``seed`` and put the ego at world pose (x, y, yaw)."""
         self.env.reset(seed=seed)
-        if self.scenario == "roundabout":
-            _yield_at_roundabout_entries(self.env)
-        else:
-            # Right of way checked 5 times a second (highway-env: 2), as at the roundabout: at
-            # 2 Hz a crossing car notices the ego it must yield to too late to stop.
-            self.env.road.REGULATION_FREQUENCY = _RoundaboutRoad.REGULATION_FREQUENCY
+        if self.scenario == "intersection":
+            # Right of way checked 5 times a second (highway-env: 2): at 2 Hz a crossing car
+            # notices the ego it must yield to too late to stop (east_straight).
+            self.env.road.REGULATION_FREQUENCY = REGULATION_FREQUENCY
         road = self.env.road
         self.network = road.network
         # highway-env placed its own controlled vehicle: ours replaces it.
