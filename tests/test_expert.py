@@ -171,3 +171,21 @@ def test_waits_before_a_lane_change_rather_than_standing_across_two_lanes():
     assert len(_standing_lanes(2.0)) == 1  # it stood, wholly on one lane
     # The control: with the guard reaching nowhere it stops mid-change, across both lanes.
     assert len(_standing_lanes(-100.0)) == 2
+
+
+def test_hazard_range_covers_an_unsignalised_junction_and_crossings_are_marked():
+    from cogtf_bench.expert.agent import _crossing_zones, _unsignalised_junctions
+
+    env = CogTFEnv("Town05Long", config={**NO_TRAFFIC, "sensors": {"observations": []}})
+    route = env.dense_route("1")  # planned on the network; no simulation needed
+    junctions = _unsignalised_junctions(route)
+    start, end = next((a, b) for a, b in junctions if route.lane_ids[a].startswith(":r_6_"))
+    agent = ExpertAgent(ego=env.config.ego)
+    agent.setup(route)
+    agent._index = max(0, start - 5)
+    station = float(route.cumulative[agent._index])
+    reach = agent._junction_reach(10.0, station)
+    assert reach == pytest.approx(route.cumulative[end] - station + 5.0)
+    assert agent._junction_reach(10.0, float(route.cumulative[end]) + 1.0) == 10.0  # past it
+    zone = _crossing_zones(route, 5.0)
+    assert zone[start] and zone[end] and not zone[start - 1] and not zone[end + 1]

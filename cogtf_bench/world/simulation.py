@@ -179,6 +179,7 @@ class SumoSimulation:
         self._connection_label = f"cogtf-{id(self)}"
         self._type_dims: dict[str, tuple[float, float, float, int]] = {}
         self._held: dict[str, float] = {}  # held actor -> speed mode (vehicle) or speed (person)
+        self._stepped = False  # whether this simulation has stepped since it started
         self.time = 0.0
 
     # ----------------------------------------------------------------------------- lifecycle
@@ -256,6 +257,7 @@ class SumoSimulation:
             self._api = None
             raise SimulationError(f"SUMO failed to start on {self.net_path}: {error}") from error
         self.time = 0.0
+        self._stepped = False
         self._type_dims = {}
         self._held = {}
         self._define_vehicle_types()
@@ -400,6 +402,7 @@ class SumoSimulation:
         except Exception as error:
             raise SimulationError(f"SUMO failed at t={self.time:.2f} s: {error}") from error
         self.time += self.step_length
+        self._stepped = True
 
     def _dims(self, type_id: str, is_person: bool) -> tuple[float, float, float, int]:
         dims = self._type_dims.get(type_id)
@@ -421,6 +424,9 @@ class SumoSimulation:
 
     def nearby_actors(self) -> ActorSnapshot:
         """Vehicles and pedestrians within ``context_radius`` of the ego (the ego excluded)."""
+        if not self._stepped:
+            # Before the first step libsumo still holds the previous simulation's results.
+            return ActorSnapshot.empty()
         try:
             results = self._api.vehicle.getContextSubscriptionResults(EGO_ID)
         except Exception as error:
