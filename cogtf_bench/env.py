@@ -47,6 +47,7 @@ from cogtf_bench.env_core import (
 from cogtf_bench.planning.dense_route import DenseRoute, plan_route
 from cogtf_bench.planning.route_files import load_route_set, load_scenarios
 from cogtf_bench.sensors.scene import StaticScene
+from cogtf_bench.world.body import SumoEgoBody
 from cogtf_bench.world.layout import StaticLayout
 from cogtf_bench.world.road_network import RoadNetwork
 from cogtf_bench.world.scenarios import ScenarioPlayer, scenario_definitions
@@ -134,15 +135,18 @@ class CogTFEnv(RouteDrivingEnv):
         self.scenarios = ScenarioPlayer(
             self.sim, self._scenarios.get(self.route_id, []), world_rng, self.network
         )
+        self.body = SumoEgoBody(self.sim, self.network, self.layout, cfg.ego, self.scenarios)
         self._route_link = {lane_id: link for _, _, link, lane_id in route.stop_lines}
         return self.sim.nearby_actors()
 
     def _advance_world(self) -> tuple[ActorSnapshot, list[crit.Crossing]]:
         ego = self.ego
         self.sim.move_ego(ego.x, ego.y, ego.yaw)
+        self.body.occupy(ego)  # traffic sees the ego on every lane its footprint covers
         self.sim.step()
         actors = self.sim.nearby_actors().extended(self.scenarios.props())
         self._actors = actors  # already now: a crash in the calls below reports these actors
+        self.body.hold(ego, actors, self.sim.time)  # what the ego hit stays stopped
         crossings = self._stop_line_crossings()
         self.scenarios.step(self.criteria.route_index)
         self.traffic.maintain((ego.x, ego.y))

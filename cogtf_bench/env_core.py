@@ -67,6 +67,17 @@ class DrivingConfig(Protocol):
     context_radius: float
 
 
+class EgoBody(Protocol):
+    """The ego as a rigid body in a backend's world (cogtf_bench/world/contact.py): a backend's
+    ``_start_world`` sets ``self.body`` to one."""
+
+    def resolve(
+        self, ego: EgoState, before: tuple[float, float, float], actors: ActorSnapshot, dt: float
+    ) -> bool:
+        """Cut the ego's move from ``before`` (x, y, yaw) at what it hit; True if stopped."""
+        ...
+
+
 class RouteDefinitionLike(Protocol):
     """A route of a route set: only its id is read by the core."""
 
@@ -154,6 +165,7 @@ class RouteDrivingEnv(gym.Env):
         self._actors = ActorSnapshot.empty()
         self._last_record: dict[str, Any] | None = None
         self.ego: EgoState | None = None
+        self.body: EgoBody | None = None  # set by _start_world
         self.route: DenseRoute | None = None
         self.route_id = ""
 
@@ -163,7 +175,8 @@ class RouteDrivingEnv(gym.Env):
         raise NotImplementedError
 
     def _start_world(self, seed: int) -> ActorSnapshot:
-        """Start the world for ``self.route`` with the ego at ``self.ego``; the actors around it."""
+        """Start the world for ``self.route`` with the ego at ``self.ego`` and set ``self.body``
+        (the ego's rigid body in that world); the actors around the ego."""
         raise NotImplementedError
 
     def _advance_world(self) -> tuple[ActorSnapshot, list[crit.Crossing] | None]:
@@ -320,9 +333,12 @@ class RouteDrivingEnv(gym.Env):
         self._step_count += 1
         ego = self.ego
         steer += self._steer_noise()
-        before_x, before_y = ego.x, ego.y
+        before_x, before_y, before_yaw = ego.x, ego.y, ego.yaw
         progress_before = self.criteria.progress.progress_m
         self.bicycle.step(ego, steer, throttle, brake, self.config.step_length)
+        # Rigid contact: walls, parked cars and vehicles cut the move (docs/conventions.md).
+        self.body.resolve(ego, (before_x, before_y, before_yaw), self._actors,
+                          self.config.step_length)  # fmt: skip
         try:
             actors, crossings = self._advance_world()
         except SimulationError as error:

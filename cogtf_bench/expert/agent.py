@@ -45,6 +45,7 @@ from cogtf_bench.world.simulation import KIND_PEDESTRIAN, ActorSnapshot
 DT = 0.05  # s per simulation step (20 Hz, DESIGN.md §3)
 YELLOW_SIGNALS = frozenset("yY")
 TURN_OPTIONS = (int(RoadOption.LEFT), int(RoadOption.RIGHT))
+CHANGE_OPTIONS = (int(RoadOption.CHANGE_LANE_LEFT), int(RoadOption.CHANGE_LANE_RIGHT))
 
 
 @dataclass(frozen=True)
@@ -74,6 +75,15 @@ class ExpertConfig:
     Deadlock: after ``deadlock_time`` s standing for a stationary vehicle, re-check with
     ``deadlock_margin`` (tighter) and no prediction; creep at ``creep_speed`` if clear, for the
     next ``creep_distance`` m of route.
+
+    Lane changes: a stop that would leave the ego standing across two lanes (its centre between
+    a change's start and ``lane_change_margin`` m plus half a car past its end) waits before the
+    change instead (:meth:`ExpertAgent._whole_lane_change`). Crossings: waiting for a
+    pedestrian, the ego stops short of the pedestrian crossings at a junction's entry and exit
+    (the first and last ``crossing_depth`` m of the route's junction-internal lanes), where its
+    front has not reached them yet (:meth:`ExpertAgent._off_crossings`). Unsignalised
+    junctions: the vehicle hazard range reaches ``junction_margin`` m past a junction that
+    begins within it (:meth:`ExpertAgent._junction_reach`).
     """
 
     target_speed: float = 7.0
@@ -105,6 +115,9 @@ class ExpertConfig:
     deadlock_margin: float = -0.2
     creep_speed: float = 2.0
     creep_distance: float = 10.0
+    lane_change_margin: float = 2.0
+    crossing_depth: float = 5.0
+    junction_margin: float = 5.0
 
     def validate(self) -> None:
         for name in ("target_speed", "turn_speed", "aim_distance", "comfort_deceleration",
@@ -128,6 +141,40 @@ class _Hazard:
     distance: float
     actor_id: str
     actor_speed: float
+
+
+def _internal_runs(route: DenseRoute) -> list[tuple[int, int]]:
+    """(first, last) dense indices of each run of SUMO-internal lanes (ids starting with ':')."""
+    internal = [lane.startswith(":") for lane in route.lane_ids]
+    runs, i = [], 0
+    while i < len(internal):
+        if internal[i]:
+            j = i
+            while j + 1 < len(internal) and internal[j + 1]:
+                j += 1
+            runs.append((i, j))
+            i = j + 1
+        else:
+            i += 1
+    return runs
+
+
+def _unsignalised_junctions(route: DenseRoute) -> list[tuple[int, int]]:
+    """The route's junction runs (as :func:`_internal_runs`) with no traffic light at entry."""
+    lit = [index for index, _, _, _ in route.stop_lines]
+    return [(a, b) for a, b in _internal_runs(route) if not any(abs(a - k) <= 3 for k in lit)]
+
+
+def _crossing_zones(route: DenseRoute, depth: float) -> np.ndarray:
+    """(N,) bool: the route points within ``depth`` m of the start or end of a junction (a run
+    of SUMO-internal lanes, ids starting with ':'), where SUMO puts its pedestrian crossings."""
+    zone = np.zeros(len(route.lane_ids), dtype=bool)
+    for start, end in _internal_runs(route):
+        s0, s1 = route.cumulative[start], route.cumulative[end]
+        run = slice(start, end + 1)
+        metres = route.cumulative[run]
+        zone[run] = (metres <= s0 + depth) | (metres >= s1 - depth)
+    return zone
 
 
 class ExpertAgent(Agent):
@@ -163,6 +210,9 @@ class ExpertAgent(Agent):
         cfg = self.config
         self.route = route
         self._index = 0
+        self._changing = np.isin(route.road_options, CHANGE_OPTIONS)
+        self._crossing_zone = _crossing_zones(route, cfg.crossing_depth)
+        self._junctions = _unsignalised_junctions(route)
         self._turn_pid = WindowPID(cfg.steer_pid, cfg.pid_window)
         self._speed_pid = WindowPID(cfg.speed_pid, cfg.pid_window)
         self._time = 0.0
@@ -206,7 +256,10 @@ class ExpertAgent(Agent):
             self._stopped_for_vehicle = 0.0
             self._creep_until = station + cfg.creep_distance
         creeping = station < self._creep_until
-        vehicle = self._actor_hazard(actors, velocities, x, y, hazard_range, pedestrians=False,
+        vehicle_range = self._junction_reach(self._lane_change_reach(hazard_range, station),
+                                             station)  # fmt: skip
+        vehicle = self._actor_hazard(actors, velocities, x, y, vehicle_range,
+                                     pedestrians=False,
                                      relaxed=creeping)  # fmt: skip
         pedestrian = self._actor_hazard(actors, velocities, x, y,
                                         hazard_range + cfg.pedestrian_extra_range,
@@ -216,6 +269,10 @@ class ExpertAgent(Agent):
 
         stops = [h.distance for h in (light, vehicle, pedestrian) if h is not None]
         free = min(stops) if stops else math.inf
+        if stops:
+            free = self._whole_lane_change(free, station, speed)
+            if pedestrian is not None and pedestrian.distance <= free:
+                free = self._off_crossings(free, station)
         desired = cruise
         if stops:
             desired = min(cruise, math.sqrt(2.0 * cfg.comfort_deceleration * max(free, 0.0)))
@@ -311,6 +368,86 @@ class ExpertAgent(Agent):
             (x - route.points[i, 0]) * tangent[0] + (y - route.points[i, 1]) * tangent[1]
         ) / max(float(np.hypot(*tangent)), 1e-6)
         return float(route.cumulative[i] + offset)
+
+    def _off_crossings(self, free: float, station: float) -> float:
+        """The stop distance (m, from the front bumper) for a pedestrian, moved back to where
+        the next pedestrian crossing begins when the ego would stand on it while it waits
+        (people cross round a car standing on their crossing, and SUMO's walk into it)."""
+        route = self.route
+        half = 0.5 * self.ego.length
+        front_now = station + half
+        front_stop = station + half + free
+        lo = int(np.searchsorted(route.cumulative, front_stop - self.ego.length))
+        hi = int(np.searchsorted(route.cumulative, front_stop, side="right"))
+        zone = np.flatnonzero(self._crossing_zone[lo:hi])
+        if not len(zone):
+            return free
+        first = lo + int(zone[0])
+        while first > 0 and self._crossing_zone[first - 1]:
+            first -= 1
+        start_m = float(route.cumulative[first]) - self.config.stop_line_margin
+        if start_m < front_now - 0.5:
+            return free  # already on it: stopping short of it is not possible
+        return min(free, max(start_m - front_now, 0.0))
+
+    def _junction_reach(self, hazard_range: float, station: float) -> float:
+        """The vehicle hazard range (m), stretched over the whole of an unsignalised junction
+        that begins within it (plus ``junction_margin`` m), so that cross traffic with the right
+        of way is seen before the ego enters (at low speed the range would end mid-junction)."""
+        route = self.route
+        for start, end in self._junctions:
+            start_m, end_m = float(route.cumulative[start]), float(route.cumulative[end])
+            if end_m < station:
+                continue
+            if start_m > station + hazard_range:
+                break
+            return max(hazard_range, end_m - station + self.config.junction_margin)
+        return hazard_range
+
+    def _lane_change_reach(self, hazard_range: float, station: float) -> float:
+        """The vehicle hazard range (m), stretched over a lane change that begins within it, so
+        that a queue just past the change is seen while the ego can still wait before it."""
+        route = self.route
+        hi = int(np.searchsorted(route.cumulative, station + hazard_range, side="right"))
+        ahead = np.flatnonzero(self._changing[self._index : hi])
+        if not len(ahead):
+            return hazard_range
+        end = self._index + int(ahead[-1])
+        while end + 1 < len(route) and self._changing[end + 1]:
+            end += 1
+        reach = float(route.cumulative[end]) - station + self.ego.length
+        return max(hazard_range, reach + self.config.lane_change_margin + self.config.vehicle_gap)
+
+    def _whole_lane_change(self, free: float, station: float, speed: float) -> float:
+        """The stop distance (m, from the front bumper), moved back to where the next lane
+        change begins when stopping there would leave the ego standing across two lanes.
+
+        A stop whose centre falls between a lane change's start and its end (plus half a car and
+        ``lane_change_margin`` m for the body to straighten) waits before the change instead,
+        unless the ego has already begun it or cannot stop comfortably before it.
+        """
+        route = self.route
+        centre_stop = station + free
+        changing = self._changing
+        lo = max(0, self._index - 1)
+        hi = int(np.searchsorted(route.cumulative, centre_stop, side="right"))
+        ahead = np.flatnonzero(changing[lo:hi])
+        if not len(ahead):
+            return free
+        start = lo + int(ahead[0])
+        end = start
+        while end + 1 < len(route) and changing[end + 1]:
+            end += 1
+        start_m = float(route.cumulative[start])
+        end_m = (
+            float(route.cumulative[end]) + 0.5 * self.ego.length + self.config.lane_change_margin
+        )
+        if station > start_m + 0.5 or centre_stop >= end_m:
+            return free  # already changing (finish it), or the stop lies beyond the change
+        before = start_m - station
+        if speed * speed > 2.0 * self.ego.max_deceleration * max(before, 0.0) * 0.8:
+            return free  # too late to wait before it
+        return min(free, before)
 
     def _in_turn(self) -> bool:
         """Whether a LEFT/RIGHT option or a sharp bend lies near the ego on the route."""

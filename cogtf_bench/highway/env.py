@@ -40,7 +40,7 @@ from cogtf_bench.highway.routes import (
     load_highway_routes,
 )
 from cogtf_bench.highway.scene import HighwayScene, RoadsideObjects
-from cogtf_bench.highway.traffic import HighwayWorld, highway_keys
+from cogtf_bench.highway.traffic import HighwayEgoBody, HighwayWorld, highway_keys
 from cogtf_bench.planning.dense_route import DenseRoute
 from cogtf_bench.world.simulation import ActorSnapshot
 
@@ -96,6 +96,7 @@ class HighwayCogTFEnv(RouteDrivingEnv):
         ego = self.ego
         start_x, start_y, start_yaw = ego.x, ego.y, ego.yaw
         self.world.start(seed, start_x, start_y, start_yaw)
+        self.body = HighwayEgoBody(self.scene, 0.5 * cfg.ego.length, 0.5 * cfg.ego.width)
         for _ in range(int(round(cfg.warmup / cfg.step_length))):
             self.world.ego.set_pose(start_x, start_y, start_yaw, 0.0)
             self.world.step(cfg.step_length, self._spawn_probability)

@@ -21,6 +21,8 @@ from highway_env.vehicle.kinematics import Vehicle
 
 from cogtf_bench.highway.frames import heading_to_yaw, to_highway, to_world, yaw_to_heading
 from cogtf_bench.highway.routes import ROUNDABOUT_ARMS
+from cogtf_bench.world.contact import EgoContact
+from cogtf_bench.world.ego import EgoState
 from cogtf_bench.world.simulation import KIND_VEHICLE, VEHICLE_TYPE_BY_NAME, ActorSnapshot
 
 SCENARIO_CLASSES = {"intersection": ContinuousIntersectionEnv, "roundabout": RoundaboutEnv}
@@ -30,6 +32,7 @@ ACTOR_TYPE = "car_sedan"
 ACTOR_HEIGHT = VEHICLE_TYPE_BY_NAME[ACTOR_TYPE].height
 CLEAR_DISTANCE = 15.0  # m: background vehicles this close to the ego's start are removed
 ROUNDABOUT_CLEAR_RADIUS = 200.0  # m from the centre: vehicles beyond have left the map
+REGULATION_FREQUENCY = 5  # Hz: right-of-way checks at the intersection
 
 
 def highway_keys(scenario: str) -> set[str]:
@@ -71,6 +74,23 @@ class MirroredEgo(Vehicle):
         return positions, [self.heading] * len(positions)
 
 
+class HighwayEgoBody:
+    """The ego as a rigid body in highway-env (:mod:`cogtf_bench.world.contact`): roadside
+    objects and vehicles stop it. highway-env stops the vehicles that touch it by itself (they
+    are marked crashed and brake to a standstill)."""
+
+    def __init__(self, scene: Any, half_length: float, half_width: float) -> None:
+        self.contact = EgoContact(
+            half_length, half_width, scene.layout.overlapping, scene.layout.boxes
+        )
+
+    def resolve(
+        self, ego: EgoState, before: tuple[float, float, float], actors: ActorSnapshot, dt: float
+    ) -> bool:
+        """Cut the ego's last move at what it hit; True if it was stopped."""
+        return self.contact.resolve(ego, before, actors, dt)
+
+
 class HighwayWorld:
     """One highway-env scenario: its road network and traffic, with the ego mirrored in.
 
@@ -105,6 +125,10 @@ class HighwayWorld:
     def start(self, seed: int, x: float, y: float, yaw: float) -> None:
         """Build the scenario's traffic with ``seed`` and put the ego at world pose (x, y, yaw)."""
         self.env.reset(seed=seed)
+        if self.scenario == "intersection":
+            # Right of way checked 5 times a second (highway-env: 2): at 2 Hz a crossing car
+            # notices the ego it must yield to too late to stop (east_straight).
+            self.env.road.REGULATION_FREQUENCY = REGULATION_FREQUENCY
         road = self.env.road
         self.network = road.network
         # highway-env placed its own controlled vehicle: ours replaces it.
