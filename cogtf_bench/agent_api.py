@@ -41,10 +41,15 @@ class Agent(ABC):
         sensors: observation keys the agent reads (a subset of :data:`OBSERVATION_KEYS`).
         privileged: whether the agent receives ``info["privileged"]`` (ground truth). Learned
             agents must leave this False; the leaderboard runner enforces what they see.
+        last_step_inferred: whether the last ``run_step`` computed its action (a learned agent:
+            ran its network) rather than repeating the previous one. The episode runner's
+            inference time is the mean ``run_step`` time over the steps where it is True, so an
+            agent that runs its network every n-th step reports the time of one forward.
     """
 
     sensors: ClassVar[tuple[str, ...]] = ("speed", "target_point", "command")
     privileged: ClassVar[bool] = False
+    last_step_inferred: bool = True
 
     def setup(self, route: RoutePlan) -> None:  # noqa: B027  (optional hook)
         """Called once per route before the first step."""

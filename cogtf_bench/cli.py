@@ -1,11 +1,10 @@
-"""The `cogtf-bench` command line.
+"""The `cogtf-bench` command line: towns and routes, data collection, training, leaderboard
+evaluation, the report, videos, speed benchmarks and the whole study (`cogtf-bench benchmark`).
 
-cogtf-bench build-towns [TOWN ...]    regenerate envs/<Town>/ from the town specs
-cogtf-bench build-routes              regenerate routes/ from the towns
-cogtf-bench envs                      list the registered environments
-cogtf-bench drive ENV_ID [--route R]  drive a route with the pure-pursuit follower, print its record
-cogtf-bench bench env                 bare SUMO vs environment steps/s
-cogtf-bench benchmark --profile P     the study end to end (what exists of it so far)
+The sub-commands (listed below; ``cogtf-bench COMMAND --help`` gives their flags) are the
+entries of cli.py's ``COMMANDS`` table, the speed benchmarks (``cogtf-bench bench --help``) those
+of its ``BENCHES`` table. Bad input prints one line naming the problem and exits 2 (``--debug``
+shows its traceback); an interrupt says what was kept.
 """
 
 from __future__ import annotations
@@ -272,7 +271,9 @@ def _add_training_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--no-resume", action="store_true", help="start over instead of resuming last.pt"
     )
-    p.add_argument("--training-config", help="a training YAML instead of agents/training.yaml")
+    p.add_argument(
+        "--training-config", help="a training YAML instead of agents/shared/training.yaml"
+    )
 
 
 def _cmd_report(args: argparse.Namespace) -> int:

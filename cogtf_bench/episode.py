@@ -27,9 +27,11 @@ from cogtf_bench.scoring import STATUS_AGENT_CRASHED
 class EpisodeResult:
     """What one episode produced: its route record, step count and every event.
 
-    ``agent_seconds``: wall time spent in the agent's ``run_step`` (s). ``error``: the traceback
-    of an agent crash (``catch_agent_errors``; then ``agent_crashed``) or the environment's
-    ``info["error"]``.
+    ``agent_seconds``: wall time spent in the agent's ``run_step`` over every step (s);
+    ``inferred_seconds``, ``inferred_steps``: the same over the steps whose ``run_step``
+    computed its action (``Agent.last_step_inferred``; every step for most agents). ``error``:
+    the traceback of an agent crash (``catch_agent_errors``; then ``agent_crashed``) or the
+    environment's ``info["error"]``.
     """
 
     record: dict[str, Any]
@@ -39,11 +41,34 @@ class EpisodeResult:
     agent_seconds: float = 0.0
     error: str | None = None
     agent_crashed: bool = False
+    inferred_seconds: float = 0.0
+    inferred_steps: int = 0
 
     @property
     def inference_ms(self) -> float:
-        """Mean wall time of one ``run_step`` (ms)."""
-        return 1000.0 * self.agent_seconds / max(self.steps, 1)
+        """Mean wall time of one ``run_step`` that computed its action (ms): for a learned agent
+        that repeats its control between network runs, the time of one network step (the
+        records' and the report's ``inference_ms``); 0 when no step did."""
+        return 1000.0 * self.inferred_seconds / max(self.inferred_steps, 1)
+
+
+@dataclass
+class _Timing:
+    """The agent's ``run_step`` wall time (s), over every step and over the inferred ones."""
+
+    seconds: float = 0.0
+    inferred_seconds: float = 0.0
+    inferred_steps: int = 0
+
+    def add(self, agent: Agent, seconds: float) -> None:
+        self.seconds += seconds
+        if getattr(agent, "last_step_inferred", True):
+            self.inferred_seconds += seconds
+            self.inferred_steps += 1
+
+    def fields(self) -> dict[str, Any]:
+        return {"agent_seconds": self.seconds, "inferred_seconds": self.inferred_seconds,
+                "inferred_steps": self.inferred_steps}  # fmt: skip
 
 
 class EpisodeHook:
@@ -102,7 +127,7 @@ def run_episode(
     keys = validate_sensors(agent)
     options = {"route": route, **({"weather": weather} if weather else {})}
     observation, info = env.reset(seed=seed, options=options)
-    steps, agent_seconds = 0, 0.0
+    steps, timing = 0, _Timing()
     events: list[dict[str, Any]] = []
     crashed = False
     try:
@@ -113,7 +138,7 @@ def run_episode(
             seen = {key: observation[key] for key in keys}
             start = time.perf_counter()
             action = agent.run_step(seen, info["privileged"] if agent.privileged else None)
-            agent_seconds += time.perf_counter() - start
+            timing.add(agent, time.perf_counter() - start)
             action = np.asarray(action, dtype=np.float64)
             for hook in hooks:
                 action = hook.on_action(steps, observation, info, action)
@@ -122,18 +147,20 @@ def run_episode(
             events.extend(info["events"])
             if terminated or truncated:
                 record = info["route_record"]
-                return EpisodeResult(record, steps, events, info, agent_seconds, info.get("error"))
+                return EpisodeResult(record, steps, events, info, error=info.get("error"),
+                                     **timing.fields())  # fmt: skip
             if (max_steps is not None and steps >= max_steps) or (
                 max_seconds is not None and info["time"] >= max_seconds
             ):
-                return EpisodeResult(env.current_record(), steps, events, info, agent_seconds)
+                return EpisodeResult(env.current_record(), steps, events, info, **timing.fields())
     except Exception:
         if not catch_agent_errors:
             raise
         crashed = True
         record = env.current_record(status_override=STATUS_AGENT_CRASHED)
         error = traceback.format_exc(limit=5)
-        return EpisodeResult(record, steps, events, info, agent_seconds, error, agent_crashed=True)
+        return EpisodeResult(record, steps, events, info, error=error, agent_crashed=True,
+                             **timing.fields())  # fmt: skip
     finally:
         if not crashed:
             agent.destroy()

@@ -105,3 +105,39 @@ def test_worker_resource_is_reused_per_key_and_closed_on_change():
     assert closed == ["a", "b"]
     release_worker_resource()  # nothing held: nothing to close
     assert closed == ["a", "b"]
+
+
+def test_inference_ms_is_the_mean_over_the_steps_that_ran_the_network(tmp_path, monkeypatch):
+    import torch
+
+    from cogtf_bench import episode
+    from cogtf_bench.configuration import to_mapping
+    from cogtf_bench.evaluation.model_agent import ModelAgent
+    from cogtf_bench.models.registry import build_model, load_model_config
+
+    config = load_model_config("aim", "quick")
+    path = tmp_path / "aim.pt"
+    torch.save({"model": build_model(config).state_dict(), "model_config": to_mapping(config)},
+               path)  # fmt: skip
+    agent = ModelAgent(checkpoint=path, optimize=False, inference_every=2)
+    # A fake clock: only a network forward takes time (30 ms), a repeated control none.
+    clock = [0.0]
+    monkeypatch.setattr(episode, "time", type("Clock", (), {"perf_counter": lambda: clock[0]}))
+    forward, forwards = agent._forward, []
+
+    def slow_forward(inputs):
+        forwards.append(clock[0])
+        clock[0] += 0.030
+        return forward(inputs)
+
+    agent._forward = slow_forward
+    # traci: the module's env holds this process's libsumo simulation.
+    camera = {**QUIET, "sensors": {"observations": ["rgb"]}, "backend": "traci"}
+    sensed = CogTFEnv("Town05Short", config=camera)
+    try:
+        result = run_episode(sensed, agent, "0", seed=0, max_steps=7)
+    finally:
+        sensed.close()
+    assert result.steps == 7 and len(forwards) == 4  # steps 0, 2, 4, 6 run the network
+    assert result.inference_ms == pytest.approx(30.0)  # per forward, not 4 * 30 / 7 per step
+    assert result.inferred_steps == 4 and result.agent_seconds == pytest.approx(4 * 0.030)

@@ -142,10 +142,22 @@ def run_study(
         name: load_agent_spec(name)
         for name in dict.fromkeys([*profile.agents, *profile.transfer_agents])
     }
-    model_rows = [name for name, spec in specs.items() if spec.is_model]
-    total = 6
+    _stage_towns()
+    _stage_data(profile, data, workers, executor, address)
+    image_init = _stage_aux(profile, data, runs, results)
+    checkpoints = _stage_train(profile, specs, data, runs, image_init)
+    _stage_evaluate(profile, checkpoints, results, workers, executor, address)
+    _stage_report(profile_name, results)
+    print(f"\nbenchmark {profile_name} finished in {(time.perf_counter() - started) / 60:.1f} min")
+    return 0
 
-    stage = _Stage(1, total, "towns and route sets")
+
+_STAGES = 6
+
+
+def _stage_towns() -> None:
+    """Stage 1: build the towns and route sets that are missing."""
+    stage = _Stage(1, _STAGES, "towns and route sets")
     missing = [p.name for p in sorted(envs_dir().iterdir()) if (p / "town.yaml").is_file()
                and not (p / f"{p.name}.net.xml").is_file()]  # fmt: skip
     if missing:
@@ -158,15 +170,23 @@ def run_study(
         build_routes(envs_dir(), routes_dir())
     stage.done()
 
-    stage = _Stage(2, total, f"data: expert collection, profile {profile.collection}")
+
+def _stage_data(profile, data: Path, workers: int, executor: str, address: str | None) -> None:
+    """Stage 2: the expert's data collection (resumed when partial)."""
+    stage = _Stage(2, _STAGES, f"data: expert collection, profile {profile.collection}")
     from cogtf_bench.data.collection import collect
 
     manifest = collect(profile.collection, data, workers=workers, executor=executor,
                        address=address)  # fmt: skip
     stage.done(f"({manifest['frames']} frames)")
 
-    stage = _Stage(3, total, "auxiliary networks: segmentation and traffic-light detector")
-    from cogtf_bench.training import train, train_aux
+
+def _stage_aux(profile, data: Path, runs: Path, results: Path) -> Path:
+    """Stage 3: the SS net and TL detector (their metrics copied for the report) and the
+    pre-trained image encoder; returns the encoder file every model row starts from."""
+    stage = _Stage(3, _STAGES, "auxiliary networks: segmentation and traffic-light detector")
+    from cogtf_bench.training import train_aux
+    from cogtf_bench.training.pretrain import pretrain_image_encoder
 
     aux_dir = runs / "aux"
     (results / "aux_metrics").mkdir(parents=True, exist_ok=True)
@@ -177,15 +197,20 @@ def run_study(
             write_text_atomic(
                 results / "aux_metrics" / f"{kind}.json", metrics.read_text(encoding="utf-8")
             )
-    from cogtf_bench.training.pretrain import pretrain_image_encoder
-
     image_init, _ = pretrain_image_encoder(
         data, aux_dir / "image_encoder", profile=profile.model_profile
     )
     stage.done()
+    return image_init
 
+
+def _stage_train(profile, specs, data: Path, runs: Path, image_init) -> dict[tuple[str, int], str]:
+    """Stage 4: every model row at every seed; returns ``(row, seed) → best.pt``."""
+    from cogtf_bench.training import train
+
+    model_rows = [name for name, spec in specs.items() if spec.is_model]
     stage = _Stage(
-        4, total, f"agents: training {len(model_rows)} model rows × {profile.seeds} seed(s)"
+        4, _STAGES, f"agents: training {len(model_rows)} model rows × {profile.seeds} seed(s)"
     )
     checkpoints: dict[tuple[str, int], str] = {}
     jobs = [(name, seed) for seed in range(profile.seeds) for name in model_rows]
@@ -194,12 +219,17 @@ def run_study(
         print(f"   ({number}/{len(jobs)}) {specs[name].name}, seed {seed} (stage {done_so_far})",
               flush=True)  # fmt: skip
         result = train(name, data, seed_run_dir(runs, name, seed), profile=profile.model_profile,
-                       aux_dir=aux_dir, seed=seed, image_init=image_init)  # fmt: skip
+                       aux_dir=runs / "aux", seed=seed, image_init=image_init)  # fmt: skip
         checkpoints[(name, seed)] = str(result.best)
     stage.done()
+    return checkpoints
 
+
+def _stage_evaluate(profile, checkpoints, results: Path, workers: int, executor: str,
+                    address: str | None) -> None:  # fmt: skip
+    """Stage 5: every agent on its route sets (seed 0's checkpoint; the other seeds' rows)."""
     stage = _Stage(
-        5, total, "evaluation: every agent on the leaderboard route sets, one pool of workers"
+        5, _STAGES, "evaluation: every agent on the leaderboard route sets, one pool of workers"
     )
     from cogtf_bench.evaluation.runner import EvaluationTask, evaluate_many
 
@@ -221,7 +251,10 @@ def run_study(
     )
     stage.done()
 
-    stage = _Stage(6, total, "report")
+
+def _stage_report(profile_name: str, results: Path) -> None:
+    """Stage 6: the report files and the console table."""
+    stage = _Stage(6, _STAGES, "report")
     from cogtf_bench.report import build_report, format_console_table
 
     cores = threads_per_worker(1)
@@ -232,5 +265,3 @@ def run_study(
     for path in paths:
         print(f"   wrote {path}")
     stage.done()
-    print(f"\nbenchmark {profile_name} finished in {(time.perf_counter() - started) / 60:.1f} min")
-    return 0

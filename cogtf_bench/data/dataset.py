@@ -199,7 +199,7 @@ class InMemoryDataset(Dataset):
         if per_frame * len(source) > max_bytes:
             raise DatasetError(
                 f"holding {len(source)} frames in memory needs ≈ {per_frame * len(source) / 2**30:.1f}"
-                f" GiB (limit {max_bytes / 2**30:.1f} GiB); set in_memory: false in agents/training.yaml"
+                f" GiB (limit {max_bytes / 2**30:.1f} GiB); set in_memory: false in agents/shared/training.yaml"
             )
         self.fixed = {k: torch.empty((len(source), *v.shape), dtype=self._dtype(k, v))
                       for k, v in first.items() if k not in self.variable}  # fmt: skip

@@ -110,7 +110,8 @@ class ModelAgent(Agent):
         threads: torch CPU threads (None: torch's default).
         optimize: run the traced, frozen inference graph (eager if tracing fails).
         inference_every: run the network every this many steps and repeat the last control in
-            between (the released TransFuser agent: 2; the first step always runs it).
+            between (the released TransFuser agent: 2; the first step always runs it);
+            ``last_step_inferred`` says which steps ran it (the recorded inference time is theirs).
         bf16: inference in bfloat16 (the model's weights cast; CPU AMX-BF16 or a GPU).
     """
 
@@ -194,7 +195,8 @@ class ModelAgent(Agent):
         self, observation: dict[str, Any], privileged: dict[str, Any] | None = None
     ) -> np.ndarray:
         step, self._step = self._step, self._step + 1
-        if self._last_action is not None and step % self.inference_every:
+        self.last_step_inferred = self._last_action is None or not step % self.inference_every
+        if not self.last_step_inferred:
             return self._last_action.copy()  # between network steps: the last control again
         self._last_action = self._act(observation)
         return self._last_action.copy()

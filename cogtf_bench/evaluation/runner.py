@@ -16,7 +16,9 @@ The record index is the leaderboard's ``RouteIndexer`` index: route position * r
 repetition.
 
 Records carry extra fields beside the leaderboard's: ``repetition``, ``seed``, ``weather``,
-``agent``, ``inference_ms`` (mean wall time of the agent's ``run_step``), ``red_lights_per_km``.
+``agent``, ``inference_ms`` (mean wall time of the agent's ``run_step`` over the steps that ran
+its network: ModelAgent runs it every ``inference_every``-th step and repeats its control in
+between, so this is the time of one network step; cogtf_bench/episode.py), ``red_lights_per_km``.
 """
 
 from __future__ import annotations

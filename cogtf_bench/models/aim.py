@@ -16,28 +16,25 @@ import torch.nn as nn
 import torch.nn.functional as F
 
 from cogtf_bench.configuration import ConfigError
-from cogtf_bench.models.resnet import ResNet, load_imagenet_weights
-from cogtf_bench.models.stdc import IMAGENET_MEAN, IMAGENET_STD
-from cogtf_bench.models.transfuser import WaypointDecoder, normalize_imagenet, waypoint_l1_loss
+from cogtf_bench.models.transfuser import (
+    ImageBranchConfig,
+    WaypointDecoder,
+    init_image_branch,
+    normalize_imagenet,
+    waypoint_l1_loss,
+)
 
 
 @dataclass(frozen=True)
-class AIMConfig:
+class AIMConfig(ImageBranchConfig):
     """image_size: input side, px; width_mult: ResNet width; pred_len, gru_hidden: decoder."""
 
     architecture: Literal["aim"] = "aim"
-    image_size: int = 256
-    image_backbone: Literal["resnet18", "resnet34"] = "resnet34"
-    width_mult: float = 1.0
     pred_len: int = 4
     gru_hidden: int = 64
-    imagenet_weights: str | None = None
 
     def validate(self) -> None:
-        if self.image_size < 32 or self.image_size % 32:
-            raise ConfigError(f"image_size must be a multiple of 32, got {self.image_size}")
-        if not 0.0 < self.width_mult <= 2.0:
-            raise ConfigError(f"width_mult must be in (0, 2], got {self.width_mult}")
+        super().validate()
         if self.pred_len < 1 or self.gru_hidden < 1:
             raise ConfigError("pred_len and gru_hidden must be >= 1")
 
@@ -46,28 +43,19 @@ class AIM(nn.Module):
     def __init__(self, config: AIMConfig | None = None):
         super().__init__()
         config = config or AIMConfig()
-        self.config = config
-        self.weights_info: dict[str, str] = {}
-        self.register_buffer("mean", torch.tensor(IMAGENET_MEAN).view(1, 3, 1, 1) * 255.0)
-        self.register_buffer("std", torch.tensor(IMAGENET_STD).view(1, 3, 1, 1) * 255.0)
-        self.image_encoder = ResNet(config.image_backbone, 3, config.width_mult, num_classes=0)
+        init_image_branch(self, config)
         self.decoder = WaypointDecoder(
             self.image_encoder.widths[-1], config.pred_len, config.gru_hidden
         )
-        if config.imagenet_weights:
-            self.weights_info["image_encoder"] = load_imagenet_weights(
-                self.image_encoder, config.imagenet_weights
-            )
 
     def forward(
         self,
         image: torch.Tensor,
-        lidar: torch.Tensor | None = None,
-        speed: torch.Tensor | None = None,
         target_point: torch.Tensor | None = None,
         **_: object,
     ) -> dict[str, torch.Tensor]:
-        """image (B, 3, H, W) in [0, 255], target_point (B, 2) m → ``waypoints`` (B, pred_len, 2)."""
+        """image (B, 3, H, W) in [0, 255], target_point (B, 2) m → ``waypoints`` (B, pred_len, 2);
+        other inputs (``lidar``, ``speed``) are accepted as keywords and ignored."""
         if target_point is None:
             raise ValueError("AIM needs target_point (B, 2)")
         x = self.image_encoder.features(normalize_imagenet(image, self.mean, self.std))[-1]

@@ -16,9 +16,11 @@ import torch.nn as nn
 import torch.nn.functional as F
 
 from cogtf_bench.configuration import ConfigError
-from cogtf_bench.models.resnet import ResNet, load_imagenet_weights
-from cogtf_bench.models.stdc import IMAGENET_MEAN, IMAGENET_STD
-from cogtf_bench.models.transfuser import normalize_imagenet
+from cogtf_bench.models.transfuser import (
+    ImageBranchConfig,
+    init_image_branch,
+    normalize_imagenet,
+)
 
 NUM_COMMANDS = 6
 
@@ -39,24 +41,17 @@ class CILRSLossWeights:
 
 
 @dataclass(frozen=True)
-class CILRSConfig:
+class CILRSConfig(ImageBranchConfig):
     """image_size: px; width_mult: ResNet width; dropout: in the branches (0.5);
     max_speed: speed normalisation for input and target, m/s."""
 
     architecture: Literal["cilrs"] = "cilrs"
-    image_size: int = 256
-    image_backbone: Literal["resnet18", "resnet34"] = "resnet34"
-    width_mult: float = 1.0
     dropout: float = 0.5
     max_speed: float = 10.0
     loss_weights: CILRSLossWeights = field(default_factory=CILRSLossWeights)
-    imagenet_weights: str | None = None
 
     def validate(self) -> None:
-        if self.image_size < 32 or self.image_size % 32:
-            raise ConfigError(f"image_size must be a multiple of 32, got {self.image_size}")
-        if not 0.0 < self.width_mult <= 2.0:
-            raise ConfigError(f"width_mult must be in (0, 2], got {self.width_mult}")
+        super().validate()
         if not 0.0 <= self.dropout < 1.0 or self.max_speed <= 0:
             raise ConfigError("dropout must be in [0, 1) and max_speed > 0")
 
@@ -76,11 +71,7 @@ class CILRS(nn.Module):
     def __init__(self, config: CILRSConfig | None = None):
         super().__init__()
         config = config or CILRSConfig()
-        self.config = config
-        self.weights_info: dict[str, str] = {}
-        self.register_buffer("mean", torch.tensor(IMAGENET_MEAN).view(1, 3, 1, 1) * 255.0)
-        self.register_buffer("std", torch.tensor(IMAGENET_STD).view(1, 3, 1, 1) * 255.0)
-        self.image_encoder = ResNet(config.image_backbone, 3, config.width_mult, num_classes=0)
+        init_image_branch(self, config)
         f = self.image_encoder.widths[-1]
         self.speed_in = _mlp([1, 128, 128])
         self.join = nn.Sequential(nn.Linear(f + 128, 512), nn.ReLU(inplace=True))
@@ -88,10 +79,6 @@ class CILRS(nn.Module):
             _mlp([512, 256, 256, 3], config.dropout) for _ in range(NUM_COMMANDS)
         )
         self.speed_head = _mlp([f, 256, 256, 1], config.dropout)
-        if config.imagenet_weights:
-            self.weights_info["image_encoder"] = load_imagenet_weights(
-                self.image_encoder, config.imagenet_weights
-            )
 
     def forward(
         self,

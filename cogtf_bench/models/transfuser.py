@@ -43,14 +43,14 @@ as the paper reports. Training may pass their precomputed ``features()`` maps in
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Literal
+from typing import Any, Literal
 
 import torch
 import torch.nn as nn
 import torch.nn.functional as F
 
 from cogtf_bench.configuration import ConfigError
-from cogtf_bench.models.resnet import ResNet, stage_widths
+from cogtf_bench.models.resnet import ResNet, load_imagenet_weights, stage_widths
 from cogtf_bench.models.stdc import IMAGENET_MEAN, IMAGENET_STD, STDCSeg, STDCSegConfig
 from cogtf_bench.models.stdc import segmentation_loss as _segmentation_loss
 from cogtf_bench.models.tl_detector import TLDetector, TLDetectorConfig
@@ -332,6 +332,40 @@ def normalize_imagenet(image: torch.Tensor, mean: torch.Tensor, std: torch.Tenso
     return (image - mean) / std
 
 
+@dataclass(frozen=True)
+class ImageBranchConfig:
+    """What the image-only models (AIM, CILRS) share: image_size, input side, px (a multiple
+    of 32); image_backbone and width_mult, the ResNet; imagenet_weights, an optional local
+    torchvision state dict for it."""
+
+    image_size: int = 256
+    image_backbone: Literal["resnet18", "resnet34"] = "resnet34"
+    width_mult: float = 1.0
+    imagenet_weights: str | None = None
+
+    def validate(self) -> None:
+        if self.image_size < 32 or self.image_size % 32:
+            raise ConfigError(f"image_size must be a multiple of 32, got {self.image_size}")
+        if not 0.0 < self.width_mult <= 2.0:
+            raise ConfigError(f"width_mult must be in (0, 2], got {self.width_mult}")
+
+
+def init_image_branch(owner: nn.Module, config: Any) -> None:
+    """The camera side every image model shares, set on ``owner``: ``config``, ``weights_info``
+    (what each encoder started from), the ImageNet ``mean``/``std`` buffers (×255, (1, 3, 1, 1))
+    and ``image_encoder``, a ``config.image_backbone`` ResNet at ``config.width_mult`` without its
+    classifier, loaded from ``config.imagenet_weights`` when the config names a file."""
+    owner.config = config
+    owner.weights_info = {}
+    owner.register_buffer("mean", torch.tensor(IMAGENET_MEAN).view(1, 3, 1, 1) * 255.0)
+    owner.register_buffer("std", torch.tensor(IMAGENET_STD).view(1, 3, 1, 1) * 255.0)
+    owner.image_encoder = ResNet(config.image_backbone, 3, config.width_mult, num_classes=0)
+    if config.imagenet_weights:
+        owner.weights_info["image_encoder"] = load_imagenet_weights(
+            owner.image_encoder, config.imagenet_weights
+        )
+
+
 # --- Auxiliary heads (training only) --------------------------------------------------------------
 
 
@@ -405,12 +439,7 @@ class TransFuser(nn.Module):
     def __init__(self, config: TransFuserConfig | None = None):
         super().__init__()
         config = config or TransFuserConfig()
-        self.config = config
-        self.weights_info: dict[str, str] = {}
-        self.register_buffer("mean", torch.tensor(IMAGENET_MEAN).view(1, 3, 1, 1) * 255.0)
-        self.register_buffer("std", torch.tensor(IMAGENET_STD).view(1, 3, 1, 1) * 255.0)
-        # TransFuser drops both classifiers (fc = Identity).
-        self.image_encoder = ResNet(config.image_backbone, 3, config.width_mult, num_classes=0)
+        init_image_branch(self, config)  # TransFuser drops both classifiers (fc = Identity)
         self.lidar_encoder = ResNet(
             config.lidar_backbone, config.lidar_channels, config.width_mult, num_classes=0
         )
@@ -442,12 +471,6 @@ class TransFuser(nn.Module):
             if "ss" in config.heads
             else None
         )
-        if config.imagenet_weights:
-            from cogtf_bench.models.resnet import load_imagenet_weights
-
-            self.weights_info["image_encoder"] = load_imagenet_weights(
-                self.image_encoder, config.imagenet_weights
-            )
         if config.ss_net_weights:
             self.weights_info["ss_net"] = load_aux_weights(
                 self.ss_net.net, config.ss_net_weights, "SS network"

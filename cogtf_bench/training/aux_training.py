@@ -12,7 +12,7 @@ variants fuse (then frozen), with the same loop, checkpoints and logs as `cogtf-
 
 Network sizes are the profile's (``STDC_SIZES`` / ``TL_SIZES``, the same as the ``ss_net`` /
 ``tl_net`` overrides of the model rows' quick profiles); the input side is
-``<profile>.<kind>.image_size`` of agents/training.yaml — the models' image_size, since the
+``<profile>.<kind>.image_size`` of agents/shared/training.yaml — the models' image_size, since the
 fused network sees the model's input.
 
 Files in ``out_dir``: ``last.pt``, ``best.pt`` (fit's checkpoints), ``metrics.csv``,
@@ -27,9 +27,9 @@ from __future__ import annotations
 import math
 import os
 import time
-from collections.abc import Callable, Mapping
+from collections.abc import Mapping
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import torch
@@ -55,7 +55,10 @@ from cogtf_bench.training.checkpoint import (
 )
 from cogtf_bench.training.config import TrainingConfig
 from cogtf_bench.training.loop import Meter, Task, TrainResult, fit, resolve_device
-from cogtf_bench.training.trainer import training_settings
+from cogtf_bench.training.trainer import JobOptions, job_settings
+
+if TYPE_CHECKING:
+    from typing import Unpack
 
 KINDS = ("ss", "tl")
 METRICS_JSON = "metrics.json"
@@ -153,76 +156,21 @@ def _json_safe(value: Any) -> Any:
 
 
 def train_aux(
-    kind: str,
-    data_root: str | Path,
-    out_dir: str | Path,
-    profile: str = "quick",
-    device: str = "auto",
-    resume: bool = True,
-    epochs: int | None = None,
-    seed: int = 0,
-    workers: int | None = None,
-    batch_size: int | None = None,
-    training_config: TrainingConfig | str | Path | None = None,
-    overrides: Mapping[str, Any] | None = None,
-    log: Callable[..., None] = print,
+    kind: str, data_root: str | Path, out_dir: str | Path, **options: Unpack[JobOptions]
 ) -> TrainResult:
     """Pre-train the SS network (``kind="ss"``) or TL detector (``"tl"``); writes out_dir's
-    checkpoints, ``metrics.json`` and ``<kind>_net.pt``. Arguments as :func:`trainer.train`."""
+    checkpoints, ``metrics.json`` and ``<kind>_net.pt``. ``options`` as :func:`trainer.train`'s
+    (the training settings from the ``<profile>.<kind>`` section)."""
     if kind not in KINDS:
         raise ConfigError(f"unknown auxiliary network {kind!r}; choose one of {', '.join(KINDS)}")
-    config = training_settings(
-        profile,
-        kind,
-        training_config,
-        {**(overrides or {}), "epochs": epochs, "workers": workers, "batch_size": batch_size},
-    )
-    resolve_device(device)  # fail before loading data when the device is wrong
+    config, o = job_settings(kind, options)
+    profile, device, seed, log = o["profile"], o["device"], o["seed"], o["log"]
     out_dir = Path(out_dir)
     image_size = config.image_size or 256
     net_config = (STDC_SIZES if kind == "ss" else TL_SIZES)[profile]
-
-    def dataset(split: str) -> DrivingDataset:
-        return DrivingDataset(
-            data_root,
-            split,
-            image_size=image_size,
-            with_semantic=kind == "ss",
-            with_lidar=False,
-            with_tl_boxes=kind == "tl",
-            tl_classes=getattr(net_config, "classes", ("red", "yellow", "green")),
-        )
-
-    train_set, val_set = dataset("train"), dataset("val")
+    train_set, val_set = (_dataset(data_root, s, kind, image_size, net_config) for s in ("train", "val"))  # fmt: skip
     seed_everything(seed)
-    if kind == "ss":
-        net: nn.Module = STDCSeg(net_config)
-        names = class_names()
-
-        def step(model: nn.Module, batch: dict[str, Any]):
-            logits, detail = model(batch["rgb"].float(), with_detail=True)
-            loss = segmentation_loss(logits, batch["semantics"], detail, config.detail_weight)
-            return {"logits": logits}, {"loss": loss}
-
-        def meter() -> Meter:
-            return ConfusionMeter(net_config.num_classes, names)
-    else:
-        net = TLDetector(net_config)
-        classes = net_config.classes
-
-        def step(model: nn.Module, batch: dict[str, Any]):
-            outputs = model(batch["rgb"].float())
-            targets = encode_targets(
-                batch["tl_boxes"], batch["tl_labels"], tuple(outputs["heatmap"].shape[-2:]),
-                len(classes),
-            )  # fmt: skip
-            device_ = outputs["heatmap"].device
-            targets = {k: v.to(device_) for k, v in targets.items()}
-            return outputs, {"loss": detection_loss(outputs, targets)}
-
-        def meter() -> Meter:
-            return DetectionMeter(classes)
-
+    net, step, meter = _network(kind, net_config, config)
     task = Task(
         name=f"{kind}-net",
         model=net,
@@ -244,11 +192,72 @@ def train_aux(
     )
     log(f"[{task.name}] {type(net).__name__} ({profile}, {image_size} px): {len(train_set)} "
         f"train / {len(val_set)} val frames, batch {config.batch_size}, {config.epochs} epoch(s)")  # fmt: skip
-    result = fit(task, config, out_dir, device=device, resume=resume, seed=seed, log=log)
+    result = fit(task, config, out_dir, device=device, resume=o["resume"], seed=seed, log=log)
     if int(os.environ.get("RANK", "0")) != 0 or not result.best.is_file():
         return result  # only rank 0 writes; nothing to report before a first epoch
+    _write_outputs(task, result, device, (len(train_set), len(val_set)), log)
+    return result
 
-    # The report's numbers: the best epoch's validation metrics plus the network's speed.
+
+def _dataset(data_root, split: str, kind: str, image_size: int, net_config) -> DrivingDataset:
+    """One split with the targets ``kind`` trains on (semantics, or traffic-light boxes)."""
+    return DrivingDataset(
+        data_root,
+        split,
+        image_size=image_size,
+        with_semantic=kind == "ss",
+        with_lidar=False,
+        with_tl_boxes=kind == "tl",
+        tl_classes=getattr(net_config, "classes", ("red", "yellow", "green")),
+    )
+
+
+def _network(kind: str, net_config, config: TrainingConfig):
+    """(network, fit's step, the validation meter factory) of ``kind`` (seed the RNGs first)."""
+    if kind == "ss":
+        net: nn.Module = STDCSeg(net_config)
+        names = class_names()
+
+        def step(model: nn.Module, batch: dict[str, Any]):
+            logits, detail = model(batch["rgb"].float(), with_detail=True)
+            loss = segmentation_loss(logits, batch["semantics"], detail, config.detail_weight)
+            return {"logits": logits}, {"loss": loss}
+
+        def meter() -> Meter:
+            return ConfusionMeter(net_config.num_classes, names)
+
+        return net, step, meter
+    net = TLDetector(net_config)
+    classes = net_config.classes
+
+    def tl_step(model: nn.Module, batch: dict[str, Any]):
+        outputs = model(batch["rgb"].float())
+        targets = encode_targets(
+            batch["tl_boxes"], batch["tl_labels"], tuple(outputs["heatmap"].shape[-2:]),
+            len(classes),
+        )  # fmt: skip
+        device_ = outputs["heatmap"].device
+        targets = {k: v.to(device_) for k, v in targets.items()}
+        return outputs, {"loss": detection_loss(outputs, targets)}
+
+    def tl_meter() -> Meter:
+        return DetectionMeter(classes)
+
+    return net, tl_step, tl_meter
+
+
+def _write_outputs(
+    task: Task, result: TrainResult, device: str, frames: tuple[int, int], log
+) -> None:
+    """The report's numbers (the best epoch's validation metrics plus the network's speed) to
+    ``metrics.json`` and both checkpoints, and the best weights to ``<kind>_net.pt``."""
+    kind, profile = task.identity["kind"], task.identity["profile"]
+    image_size, net_config, net = (
+        task.identity["image_size"],
+        task.identity["net_config"],
+        task.model,
+    )
+    out_dir = result.out_dir
     best = load_training_checkpoint(result.best)
     net.load_state_dict(best["model"])
     device_ = resolve_device(device)
@@ -266,8 +275,8 @@ def train_aux(
         "fps": fps,
         "fps_batch": 1,
         "fps_device": str(device_),
-        "val_frames": len(val_set),
-        "train_frames": len(train_set),
+        "val_frames": frames[1],
+        "train_frames": frames[0],
         "checkpoint": str(result.best),
         "weights_file": str(out_dir / f"{kind}_net.pt"),
     }
@@ -281,11 +290,10 @@ def train_aux(
         out_dir / f"{kind}_net.pt",
         {
             "state_dict": best["model"],
-            "config": to_mapping(net_config),
+            "config": net_config,
             "image_size": image_size,
             "metrics": metrics,
         },
     )
     headline = f"mIoU {metrics.get('miou')}" if kind == "ss" else f"mAP@0.5 {metrics.get('map50')}"
     log(f"[{task.name}] {headline}, {fps:.1f} frames/s (batch 1, {device_}) → {out_dir / METRICS_JSON}")  # fmt: skip
-    return result

@@ -333,187 +333,262 @@ def fit(
         return _fit(task, config, out_dir, device, resume, seed, log)
 
 
+@dataclass
+class _Run:
+    """The state one :func:`fit` call carries from stage to stage."""
+
+    task: Task
+    config: TrainingConfig
+    out_dir: Path
+    seed: int
+    say: Callable[..., None]
+    rank: int
+    world: int
+    local_rank: int
+    device: torch.device
+    model: nn.Module
+    params: list[nn.Parameter]
+    optimizer: torch.optim.Optimizer
+    scheduler: Any
+    scaler: torch.amp.GradScaler
+    amp_dtype: torch.dtype
+    use_amp: bool
+    net: nn.Module | None = None
+    writer: Any = None
+    start_epoch: int = 0
+    step: int = 0
+    best_val: float = math.inf
+    history: list[dict[str, Any]] = field(default_factory=list)
+    rates: list[float] = field(default_factory=list)
+    durations: list[float] = field(default_factory=list)
+
+    @property
+    def main(self) -> bool:
+        return self.rank == 0
+
+    @property
+    def last_path(self) -> Path:
+        return self.out_dir / LAST
+
+
 def _fit(task, config, out_dir, device, resume, seed, log) -> TrainResult:
+    run = _prepare(task, config, Path(out_dir), device, seed, log)
+    if resume and run.last_path.is_file():
+        _resume(run)
+    epochs = config.epochs
+    if run.start_epoch >= epochs:
+        run.say(f"[{task.name}] already trained {run.start_epoch}/{epochs} epochs in {run.out_dir}")
+    run.net = run.model
+    if run.world > 1:
+        run.net = nn.parallel.DistributedDataParallel(
+            run.model, device_ids=[run.local_rank] if run.device.type == "cuda" else None
+        )
+    run.writer = open_tensorboard(run.out_dir, run.step, run.say) if run.main else None
+    for epoch in range(run.start_epoch, epochs):
+        lr = run.optimizer.param_groups[0]["lr"]
+        sums, samples, epoch_seconds = _train_epoch(run, epoch)
+        if run.scheduler is not None:
+            run.scheduler.step()
+        if run.world > 1:  # the epoch's training terms over every rank's samples, not rank 0's
+            sums, samples = _global_sums(sums, samples, run.device)
+        row: dict[str, Any] = {"epoch": epoch + 1, "step": run.step, "lr": lr}
+        row.update({f"train_{k}": float(v) / max(samples, 1) for k, v in sums.items()})
+        if run.world > 1:
+            dist.barrier()
+        if run.main:
+            _finish_epoch(run, epoch, row, samples, epoch_seconds)
+        if run.world > 1:
+            dist.barrier()
+        if task.check:
+            task.check(run.model)
+    if run.writer is not None:
+        run.writer.close()
+    return _result(run)
+
+
+def _prepare(task, config, out_dir, device, seed, log) -> _Run:
+    """Processes, device, model, optimiser, scheduler and loss scaler of a fresh run."""
     rank, world, local_rank = setup_distributed()
-    main = rank == 0
-    say = log if main else (lambda *_: None)
     device_ = resolve_device(device, local_rank)
     if config.threads:
         torch.set_num_threads(config.threads)
-    out_dir = Path(out_dir)
-    last_path, best_path = out_dir / LAST, out_dir / BEST
-    epochs = config.epochs
-
     model = task.model.to(device_)
     if world > 1:  # normalise by the global batch, as one process would (sync_batchnorm.py)
         model = sync_batchnorm(model, device_)
     params = [p for p in model.parameters() if p.requires_grad]
     optimizer = make_optimizer(config, params)
-    scheduler = make_scheduler(config, optimizer, epochs)
+    scheduler = make_scheduler(config, optimizer, config.epochs)
     amp_dtype, use_amp = autocast_settings(config, device_)
     # Loss scaling is for float16 only: bfloat16 has float32's exponent range.
     scaler = torch.amp.GradScaler(device_.type, enabled=use_amp and amp_dtype == torch.float16)
     if task.check:
         task.check(model)
-
-    start_epoch, step, best_val, history = 0, 0, math.inf, []
-    if resume and last_path.is_file():
-        ckpt = load_training_checkpoint(last_path)
-        for key, value in task.identity.items():
-            if ckpt.get(key) != value:
-                raise ConfigError(
-                    f"{last_path} was written by a different run ({key} differs: "
-                    f"{ckpt.get(key)!r} vs {value!r}); pass another output folder or resume=False "
-                    "(--no-resume) to start over"
-                )
-        model.load_state_dict(ckpt["model"])
-        optimizer.load_state_dict(ckpt["optimizer"])
-        if scheduler is not None and ckpt.get("scheduler") is not None:
-            scheduler.load_state_dict(ckpt["scheduler"])
-        scaler.load_state_dict(ckpt["scaler"])
-        start_epoch, step = ckpt["epoch"], ckpt["global_step"]
-        best_val, history = ckpt["best_val_loss"], ckpt["history"]
-        set_rng_states(ckpt["rng"])
-        say(f"[{task.name}] resumed {last_path}: {start_epoch} epoch(s) done, step {step}")
-    if start_epoch >= epochs:
-        say(f"[{task.name}] already trained {start_epoch}/{epochs} epochs in {out_dir}")
-
-    net = model
-    if world > 1:
-        net = nn.parallel.DistributedDataParallel(
-            model, device_ids=[local_rank] if device_.type == "cuda" else None
-        )
-    writer = open_tensorboard(out_dir, step, say) if main else None
-    rates, durations = [], []
-    for epoch in range(start_epoch, epochs):
-        loader = make_loader(
-            task.train_set,
-            config,
-            task.collate,
-            device_,
-            shuffle=True,
-            seed=seed,
-            epoch=epoch,
-            world=world,
-            rank=rank,
-        )
-        n_steps = len(loader)
-        if config.max_steps_per_epoch:
-            n_steps = min(n_steps, config.max_steps_per_epoch)
-        lr = optimizer.param_groups[0]["lr"]
-        model.train()
-        sums: dict[str, torch.Tensor] = {}  # summed on the device: no per-step GPU sync
-        samples = 0
-        start = time.perf_counter()
-        for i, batch in enumerate(loader):
-            if i >= n_steps:
-                break
-            batch = to_device(batch, device_)
-            with torch.autocast(device_.type, dtype=amp_dtype, enabled=use_amp):
-                _, terms = task.step(net, batch)
-            optimizer.zero_grad(set_to_none=True)
-            scaler.scale(terms["loss"]).backward()
-            if config.grad_clip:
-                scaler.unscale_(optimizer)
-                nn.utils.clip_grad_norm_(params, config.grad_clip)
-            scaler.step(optimizer)
-            scaler.update()
-            step += 1
-            n = batch_size_of(batch)
-            samples += n
-            for key, value in terms.items():
-                sums[key] = sums.get(key, 0.0) + value.detach().float() * n
-            if main and ((i + 1) % config.log_every == 0 or i + 1 == n_steps):
-                elapsed = time.perf_counter() - start
-                mean = {k: float(v) / samples for k, v in sums.items()}
-                extra = ", ".join(f"{k} {v:.4f}" for k, v in mean.items() if k != "loss")
-                say(f"[{task.name}] epoch {epoch + 1}/{epochs} step {i + 1}/{n_steps} "
-                    f"loss {mean['loss']:.4f}{f' ({extra})' if extra else ''} "
-                    f"{samples * world / elapsed:.1f} samples/s "
-                    f"epoch eta {duration(elapsed / (i + 1) * (n_steps - i - 1))}, "
-                    f"run {eta(i + 1, n_steps * (epochs - epoch), elapsed)} (training steps)")  # fmt: skip
-                if writer is not None:
-                    writer.add_scalar("train/loss", mean["loss"], step)
-        epoch_seconds = time.perf_counter() - start
-        if scheduler is not None:
-            scheduler.step()
-        if world > 1:  # the epoch's training terms over every rank's samples, not rank 0's
-            sums, samples = _global_sums(sums, samples, device_)
-        row: dict[str, Any] = {"epoch": epoch + 1, "step": step, "lr": lr}
-        row.update({f"train_{k}": float(v) / max(samples, 1) for k, v in sums.items()})
-        if world > 1:
-            dist.barrier()
-        if main:
-            val = validate(task, config, device_, use_amp)
-            row.update({f"val_{k}": v for k, v in val.items()})
-            row["epoch_seconds"] = epoch_seconds
-            row["samples_per_second"] = samples / max(epoch_seconds, 1e-9)
-            rates.append(row["samples_per_second"])
-            durations.append(epoch_seconds)
-            history.append(row)
-            if task.select not in val:
-                raise ConfigError(f"{task.name}: no validation term {task.select!r} to select "
-                                  f"best.pt by (terms: {', '.join(sorted(val))})")  # fmt: skip
-            is_best = val[task.select] < best_val
-            best_val = min(best_val, val[task.select])
-            payload = {
-                "format": CHECKPOINT_FORMAT,
-                **task.identity,
-                "model": model.state_dict(),
-                "optimizer": optimizer.state_dict(),
-                "scheduler": scheduler.state_dict() if scheduler is not None else None,
-                "scaler": scaler.state_dict(),
-                "epoch": epoch + 1,
-                "global_step": step,
-                "best_val_loss": best_val,
-                "val_loss": val["loss"],
-                "selection": task.select,
-                "history": history,
-                "rng": rng_states(),
-                "seed": seed,
-                "training_config": to_mapping(config),
-                "metadata": {
-                    **task.metadata,
-                    "environment": {**environment_info(device_), "world_size": world},
-                    "val": val,
-                },
-            }
-            buffer = io.BytesIO()
-            torch.save(payload, buffer)  # serialised once, written to last.pt (and best.pt)
-            write_bytes_atomic(last_path, buffer.getvalue())
-            if is_best:
-                write_bytes_atomic(best_path, buffer.getvalue())
-            write_csv(out_dir / METRICS_CSV, history)
-            if writer is not None:
-                for key, value in row.items():
-                    if _scalar(value) and not isinstance(value, str):
-                        writer.add_scalar(f"epoch/{key}", value, step)
-                writer.flush()
-            shown = ", ".join(
-                f"{k} {v:.4f}"
-                for k, v in row.items()
-                if k.startswith("val_") and isinstance(v, float)
-            )
-            say(f"[{task.name}] epoch {epoch + 1}/{epochs} done in {duration(epoch_seconds)} "
-                f"({row['samples_per_second']:.1f} samples/s): {shown}"
-                f"{' (best)' if is_best else ''} → {last_path}")  # fmt: skip
-        if world > 1:
-            dist.barrier()
-        if task.check:
-            task.check(model)
-    if writer is not None:
-        writer.close()
-    return TrainResult(
+    return _Run(
+        task=task,
+        config=config,
         out_dir=out_dir,
-        last=last_path,
-        best=best_path,
-        epochs=max(epochs, start_epoch),
-        global_step=step,
-        best_val_loss=best_val,
-        history=history,
+        seed=seed,
+        say=log if rank == 0 else (lambda *_: None),
+        rank=rank,
+        world=world,
+        local_rank=local_rank,
+        device=device_,
+        model=model,
+        params=params,
+        optimizer=optimizer,
+        scheduler=scheduler,
+        scaler=scaler,
+        amp_dtype=amp_dtype,
+        use_amp=use_amp,
+    )
+
+
+def _resume(run: _Run) -> None:
+    """Continue ``last.pt``: weights, optimiser, scheduler, scaler, counters and RNG states."""
+    last_path, task = run.last_path, run.task
+    ckpt = load_training_checkpoint(last_path)
+    for key, value in task.identity.items():
+        if ckpt.get(key) != value:
+            raise ConfigError(
+                f"{last_path} was written by a different run ({key} differs: "
+                f"{ckpt.get(key)!r} vs {value!r}); pass another output folder or resume=False "
+                "(--no-resume) to start over"
+            )
+    run.model.load_state_dict(ckpt["model"])
+    run.optimizer.load_state_dict(ckpt["optimizer"])
+    if run.scheduler is not None and ckpt.get("scheduler") is not None:
+        run.scheduler.load_state_dict(ckpt["scheduler"])
+    run.scaler.load_state_dict(ckpt["scaler"])
+    run.start_epoch, run.step = ckpt["epoch"], ckpt["global_step"]
+    run.best_val, run.history = ckpt["best_val_loss"], ckpt["history"]
+    set_rng_states(ckpt["rng"])
+    run.say(f"[{task.name}] resumed {last_path}: {run.start_epoch} epoch(s) done, step {run.step}")
+
+
+def _train_epoch(run: _Run, epoch: int) -> tuple[dict[str, torch.Tensor], int, float]:
+    """One epoch's optimiser steps: (summed loss terms × samples, samples, seconds)."""
+    task, config = run.task, run.config
+    loader = make_loader(task.train_set, config, task.collate, run.device, shuffle=True,
+                         seed=run.seed, epoch=epoch, world=run.world, rank=run.rank)  # fmt: skip
+    n_steps = len(loader)
+    if config.max_steps_per_epoch:
+        n_steps = min(n_steps, config.max_steps_per_epoch)
+    run.model.train()
+    sums: dict[str, torch.Tensor] = {}  # summed on the device: no per-step GPU sync
+    samples = 0
+    start = time.perf_counter()
+    for i, batch in enumerate(loader):
+        if i >= n_steps:
+            break
+        batch = to_device(batch, run.device)
+        with torch.autocast(run.device.type, dtype=run.amp_dtype, enabled=run.use_amp):
+            _, terms = task.step(run.net, batch)
+        run.optimizer.zero_grad(set_to_none=True)
+        run.scaler.scale(terms["loss"]).backward()
+        if config.grad_clip:
+            run.scaler.unscale_(run.optimizer)
+            nn.utils.clip_grad_norm_(run.params, config.grad_clip)
+        run.scaler.step(run.optimizer)
+        run.scaler.update()
+        run.step += 1
+        n = batch_size_of(batch)
+        samples += n
+        for key, value in terms.items():
+            sums[key] = sums.get(key, 0.0) + value.detach().float() * n
+        if run.main and ((i + 1) % config.log_every == 0 or i + 1 == n_steps):
+            _log_progress(run, epoch, i, n_steps, sums, samples, time.perf_counter() - start)
+    return sums, samples, time.perf_counter() - start
+
+
+def _log_progress(run: _Run, epoch: int, i: int, n_steps: int, sums, samples: int,
+                  elapsed: float) -> None:  # fmt: skip
+    """The progress line after step ``i`` (0-based) of ``n_steps``; train/loss to TensorBoard."""
+    epochs = run.config.epochs
+    mean = {k: float(v) / samples for k, v in sums.items()}
+    extra = ", ".join(f"{k} {v:.4f}" for k, v in mean.items() if k != "loss")
+    run.say(f"[{run.task.name}] epoch {epoch + 1}/{epochs} step {i + 1}/{n_steps} "
+            f"loss {mean['loss']:.4f}{f' ({extra})' if extra else ''} "
+            f"{samples * run.world / elapsed:.1f} samples/s "
+            f"epoch eta {duration(elapsed / (i + 1) * (n_steps - i - 1))}, "
+            f"run {eta(i + 1, n_steps * (epochs - epoch), elapsed)} (training steps)")  # fmt: skip
+    if run.writer is not None:
+        run.writer.add_scalar("train/loss", mean["loss"], run.step)
+
+
+def _finish_epoch(run: _Run, epoch: int, row: dict[str, Any], samples: int,
+                  epoch_seconds: float) -> None:  # fmt: skip
+    """Rank 0 after an epoch: validate, pick best, write the checkpoints, CSV and logs."""
+    task = run.task
+    val = validate(task, run.config, run.device, run.use_amp)
+    row.update({f"val_{k}": v for k, v in val.items()})
+    row["epoch_seconds"] = epoch_seconds
+    row["samples_per_second"] = samples / max(epoch_seconds, 1e-9)
+    run.rates.append(row["samples_per_second"])
+    run.durations.append(epoch_seconds)
+    run.history.append(row)
+    if task.select not in val:
+        raise ConfigError(f"{task.name}: no validation term {task.select!r} to select "
+                          f"best.pt by (terms: {', '.join(sorted(val))})")  # fmt: skip
+    is_best = val[task.select] < run.best_val
+    run.best_val = min(run.best_val, val[task.select])
+    buffer = io.BytesIO()
+    torch.save(_checkpoint(run, epoch, val), buffer)  # serialised once: last.pt (and best.pt)
+    write_bytes_atomic(run.last_path, buffer.getvalue())
+    if is_best:
+        write_bytes_atomic(run.out_dir / BEST, buffer.getvalue())
+    write_csv(run.out_dir / METRICS_CSV, run.history)
+    if run.writer is not None:
+        for key, value in row.items():
+            if _scalar(value) and not isinstance(value, str):
+                run.writer.add_scalar(f"epoch/{key}", value, run.step)
+        run.writer.flush()
+    shown = ", ".join(
+        f"{k} {v:.4f}" for k, v in row.items() if k.startswith("val_") and isinstance(v, float)
+    )
+    run.say(f"[{task.name}] epoch {epoch + 1}/{run.config.epochs} done in "
+            f"{duration(epoch_seconds)} ({row['samples_per_second']:.1f} samples/s): {shown}"
+            f"{' (best)' if is_best else ''} → {run.last_path}")  # fmt: skip
+
+
+def _checkpoint(run: _Run, epoch: int, val: dict[str, Any]) -> dict[str, Any]:
+    """The checkpoint dict after ``epoch`` (0-based); the module docstring lists its fields."""
+    return {
+        "format": CHECKPOINT_FORMAT,
+        **run.task.identity,
+        "model": run.model.state_dict(),
+        "optimizer": run.optimizer.state_dict(),
+        "scheduler": run.scheduler.state_dict() if run.scheduler is not None else None,
+        "scaler": run.scaler.state_dict(),
+        "epoch": epoch + 1,
+        "global_step": run.step,
+        "best_val_loss": run.best_val,
+        "val_loss": val["loss"],
+        "selection": run.task.select,
+        "history": run.history,
+        "rng": rng_states(),
+        "seed": run.seed,
+        "training_config": to_mapping(run.config),
+        "metadata": {
+            **run.task.metadata,
+            "environment": {**environment_info(run.device), "world_size": run.world},
+            "val": val,
+        },
+    }
+
+
+def _result(run: _Run) -> TrainResult:
+    rates, durations = run.rates, run.durations
+    return TrainResult(
+        out_dir=run.out_dir,
+        last=run.last_path,
+        best=run.out_dir / BEST,
+        epochs=max(run.config.epochs, run.start_epoch),
+        global_step=run.step,
+        best_val_loss=run.best_val,
+        history=run.history,
         samples_per_second=sum(rates) / len(rates) if rates else math.nan,
         epoch_seconds=sum(durations) / len(durations) if durations else math.nan,
-        device=str(device_),
-        model=model,
-        selection=task.select,
+        device=str(run.device),
+        model=run.model,
+        selection=run.task.select,
     )

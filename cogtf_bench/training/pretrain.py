@@ -70,7 +70,7 @@ def pretrain_image_encoder(
     log: Callable[..., None] = print,
 ) -> tuple[Path, TrainResult]:
     """Pre-train on the semantic labels; write ``<out_dir>/image_encoder.pt`` (resumes).
-    Settings: the ``encoder`` job of agents/training.yaml unless ``training_config`` is given."""
+    Settings: the ``encoder`` job of agents/shared/training.yaml unless ``training_config`` is given."""
     out_dir = Path(out_dir)
     spec = encoder_spec(profile)
     config = training_config or load_training_config(profile, "encoder")

@@ -2,7 +2,7 @@
 TransFuser variant, AIM, CILRS) on a collected dataset.
 
 Training uses the training towns (``split="train"``) and validates on the Town05 frames
-(``split="val"``), which training never sees. Settings come from ``agents/training.yaml``
+(``split="val"``), which training never sees. Settings come from ``agents/shared/training.yaml``
 (``<profile>.model``, :class:`~cogtf_bench.training.config.TrainingConfig`), the model from
 ``agents/<row>.yaml`` at the same profile.
 
@@ -21,7 +21,7 @@ from __future__ import annotations
 from collections.abc import Callable, Mapping
 from dataclasses import replace
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any, TypedDict
 
 import torch
 import torch.nn as nn
@@ -34,6 +34,9 @@ from cogtf_bench.models.registry import model_row_name as _row_name
 from cogtf_bench.training.checkpoint import dataset_fingerprint, seed_everything
 from cogtf_bench.training.config import TrainingConfig, load_training_config
 from cogtf_bench.training.loop import Task, TrainResult, fit, resolve_device
+
+if TYPE_CHECKING:
+    from typing import Unpack
 
 # Where train-aux puts each auxiliary network's plain weights file, relative to aux_dir.
 AUX_WEIGHTS = {"ss": Path("ss") / "ss_net.pt", "tl": Path("tl") / "tl_net.pt"}
@@ -154,47 +157,87 @@ def frozen_check(model: nn.Module) -> Callable[[nn.Module], None]:
     return check
 
 
+class JobOptions(TypedDict, total=False):
+    """The keyword arguments :func:`train` and ``aux_training.train_aux`` share (defaults in
+    ``JOB_DEFAULTS``); :func:`train`'s docstring says what each means."""
+
+    profile: str
+    device: str
+    resume: bool
+    epochs: int | None
+    seed: int
+    workers: int | None
+    batch_size: int | None
+    training_config: TrainingConfig | str | Path | None
+    overrides: Mapping[str, Any] | None
+    log: Callable[..., None]
+
+
+JOB_DEFAULTS: dict[str, Any] = {"profile": "quick", "device": "auto", "resume": True,
+                                "epochs": None, "seed": 0, "workers": None, "batch_size": None,
+                                "training_config": None, "overrides": None, "log": print}  # fmt: skip
+
+
+def job_settings(job: str, options: Mapping[str, Any]) -> tuple[TrainingConfig, dict[str, Any]]:
+    """(the job's TrainingConfig, every :class:`JobOptions` key with its default filled in);
+    the device is checked first, so a wrong one fails before any data is read."""
+    unknown = sorted(set(options) - set(JOB_DEFAULTS))
+    if unknown:
+        raise TypeError(f"unexpected keyword argument(s): {', '.join(unknown)}")
+    o = {**JOB_DEFAULTS, **options}
+    sizes = {"epochs": o["epochs"], "workers": o["workers"], "batch_size": o["batch_size"]}
+    config = training_settings(
+        o["profile"], job, o["training_config"], {**(o["overrides"] or {}), **sizes}
+    )
+    resolve_device(o["device"])
+    return config, o
+
+
 def train(
     agent: str | Path,
     data_root: str | Path,
     out_dir: str | Path,
-    profile: str = "quick",
-    device: str = "auto",
-    resume: bool = True,
-    epochs: int | None = None,
-    seed: int = 0,
-    workers: int | None = None,
-    batch_size: int | None = None,
     aux_dir: str | Path | None = None,
     image_init: str | Path | None = None,
-    training_config: TrainingConfig | str | Path | None = None,
-    overrides: Mapping[str, Any] | None = None,
-    log: Callable[..., None] = print,
+    **options: Unpack[JobOptions],
 ) -> TrainResult:
     """Train one model row; returns the :class:`TrainResult` (checkpoints under ``out_dir``).
 
     agent: a row of agents/ (``transfuser``, ``cogtf``, ...) or a model-config YAML path.
     data_root: a collected dataset (``cogtf-bench collect``); train towns train, Town05 validates.
-    profile: ``quick`` or ``paper`` — the model's profile and the training.yaml section.
-    device: ``auto`` | ``cpu`` | ``cuda``. resume: continue ``out_dir/last.pt`` if present.
-    epochs, workers, batch_size, overrides: replace TrainingConfig fields.
     aux_dir: where ``train-aux`` wrote ``ss/ss_net.pt`` / ``tl/tl_net.pt`` (default
         ``out_dir/../aux``); used by the SS/TL fusion variants unless their config names a file.
-    training_config: a TrainingConfig, or a training.yaml path (default: agents/training.yaml).
     image_init: a pre-trained image-encoder file (training/pretrain.py) every row starts its image
         branch from; ignored when the row's config names ``imagenet_weights`` (those win).
+    options (keywords, :class:`JobOptions`):
+        profile: ``quick`` (default) or ``paper`` — the model's profile and the training.yaml
+        section. device: ``auto`` (default) | ``cpu`` | ``cuda``. resume: continue
+        ``out_dir/last.pt`` if present (default True). seed: the initialisation and data-order
+        seed (default 0). epochs, workers, batch_size, overrides: replace TrainingConfig fields.
+        training_config: a TrainingConfig, or a training.yaml path (default:
+        agents/shared/training.yaml). log: where progress lines go (default print).
     """
-    config = training_settings(
-        profile,
-        "model",
-        training_config,
-        {**(overrides or {}), "epochs": epochs, "workers": workers, "batch_size": batch_size},
-    )
-    resolve_device(device)  # fail before loading data when the device is wrong
+    config, o = job_settings("model", options)
+    profile, seed, log = o["profile"], o["seed"], o["log"]
     out_dir = Path(out_dir)
     agent_name = Path(agent).stem  # "cogtf" or the YAML file's stem
-    model_config = load_model_config(agent, profile)
     aux_dir = Path(aux_dir) if aux_dir is not None else out_dir.parent / "aux"
+    model_config, aux_used = _row_config(agent, agent_name, profile, aux_dir, data_root, log)
+    train_set, val_set = (_dataset(data_root, s, model_config, config) for s in ("train", "val"))
+    seed_everything(seed)  # before building: the initialisation is part of the run
+    model = _build(model_config, config, image_init)
+    task = _task(agent, agent_name, profile, model, model_config, config, aux_used,
+                 (train_set, val_set), data_root)  # fmt: skip
+    log(f"[{agent_name}] {task.metadata['row']} ({profile}): {len(train_set)} train / "
+        f"{len(val_set)} val frames, batch {config.batch_size}, {config.epochs} epoch(s), "
+        f"{sum(p.numel() for p in model.parameters() if p.requires_grad):,} trainable parameters, "
+        f"image encoder: {task.metadata['weights']['image_encoder']}")  # fmt: skip
+    return fit(task, config, out_dir, device=o["device"], resume=o["resume"], seed=seed, log=log)
+
+
+def _row_config(agent, agent_name: str, profile: str, aux_dir: Path, data_root, log):
+    """The row's model config with its auxiliary weights files resolved, and their metadata."""
+    model_config = load_model_config(agent, profile)
     model_config, aux_used = resolve_aux_weights(
         model_config, agent_name, aux_dir, data_root, profile
     )
@@ -202,22 +245,31 @@ def train(
         if info["image_size"] not in (None, model_config.image_size):
             log(f"[{agent_name}] warning: the {kind.upper()} network was trained at "
                 f"{info['image_size']} px but runs at the model's {model_config.image_size} px")  # fmt: skip
+    return model_config, aux_used
+
+
+def _heads(model_config) -> tuple[str, ...]:
+    return model_config.heads if model_config.architecture == "transfuser" else ()
+
+
+def _dataset(
+    data_root, split: str, model_config, config: TrainingConfig
+) -> DrivingDataset | InMemoryDataset:
+    """One split with the inputs and targets the row's architecture and heads need."""
     arch = model_config.architecture
-    heads = model_config.heads if arch == "transfuser" else ()
+    data = DrivingDataset(
+        data_root,
+        split,
+        image_size=model_config.image_size,
+        lidar_size=getattr(model_config, "lidar_size", None),
+        with_semantic="ss" in _heads(model_config),
+        with_lidar=arch == "transfuser",
+    )
+    return InMemoryDataset(data) if config.in_memory else data
 
-    def dataset(split: str) -> DrivingDataset | InMemoryDataset:
-        data = DrivingDataset(
-            data_root,
-            split,
-            image_size=model_config.image_size,
-            lidar_size=getattr(model_config, "lidar_size", None),
-            with_semantic="ss" in heads,
-            with_lidar=arch == "transfuser",
-        )
-        return InMemoryDataset(data) if config.in_memory else data
 
-    train_set, val_set = dataset("train"), dataset("val")
-    seed_everything(seed)  # before building: the initialisation is part of the run
+def _build(model_config, config: TrainingConfig, image_init) -> nn.Module:
+    """The row's model (seed the RNGs first), its image branch from ``image_init`` if given."""
     model = build_model(model_config)
     if image_init is not None and not getattr(model_config, "imagenet_weights", None):
         from cogtf_bench.training.pretrain import load_image_init
@@ -225,6 +277,13 @@ def train(
         model.weights_info["image_encoder"] = load_image_init(model, image_init)
     if config.channels_last:
         model = model.to(memory_format=torch.channels_last)
+    return model
+
+
+def _task(agent, agent_name, profile, model, model_config, config, aux_used, splits, data_root):
+    """The :class:`Task` fit() trains: the imitation step, identity, metadata and selection."""
+    arch = model_config.architecture
+    train_set, val_set = splits
 
     def step(net: nn.Module, batch: dict[str, Any]):
         if config.channels_last:
@@ -242,8 +301,7 @@ def train(
         "auxiliary_networks": aux_used,
         "data": dataset_fingerprint(data_root, len(train_set), len(val_set)),
     }
-    mapping = to_mapping(model_config)
-    task = Task(
+    return Task(
         name=agent_name,
         model=model,
         train_set=train_set,
@@ -255,15 +313,10 @@ def train(
             "kind": "model",
             "agent": agent_name,
             "profile": profile,
-            "model_config": mapping,
+            "model_config": to_mapping(model_config),
         },
         metadata=metadata,
         # best.pt by the waypoint L1 alone (both released codes), so rows with auxiliary heads
         # are picked by the same criterion as TransFuser; CILRS has no waypoints: its loss.
         select="wp" if arch in ("transfuser", "aim") else "loss",
     )
-    log(f"[{agent_name}] {metadata['row']} ({profile}): {len(train_set)} train / "
-        f"{len(val_set)} val frames, batch {config.batch_size}, {config.epochs} epoch(s), "
-        f"{sum(p.numel() for p in model.parameters() if p.requires_grad):,} trainable parameters, "
-        f"image encoder: {metadata['weights']['image_encoder']}")  # fmt: skip
-    return fit(task, config, out_dir, device=device, resume=resume, seed=seed, log=log)
