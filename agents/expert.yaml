@@ -1,4 +1,4 @@
-# The privileged expert (DESIGN.md §6): lateral PID on the angle to a route point 4 m ahead,
+# The privileged expert (docs/design.md §6): lateral PID on the angle to a route point 4 m ahead,
 # speed PID, 7 m/s (4 m/s in turns), 0 for a non-green light, a vehicle or a pedestrian in its
 # path. Every field of cogtf_bench.expert.agent.ExpertConfig may be set under params.
 name: Expert (privileged autopilot)

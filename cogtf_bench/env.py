@@ -4,7 +4,7 @@
 of the preset's route set, with seeded background traffic and the route's scenarios, scored by
 the CARLA leaderboard 1.0 criteria (:mod:`cogtf_bench.criteria`).
 
-Observation (what a learned agent may see, DESIGN.md §3): ``rgb`` (256, 256, 3) uint8 front
+Observation (what a learned agent may see, docs/design.md §3): ``rgb`` (256, 256, 3) uint8 front
 camera, ``lidar`` (2, 256, 256) float32 BEV histogram, ``speed`` (1,) m/s, ``target_point`` (2,)
 m in the ego frame (x forward, y left, origin at the ego's box centre), ``command`` the road
 option of that target point (:class:`~cogtf_bench.planning.road_option.RoadOption`, 0..5).

@@ -1,4 +1,4 @@
-"""Planar geometry in the world and ego frames (DESIGN.md §3).
+"""Planar geometry in the world and ego frames (docs/design.md §3).
 
 World frame: SUMO's network x/y in metres (x east, y north); headings (yaw) in radians,
 counter-clockwise from +x. Ego frame: origin at the centre of the ego's bounding box, x forward,

@@ -1,4 +1,4 @@
-"""Geometry tests of the front camera on the real Town05 scene (DESIGN.md §3)."""
+"""Geometry tests of the front camera on the real Town05 scene (docs/design.md §3)."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""TransFuser's controller: predicted waypoints → steer, throttle, brake (DESIGN.md §7).
+"""TransFuser's controller: predicted waypoints → steer, throttle, brake (docs/design.md §7).
 
 Ported from TransFuser (CVPR 2021) ``control_pid`` with its PID gains and 40-sample windows (the
 integral term is the window mean, the derivative the last difference). Frames: the waypoints are
@@ -24,10 +24,11 @@ import numpy as np
 class WaypointControllerConfig:
     """Gains (K_P, K_I, K_D) and windows of the two PIDs; speeds in m/s.
 
-    brake_speed: brake when the desired speed is below this (DESIGN.md: 0.1 m/s; TransFuser's
-    release used 0.4). brake_ratio: brake when speed / desired speed exceeds this. clip_delta:
-    the speed error fed to the speed PID is clipped to [0, clip_delta]. max_throttle: throttle cap. standstill_speed: below it the steering error is 0
-    and the steer 0 (module docstring).
+    brake_speed: brake when the desired speed is below this (0.1 m/s, docs/design.md §7;
+    TransFuser's release used 0.4). brake_ratio: brake when speed / desired speed exceeds this.
+    clip_delta: the speed error fed to the speed PID is clipped to [0, clip_delta]. max_throttle:
+    throttle cap. standstill_speed: below it the steering error is 0 and the steer 0 (module
+    docstring).
     """
 
     turn_pid: tuple[float, float, float] = (1.25, 0.75, 0.3)

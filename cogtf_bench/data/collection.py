@@ -321,7 +321,7 @@ def _kept(root: Path, profile_name: str) -> str:
 def frame_targets(measurements: list[dict[str, Any]], index: int, horizon: int = 4) -> np.ndarray:
     """The ``horizon`` future ego positions after frame ``index`` in that frame's ego frame (m).
 
-    At 2 Hz the next four frames are the poses 0.5, 1.0, 1.5 and 2.0 s ahead (DESIGN.md §3).
+    At 2 Hz the next four frames are the poses 0.5, 1.0, 1.5 and 2.0 s ahead (docs/design.md §3).
     """
     here = measurements[index]
     points = []

@@ -5,7 +5,7 @@ A dataset root holds one folder per route run and a manifest::
     <root>/manifest.json
     <root>/<Town>/<route_set>__<route_id>__<weather>__s<seed>/
         run.json               what was run, the route record, frame count, a checksum per file
-        measurements.json      one record per frame (2 Hz), DESIGN.md §6 fields
+        measurements.json      one record per frame (2 Hz), docs/design.md §6 fields
         rgb/0000.png           front camera (RGB, as observed)
         semantic/0000.png      Cityscapes train ids aligned with rgb (single channel)
         lidar/0000.npz         the BEV histogram as raw counts uint8 (2, 256, 256): obs = counts / 5

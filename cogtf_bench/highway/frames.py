@@ -1,4 +1,4 @@
-"""The one place where highway-env's frame is converted to ours (DESIGN.md §3).
+"""The one place where highway-env's frame is converted to ours (docs/design.md §3).
 
 highway-env draws on a screen: x east, y SOUTH, and headings grow clockwise as seen from above
 (it is a right-handed frame viewed with y pointing down). cogtf-bench's world frame is x east,

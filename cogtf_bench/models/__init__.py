@@ -1,4 +1,4 @@
-"""Driving models (DESIGN.md §7): TransFuser and the Cognitive TransFuser variants, the auxiliary
+"""Driving models (docs/design.md §7): TransFuser and the Cognitive TransFuser variants, the auxiliary
 networks they fuse, and the CILRS and AIM reference rows.
 
 - :mod:`~cogtf_bench.models.resnet` — ResNet18/34 with torchvision names, local ImageNet weights.

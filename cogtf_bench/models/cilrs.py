@@ -1,7 +1,7 @@
 """CILRS (Codevilla et al., ICCV 2019), the reference row as TransFuser's repository trains it.
 
 A ResNet34 on the camera image (512-d pooled) and a speed MLP are joined and fed to one of six
-command-conditioned branches (DESIGN.md §3 ``command``, :class:`~cogtf_bench.planning.road_option.
+command-conditioned branches (docs/design.md §3 ``command``, :class:`~cogtf_bench.planning.road_option.
 RoadOption` values 0–5) predicting steer ∈ [−1, 1] (tanh), throttle and brake ∈ [0, 1] (sigmoid);
 a speed-prediction head on the image features regularises against the inertia problem.
 """

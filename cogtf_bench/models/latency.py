@@ -25,7 +25,7 @@ from cogtf_bench.models.transfuser import LossWeights, TransFuserConfig, count_p
 
 
 def example_inputs(config: ModelConfig, batch: int, device: str | torch.device = "cpu") -> dict:
-    """Random inputs with the observation's shapes and ranges (DESIGN.md §3)."""
+    """Random inputs with the observation's shapes and ranges (docs/design.md §3)."""
     g = torch.Generator().manual_seed(0)
     size = config.image_size
     lidar = getattr(config, "lidar_size", size)

@@ -4,7 +4,7 @@ Schema of an agents/<row>.yaml model config (after its ``base``, e.g. agents/sha
 is deep-merged under it: :func:`cogtf_bench.configuration.load_config_file`)::
 
     base: shared/transfuser.yaml       # optional: the shared fields, relative to the row's folder
-    name: Early fusion (SS)            # the leaderboard row label (DESIGN.md §1 Table 1)
+    name: Early fusion (SS)            # the leaderboard row label (docs/design.md §1 Table 1)
     class: module:AgentClass           # optional: the driving agent (default: ModelAgent)
     params: {...}                      # optional: agent parameters (controller etc.), not read here
     model:                             # the model section; keys of the architecture's config

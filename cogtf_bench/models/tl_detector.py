@@ -2,7 +2,7 @@
 
 The paper uses YOLOv3 trained on LISA (six classes: go, goLeft, stop, stopLeft, warning,
 warningLeft). The simulated signals here have no arrow heads, so the default classes are LISA's
-three colours — ``red`` (stop), ``yellow`` (warning), ``green`` (go); DESIGN.md §3's stop/proceed
+three colours — ``red`` (stop), ``yellow`` (warning), ``green`` (go); docs/design.md §3's stop/proceed
 state is red-or-yellow vs green. ``classes`` is configurable (e.g. the six LISA names).
 
 Architecture: a small ResNet18 backbone (width-scaled), an FPN-lite neck merging its four stages

@@ -1,6 +1,6 @@
 """TransFuser (Prakash, Chitta & Geiger, CVPR 2021) and the Cognitive TransFuser variants.
 
-One model, DESIGN.md §7. Inputs (all batch-first; frames as DESIGN.md §3):
+One model, docs/design.md §7. Inputs (all batch-first; frames as docs/design.md §3):
 
 - ``image``  (B, 3, H, W) float RGB in [0, 255] (the camera's uint8 values as float),
 - ``lidar``  (B, 2, H_l, W_l) float pseudo-LiDAR BEV histogram in [0, 1],
@@ -24,7 +24,7 @@ Fixes relative to the 2021 release: images are normalised as (x/255 − mean)/st
 omitted /255). Kept as released: the GRU input is the *sum* (not the concatenation) of the
 current waypoint and the target point, hence ``GRUCell(2, 64)``.
 
-Cognitive TransFuser knobs (Shao et al.'s study, the rows of DESIGN.md §1 Table 1):
+Cognitive TransFuser knobs (Shao et al.'s study, the rows of docs/design.md §1 Table 1):
 
 - ``ss_fusion`` / ``tl_fusion`` ∈ {none, early, late, all}: a frozen auxiliary network's feature map
   (before its final decoder/head), avg-pooled to 8×8, is projected to the block width with a linear

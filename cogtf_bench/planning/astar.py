@@ -1,4 +1,4 @@
-"""A* over the edge-level road graph (DESIGN.md §4 "Keypoints are densified ... by A*").
+"""A* over the edge-level road graph (docs/design.md §4 "Keypoints are densified ... by A*").
 
 The graph. Nodes are the normal (non-internal) edges that passenger cars may use; there is an arc
 e1 → e2 when at least one lane of e1 connects to a lane of e2 for vClass ``passenger`` (the

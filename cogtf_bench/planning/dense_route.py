@@ -1,4 +1,4 @@
-"""Dense 1 m routes from sparse keypoints (DESIGN.md §4 routes, §6 expert, §8 target-point rule).
+"""Dense 1 m routes from sparse keypoints (docs/design.md §4 routes, §6 expert, §8 target-point rule).
 
 ``plan_route(network, keypoints)``:
 

@@ -1,6 +1,6 @@
-"""The high-level navigation command (DESIGN.md §3 ``command``).
+"""The high-level navigation command (docs/design.md §3 ``command``).
 
-Values follow DESIGN.md's order. CARLA's ``agents.navigation.local_planner.RoadOption`` uses the
+Values follow docs/conventions.md "Road options". CARLA's ``agents.navigation.local_planner.RoadOption`` uses the
 same names with values one higher (VOID=-1, LEFT=1, ..., CHANGELANERIGHT=6), so
 ``carla_value = int(option) + 1``; TransFuser's one-hot command is ``one_hot(carla_value - 1)``,
 i.e. exactly our value.

@@ -1,4 +1,4 @@
-"""Route sets in the CARLA leaderboard route-XML schema, and their scenario files (DESIGN.md §4).
+"""Route sets in the CARLA leaderboard route-XML schema, and their scenario files (docs/design.md §4).
 
 File format (see docs/routes_format.md)::
 

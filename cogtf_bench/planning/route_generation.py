@@ -1,4 +1,4 @@
-"""Deterministic generation of the route sets and their scenarios (DESIGN.md §4).
+"""Deterministic generation of the route sets and their scenarios (docs/design.md §4).
 
 From each town's ``envs/<Town>/<Town>.net.xml``:
 

@@ -1,4 +1,4 @@
-"""The Cognitive TransFuser paper's published numbers (DESIGN.md §1), for comparison only.
+"""The Cognitive TransFuser paper's published numbers (docs/design.md §1), for comparison only.
 
 These are CARLA results from the paper's Table 1; cogtf-bench runs on SUMO stand-in towns, so
 they are a reference for the *shape* of the study (which variant wins, by how much), not values
@@ -49,7 +49,7 @@ PAPER_ROWS: tuple[PaperRow, ...] = (
     ),
 )
 
-# The auxiliary networks the paper pre-trained (DESIGN.md §1), shown beside ours.
+# The auxiliary networks the paper pre-trained (docs/design.md §1), shown beside ours.
 PAPER_AUX = {
     "ss": "STDC-Seg50: 71.9 mIoU on Cityscapes at 250 FPS (GTX 1080Ti)",
     "tl": "YOLOv3: mAP 0.919 on LISA (six TL classes, 426×426 input)",

@@ -1,6 +1,6 @@
 """Pseudo-LiDAR: a spinning 64-channel LiDAR ray-cast against the shared 3-D scene, and its BEV.
 
-The model (DESIGN.md §3, docs/sensors.md "LiDAR"): ``channels`` beams evenly spaced in elevation
+The model (docs/design.md §3, docs/sensors.md "LiDAR"): ``channels`` beams evenly spaced in elevation
 from ``upper_fov_deg`` down to ``lower_fov_deg``, ``azimuth_steps`` evenly spaced azimuths per
 revolution (azimuth 0 = straight ahead), one full 360° sweep per step. Every ray is cast from the
 mount against the flat ground (z = 0) and every box of the scene (side faces, tops and bottoms);
@@ -48,7 +48,7 @@ _CHUNK_PAIRS = 16384  # (column, box) pairs per vertical slab test: 16384 × 64 
 
 @dataclass(frozen=True)
 class LidarConfig:
-    """Pseudo-LiDAR settings (metres, degrees). Defaults are DESIGN.md §3.
+    """Pseudo-LiDAR settings (metres, degrees). Defaults are docs/design.md §3.
 
     ``channels`` beams evenly spaced from ``upper_fov_deg`` down to ``lower_fov_deg`` (64 beams,
     +10° … −30°, 0.635° apart); ``azimuth_steps`` rays per beam per revolution, azimuth 0 straight

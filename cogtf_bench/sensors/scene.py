@@ -35,7 +35,7 @@ from cogtf_bench.world.simulation import (
     ActorSnapshot,
 )
 
-# Cityscapes train ids (DESIGN.md §3); 255 = ignore.
+# Cityscapes train ids (docs/design.md §3); 255 = ignore.
 ROAD, SIDEWALK, BUILDING, WALL, FENCE, POLE, TRAFFIC_LIGHT, TRAFFIC_SIGN = 0, 1, 2, 3, 4, 5, 6, 7
 VEGETATION, TERRAIN, SKY, PERSON, RIDER, CAR, TRUCK, BUS, TRAIN, MOTORCYCLE, BICYCLE = range(8, 19)
 IGNORE = 255

@@ -121,7 +121,7 @@ class DetectionMeter(Meter):
 
 
 def class_names() -> tuple[str, ...]:
-    from cogtf_bench.sensors.scene import CLASS_NAMES  # the 19 Cityscapes names, DESIGN.md §3
+    from cogtf_bench.sensors.scene import CLASS_NAMES  # the 19 Cityscapes names, docs/design.md §3
 
     return tuple(CLASS_NAMES)
 

@@ -1,6 +1,6 @@
 """The ego vehicle: a kinematic bicycle driven by CARLA-style steer/throttle/brake at 20 Hz.
 
-State is kept at the centre of the bounding box (the ego-frame origin, DESIGN.md §3), which is
+State is kept at the centre of the bounding box (the ego-frame origin, docs/design.md §3), which is
 also where the bicycle model's reference point sits: the velocity there has slip angle
 ``beta = atan(l_r / L * tan(delta))`` to the heading. Dimensions follow CARLA's Lincoln MKZ 2017
 (the leaderboard's ego). The model has no lateral tyre slip, so it can be driven off its lane and

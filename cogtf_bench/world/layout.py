@@ -1,7 +1,7 @@
 """Static roadside layout of a town: buildings, poles, signs, trees, parked cars, walls, and the
 traffic-light heads, generated deterministically from the built network and stored as JSON.
 
-World frame (DESIGN.md §3): metres, x east, y north, yaw in radians counter-clockwise from +x.
+World frame (docs/design.md §3): metres, x east, y north, yaw in radians counter-clockwise from +x.
 Every object is an oriented footprint box standing on the ground (``z`` = 0) — that box is what
 collisions use — plus a height and kind-specific extras for the sensors.
 

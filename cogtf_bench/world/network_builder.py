@@ -4,7 +4,7 @@ Everything written is byte-identical across runs and machines: plain XML is gene
 order with fixed float formatting, netconvert runs inside the output folder with relative paths,
 and its header comment (which carries a timestamp and the command line) is replaced by a fixed one.
 Network coordinates equal spec coordinates (``--offset.disable-normalization``), so the SUMO
-network frame is the world frame of DESIGN.md §3.
+network frame is the world frame of docs/design.md §3.
 
 Output of :func:`build_town` in ``out_dir``::
 

@@ -1,4 +1,4 @@
-"""The road network of a town, read once from its SUMO ``.net.xml`` (DESIGN.md §3-4).
+"""The road network of a town, read once from its SUMO ``.net.xml`` (docs/design.md §3-4).
 
 Everything is in the world frame (SUMO network x/y, metres; towns are built with
 ``--offset.disable-normalization`` so net coordinates are world coordinates) and headings are

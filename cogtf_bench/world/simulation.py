@@ -2,7 +2,7 @@
 
 This is the only module that talks to SUMO through TraCI/libsumo and the only place where SUMO's
 angle convention (degrees, clockwise from north) is converted to ours (radians, counter-clockwise
-from +x; see DESIGN.md §3). SUMO reports a vehicle's position at the middle of its front bumper;
+from +x; see docs/design.md §3). SUMO reports a vehicle's position at the middle of its front bumper;
 everything this module returns is converted to the centre of the actor's bounding box.
 
 libsumo runs one simulation per process (parallelism means processes). The ``traci`` backend is

@@ -1,6 +1,6 @@
 """Town specs: the YAML file (envs/<Town>/town.yaml) a town's road network and layout come from.
 
-A spec describes a road network in the world frame (metres, x east, y north; DESIGN.md §3) by
+A spec describes a road network in the world frame (metres, x east, y north; docs/design.md §3) by
 up to three generators whose nodes and edges are merged:
 
 - ``grid``: a rectangular grid of junctions (ids ``g<column>_<row>``, column 0 at the west, row 0
