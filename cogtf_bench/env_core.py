@@ -44,10 +44,10 @@ from cogtf_bench.planning.dense_route import DenseRoute
 from cogtf_bench.planning.road_option import RoadOption
 from cogtf_bench.sensors.suite import SensorsConfig, SensorSuite, choose_weather
 from cogtf_bench.sensors.top_down import StaticObjects, TopDownScene, render_top_down
+from cogtf_bench.world.contact import CONTACT_RANGE
 from cogtf_bench.world.ego import EgoState, EgoVehicleConfig, KinematicBicycle
 from cogtf_bench.world.simulation import KIND_PEDESTRIAN, ActorSnapshot, SimulationError
 
-CONTACT_RANGE = 12.0  # m: actors farther than this cannot touch the ego (longest bus + ego)
 INFRACTION_REWARD = -10.0
 EARLY_END_REWARD = -50.0
 NO_TRAFFIC_LIGHT: dict[str, Any] = {"state": "proceed", "signal": "", "distance": math.inf,
