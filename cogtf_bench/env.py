@@ -209,6 +209,7 @@ class CogTFEnv(RouteDrivingEnv):
                 "tls_id": tls_id,
                 "lane_id": lane_id,
                 "link_index": link,
+                "switch_in": self.sim.traffic_light_switch_in(tls_id),  # s to the next phase
             }
         return dict(NO_TRAFFIC_LIGHT)
 

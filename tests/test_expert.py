@@ -94,6 +94,38 @@ def test_stops_before_a_red_light_and_goes_on_green(straight_env):
     assert record["infractions"]["red_light"] == []
 
 
+def test_passes_a_yellow_only_if_its_tail_clears_the_line_before_red(straight_env):
+    """The light turns yellow with 0.5 s left as the front is 4.5 m from the line at 7 m/s:
+    stopping needs 5.4 m/s² (over yellow_max_deceleration), but the tail would cross the line
+    1.5 s later, in the red. The expert stops instead of running the red (tail rule)."""
+    env = straight_env
+    agent, observation, info = start(env)
+    api = env.sim.api
+    _, tls_id, link, _ = env.route.stop_lines[0]
+    phases = api.trafficlight.getAllProgramLogics(tls_id)[0].phases
+    green = next(k for k, p in enumerate(phases) if p.state[link] in "gG")
+    yellow = next(k for k in range(green, len(phases)) if phases[k].state[link] in "yY")
+    api.trafficlight.setPhase(tls_id, green)
+    api.trafficlight.setPhaseDuration(tls_id, 60.0)
+    triggered = []
+
+    def turn_yellow():
+        if not triggered and front_x(env) >= STOP_LINE_X - 4.5:
+            triggered.append(env.ego.speed)
+            api.trafficlight.setPhase(tls_id, yellow)
+            api.trafficlight.setPhaseDuration(tls_id, 0.5)
+
+    observation, info, ended = drive(env, agent, observation, info, 400, turn_yellow)  # 20 s
+    assert triggered and triggered[0] > 6.5, triggered
+    assert not ended and env.ego.speed < 0.05
+    assert front_x(env) < STOP_LINE_X + 1.0, front_x(env)
+    assert agent.last_decision["is_red_light_present"]
+    observation, info, ended = drive(env, agent, observation, info, 1600)  # the red, then go
+    record = info["route_record"] if ended else env.current_record()
+    assert ended and record["scores"]["score_route"] == 100.0
+    assert record["infractions"]["red_light"] == []
+
+
 def test_stops_behind_a_stationary_vehicle(straight_env):
     env = straight_env
     agent, observation, info = start(env)

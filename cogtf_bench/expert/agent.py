@@ -64,8 +64,9 @@ class ExpertConfig:
 
     Stops: ``comfort_deceleration`` shapes the stop profile; ``stop_line_margin`` m between the
     front bumper and a stop line, ``vehicle_gap`` / ``pedestrian_gap`` m to an obstacle.
-    ``yellow_max_deceleration``: on yellow, proceed if stopping would need more than this (and
-    on red only if even full braking cannot stop before the line).
+    ``yellow_max_deceleration``: on yellow, proceed if stopping would need more than this and
+    the tail clears the stop line before the light switches (``switch_in``); on yellow or red
+    also if even full braking cannot stop before the line.
 
     Hazards: range ``max(min_hazard_range, hazard_time · v)`` m along the route (pedestrians
     get ``pedestrian_extra_range`` m more); corridor half width = ego half width + actor extent
@@ -478,7 +479,14 @@ class ExpertAgent(Agent):
         free = to_line - cfg.stop_line_margin
         need = speed * speed / (2.0 * max(to_line, 0.05))
         if light["signal"] in YELLOW_SIGNALS:
-            if need > cfg.yellow_max_deceleration or to_line <= 0.0:
+            # The leaderboard counts a red when the tail crosses the line (docs/conventions.md):
+            # pass a yellow only if the far tail point, ego length + 1 m behind the front
+            # bumper, clears the line at the present speed before the light switches, or if
+            # not even full braking stops before the line.
+            tail_clear = (to_line + self.ego.length + 1.0) / max(speed, 0.1)
+            in_time = tail_clear < light.get("switch_in", math.inf)
+            too_late = need > self.ego.max_deceleration and speed > 1.0
+            if (need > cfg.yellow_max_deceleration or to_line <= 0.0) and in_time or too_late:
                 self._committed_light = light["tls_id"]
                 return None
         elif need > self.ego.max_deceleration and speed > 1.0:

@@ -469,6 +469,10 @@ class SumoSimulation:
         """The SUMO signal string of a traffic light (one char per link: r, y, g, G, ...)."""
         return self._api.trafficlight.getRedYellowGreenState(tls_id)
 
+    def traffic_light_switch_in(self, tls_id: str) -> float:
+        """Seconds until a traffic light's next phase switch (SUMO's ``getNextSwitch``)."""
+        return self._api.trafficlight.getNextSwitch(tls_id) - self._api.simulation.getTime()
+
     def vehicle_count(self) -> int:
         """Number of vehicles in the simulation, the ego included."""
         return self._api.vehicle.getIDCount()
