@@ -126,6 +126,37 @@ def test_passes_a_yellow_only_if_its_tail_clears_the_line_before_red(straight_en
     assert record["infractions"]["red_light"] == []
 
 
+def test_holds_on_red_while_its_tail_is_behind_the_line(tmp_path):
+    """Town05 Long 9: the ego stood with its front 1.5 m over the line (held on green by a
+    pedestrian), the light turned red, and it drove on: under the tail rule that is a red.
+    Here it starts with its front 1.5 m over g2_2's line on red; it waits for the green."""
+    route_file = tmp_path / "over_the_line.xml"
+    start_x = STOP_LINE_X + 1.5 - 0.5 * 4.9  # ego centre; the ego is 4.9 m long
+    write_routes(
+        route_file,
+        [RouteDefinition("east", "Town05", [(start_x, LANE_Y, 0.0), (300.0, LANE_Y, 0.0)])],
+    )
+    env = CogTFEnv("Town05Short", config={**NO_TRAFFIC, "route_set": str(route_file)})
+    try:
+        agent, observation, info = start(env)
+        assert env.config.ego.length == pytest.approx(4.9)
+        assert STOP_LINE_X + 1.0 < front_x(env) < STOP_LINE_X + 2.0, front_x(env)
+        api = env.sim.api
+        n = len(api.trafficlight.getRedYellowGreenState("g2_2"))
+        api.trafficlight.setRedYellowGreenState("g2_2", "r" * n)
+        observation, info, ended = drive(env, agent, observation, info, 200)  # 10 s of red
+        assert not ended and env.ego.speed < 0.05
+        assert front_x(env) < STOP_LINE_X + 2.5, front_x(env)
+        assert agent.last_decision["is_red_light_present"]
+        api.trafficlight.setRedYellowGreenState("g2_2", "G" * n)
+        observation, info, ended = drive(env, agent, observation, info, 600)
+        record = info["route_record"] if ended else env.current_record()
+        assert ended and record["scores"]["score_route"] == 100.0
+        assert record["infractions"]["red_light"] == []
+    finally:
+        env.close()
+
+
 def test_stops_behind_a_stationary_vehicle(straight_env):
     env = straight_env
     agent, observation, info = start(env)

@@ -66,7 +66,9 @@ class ExpertConfig:
     front bumper and a stop line, ``vehicle_gap`` / ``pedestrian_gap`` m to an obstacle.
     ``yellow_max_deceleration``: on yellow, proceed if stopping would need more than this and
     the tail clears the stop line before the light switches (``switch_in``); on yellow or red
-    also if even full braking cannot stop before the line.
+    also if even full braking cannot stop before the line (or, with the front already over it,
+    before the tail reaches it). The leaderboard counts a red by the tail, so a front over the
+    line still holds on red until the tail has crossed.
 
     Hazards: range ``max(min_hazard_range, hazard_time · v)`` m along the route (pedestrians
     get ``pedestrian_extra_range`` m more); corridor half width = ego half width + actor extent
@@ -472,26 +474,30 @@ class ExpertAgent(Agent):
             self._committed_light = ""
             return None
         to_line = light["distance"] - half_length  # front bumper to the stop line, m
-        if to_line < -0.5:
-            return None  # the front is already over the line: the passage has happened
+        # The leaderboard counts a red when the tail segment (0.8 to 1 + 1 half lengths behind
+        # the centre) crosses the line (docs/conventions.md): the passage is over only once its
+        # near end is past the line; until then, with the front over the line, the ego still
+        # has to hold (e.g. it stopped there for a pedestrian on green and the light turned).
+        tail_to_line = light["distance"] + 0.8 * half_length
+        if tail_to_line < 0.0:
+            return None
         if light["tls_id"] == self._committed_light:
             return None
         free = to_line - cfg.stop_line_margin
-        need = speed * speed / (2.0 * max(to_line, 0.05))
+        room = to_line if to_line > 0.0 else tail_to_line  # to stop before the line or tail
+        need = speed * speed / (2.0 * max(room, 0.05))
+        # Not even full braking stops in time: the infraction cannot be avoided any more, and
+        # standing in the junction is worse than finishing the passage.
+        too_late = need > self.ego.max_deceleration and speed > 1.0
         if light["signal"] in YELLOW_SIGNALS:
-            # The leaderboard counts a red when the tail crosses the line (docs/conventions.md):
-            # pass a yellow only if the far tail point, ego length + 1 m behind the front
-            # bumper, clears the line at the present speed before the light switches, or if
-            # not even full braking stops before the line.
+            # Pass a yellow only if the far tail point, ego length + 1 m behind the front
+            # bumper, clears the line at the present speed before the light switches.
             tail_clear = (to_line + self.ego.length + 1.0) / max(speed, 0.1)
             in_time = tail_clear < light.get("switch_in", math.inf)
-            too_late = need > self.ego.max_deceleration and speed > 1.0
-            if (need > cfg.yellow_max_deceleration or to_line <= 0.0) and in_time or too_late:
+            if in_time and (need > cfg.yellow_max_deceleration or to_line <= 0.0) or too_late:
                 self._committed_light = light["tls_id"]
                 return None
-        elif need > self.ego.max_deceleration and speed > 1.0:
-            # Red and not even full braking stops before the line: standing in the junction is
-            # worse than finishing the passage (the infraction cannot be avoided any more).
+        elif too_late:
             self._committed_light = light["tls_id"]
             return None
         return _Hazard(free, light["tls_id"], 0.0)
