@@ -252,3 +252,17 @@ def test_hazard_range_covers_an_unsignalised_junction_and_crossings_are_marked()
     assert agent._junction_reach(10.0, float(route.cumulative[end]) + 1.0) == 10.0  # past it
     zone = _crossing_zones(route, 5.0)
     assert zone[start] and zone[end] and not zone[start - 1] and not zone[end + 1]
+
+
+def test_never_plans_a_stop_just_past_a_signalised_stop_line():
+    """Town05 Long 9: a crossing car braking in the junction held the ego with its front 1.5 m
+    over the line (on the crossing; a red under the tail rule once the light turned). A stop
+    point up to crossing_depth past the line moves back behind it while that is still possible."""
+    agent = ExpertAgent()
+    margin = agent.config.stop_line_margin
+    assert agent._behind_stop_line(5.0, 3.5, 3.0) == pytest.approx(3.5 - margin)
+    assert agent._behind_stop_line(12.0, 3.5, 3.0) == 12.0  # beyond the crossing: unchanged
+    assert agent._behind_stop_line(1.0, 3.5, 3.0) == 1.0  # already short of the line
+    assert agent._behind_stop_line(5.0, 3.5, 7.0) == 5.0  # too fast to stop before the line
+    assert agent._behind_stop_line(5.0, -1.0, 1.0) == 5.0  # the front is already over it
+    assert agent._behind_stop_line(5.0, math.inf, 3.0) == 5.0  # no light ahead

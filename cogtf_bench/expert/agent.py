@@ -276,6 +276,9 @@ class ExpertAgent(Agent):
             free = self._whole_lane_change(free, station, speed)
             if pedestrian is not None and pedestrian.distance <= free:
                 free = self._off_crossings(free, station)
+            # Never stop just past a signalised stop line, for a pedestrian or a vehicle (Town05
+            # Long 9: a braking crossing car held the ego 1.5 m over the line, on the crossing).
+            free = self._behind_stop_line(free, light_info["distance"] - half_length, speed)
         desired = cruise
         if stops:
             desired = min(cruise, math.sqrt(2.0 * cfg.comfort_deceleration * max(free, 0.0)))
@@ -392,6 +395,19 @@ class ExpertAgent(Agent):
         if start_m < front_now - 0.5:
             return free  # already on it: stopping short of it is not possible
         return min(free, max(start_m - front_now, 0.0))
+
+    def _behind_stop_line(self, free: float, to_line: float, speed: float) -> float:
+        """The stop distance (m, from the front bumper) moved back behind a signalised stop line
+        ``to_line`` m ahead when the ego would otherwise wait with its front up to
+        ``crossing_depth`` m past it: on the crossing there, and, if the light turns red, with
+        the tail still to cross the line (a red under the leaderboard's tail rule)."""
+        cfg = self.config
+        back = to_line - cfg.stop_line_margin
+        if not (to_line > 0.0 and back < free < to_line + cfg.crossing_depth):
+            return free
+        if speed * speed > 2.0 * self.ego.max_deceleration * 0.8 * to_line:
+            return free  # too late to stop before the line
+        return max(back, 0.0)
 
     def _junction_reach(self, hazard_range: float, station: float) -> float:
         """The vehicle hazard range (m), stretched over the whole of an unsignalised junction
