@@ -94,6 +94,69 @@ def test_stops_before_a_red_light_and_goes_on_green(straight_env):
     assert record["infractions"]["red_light"] == []
 
 
+def test_passes_a_yellow_only_if_its_tail_clears_the_line_before_red(straight_env):
+    """The light turns yellow with 0.5 s left as the front is 4.5 m from the line at 7 m/s:
+    stopping needs 5.4 m/s² (over yellow_max_deceleration), but the tail would cross the line
+    1.5 s later, in the red. The expert stops instead of running the red (tail rule)."""
+    env = straight_env
+    agent, observation, info = start(env)
+    api = env.sim.api
+    _, tls_id, link, _ = env.route.stop_lines[0]
+    phases = api.trafficlight.getAllProgramLogics(tls_id)[0].phases
+    green = next(k for k, p in enumerate(phases) if p.state[link] in "gG")
+    yellow = next(k for k in range(green, len(phases)) if phases[k].state[link] in "yY")
+    api.trafficlight.setPhase(tls_id, green)
+    api.trafficlight.setPhaseDuration(tls_id, 60.0)
+    triggered = []
+
+    def turn_yellow():
+        if not triggered and front_x(env) >= STOP_LINE_X - 4.5:
+            triggered.append(env.ego.speed)
+            api.trafficlight.setPhase(tls_id, yellow)
+            api.trafficlight.setPhaseDuration(tls_id, 0.5)
+
+    observation, info, ended = drive(env, agent, observation, info, 400, turn_yellow)  # 20 s
+    assert triggered and triggered[0] > 6.5, triggered
+    assert not ended and env.ego.speed < 0.05
+    assert front_x(env) < STOP_LINE_X + 1.0, front_x(env)
+    assert agent.last_decision["is_red_light_present"]
+    observation, info, ended = drive(env, agent, observation, info, 1600)  # the red, then go
+    record = info["route_record"] if ended else env.current_record()
+    assert ended and record["scores"]["score_route"] == 100.0
+    assert record["infractions"]["red_light"] == []
+
+
+def test_holds_on_red_while_its_tail_is_behind_the_line(tmp_path):
+    """Town05 Long 9: the ego stood with its front 1.5 m over the line (held on green by a
+    pedestrian), the light turned red, and it drove on: under the tail rule that is a red.
+    Here it starts with its front 1.5 m over g2_2's line on red; it waits for the green."""
+    route_file = tmp_path / "over_the_line.xml"
+    start_x = STOP_LINE_X + 1.5 - 0.5 * 4.9  # ego centre; the ego is 4.9 m long
+    write_routes(
+        route_file,
+        [RouteDefinition("east", "Town05", [(start_x, LANE_Y, 0.0), (300.0, LANE_Y, 0.0)])],
+    )
+    env = CogTFEnv("Town05Short", config={**NO_TRAFFIC, "route_set": str(route_file)})
+    try:
+        agent, observation, info = start(env)
+        assert env.config.ego.length == pytest.approx(4.9)
+        assert STOP_LINE_X + 1.0 < front_x(env) < STOP_LINE_X + 2.0, front_x(env)
+        api = env.sim.api
+        n = len(api.trafficlight.getRedYellowGreenState("g2_2"))
+        api.trafficlight.setRedYellowGreenState("g2_2", "r" * n)
+        observation, info, ended = drive(env, agent, observation, info, 200)  # 10 s of red
+        assert not ended and env.ego.speed < 0.05
+        assert front_x(env) < STOP_LINE_X + 2.5, front_x(env)
+        assert agent.last_decision["is_red_light_present"]
+        api.trafficlight.setRedYellowGreenState("g2_2", "G" * n)
+        observation, info, ended = drive(env, agent, observation, info, 600)
+        record = info["route_record"] if ended else env.current_record()
+        assert ended and record["scores"]["score_route"] == 100.0
+        assert record["infractions"]["red_light"] == []
+    finally:
+        env.close()
+
+
 def test_stops_behind_a_stationary_vehicle(straight_env):
     env = straight_env
     agent, observation, info = start(env)
@@ -189,3 +252,17 @@ def test_hazard_range_covers_an_unsignalised_junction_and_crossings_are_marked()
     assert agent._junction_reach(10.0, float(route.cumulative[end]) + 1.0) == 10.0  # past it
     zone = _crossing_zones(route, 5.0)
     assert zone[start] and zone[end] and not zone[start - 1] and not zone[end + 1]
+
+
+def test_never_plans_a_stop_just_past_a_signalised_stop_line():
+    """Town05 Long 9: a crossing car braking in the junction held the ego with its front 1.5 m
+    over the line (on the crossing; a red under the tail rule once the light turned). A stop
+    point up to crossing_depth past the line moves back behind it while that is still possible."""
+    agent = ExpertAgent()
+    margin = agent.config.stop_line_margin
+    assert agent._behind_stop_line(5.0, 3.5, 3.0) == pytest.approx(3.5 - margin)
+    assert agent._behind_stop_line(12.0, 3.5, 3.0) == 12.0  # beyond the crossing: unchanged
+    assert agent._behind_stop_line(1.0, 3.5, 3.0) == 1.0  # already short of the line
+    assert agent._behind_stop_line(5.0, 3.5, 7.0) == 5.0  # too fast to stop before the line
+    assert agent._behind_stop_line(5.0, -1.0, 1.0) == 5.0  # the front is already over it
+    assert agent._behind_stop_line(5.0, math.inf, 3.0) == 5.0  # no light ahead

@@ -64,8 +64,11 @@ class ExpertConfig:
 
     Stops: ``comfort_deceleration`` shapes the stop profile; ``stop_line_margin`` m between the
     front bumper and a stop line, ``vehicle_gap`` / ``pedestrian_gap`` m to an obstacle.
-    ``yellow_max_deceleration``: on yellow, proceed if stopping would need more than this (and
-    on red only if even full braking cannot stop before the line).
+    ``yellow_max_deceleration``: on yellow, proceed if stopping would need more than this and
+    the tail clears the stop line before the light switches (``switch_in``); on yellow or red
+    also if even full braking cannot stop before the line (or, with the front already over it,
+    before the tail reaches it). The leaderboard counts a red by the tail, so a front over the
+    line still holds on red until the tail has crossed.
 
     Hazards: range ``max(min_hazard_range, hazard_time · v)`` m along the route (pedestrians
     get ``pedestrian_extra_range`` m more); corridor half width = ego half width + actor extent
@@ -273,6 +276,9 @@ class ExpertAgent(Agent):
             free = self._whole_lane_change(free, station, speed)
             if pedestrian is not None and pedestrian.distance <= free:
                 free = self._off_crossings(free, station)
+            # Never stop just past a signalised stop line, for a pedestrian or a vehicle (Town05
+            # Long 9: a braking crossing car held the ego 1.5 m over the line, on the crossing).
+            free = self._behind_stop_line(free, light_info["distance"] - half_length, speed)
         desired = cruise
         if stops:
             desired = min(cruise, math.sqrt(2.0 * cfg.comfort_deceleration * max(free, 0.0)))
@@ -390,6 +396,19 @@ class ExpertAgent(Agent):
             return free  # already on it: stopping short of it is not possible
         return min(free, max(start_m - front_now, 0.0))
 
+    def _behind_stop_line(self, free: float, to_line: float, speed: float) -> float:
+        """The stop distance (m, from the front bumper) moved back behind a signalised stop line
+        ``to_line`` m ahead when the ego would otherwise wait with its front up to
+        ``crossing_depth`` m past it: on the crossing there, and, if the light turns red, with
+        the tail still to cross the line (a red under the leaderboard's tail rule)."""
+        cfg = self.config
+        back = to_line - cfg.stop_line_margin
+        if not (to_line > 0.0 and back < free < to_line + cfg.crossing_depth):
+            return free
+        if speed * speed > 2.0 * self.ego.max_deceleration * 0.8 * to_line:
+            return free  # too late to stop before the line
+        return max(back, 0.0)
+
     def _junction_reach(self, hazard_range: float, station: float) -> float:
         """The vehicle hazard range (m), stretched over the whole of an unsignalised junction
         that begins within it (plus ``junction_margin`` m), so that cross traffic with the right
@@ -471,19 +490,30 @@ class ExpertAgent(Agent):
             self._committed_light = ""
             return None
         to_line = light["distance"] - half_length  # front bumper to the stop line, m
-        if to_line < -0.5:
-            return None  # the front is already over the line: the passage has happened
+        # The leaderboard counts a red when the tail segment (0.8 to 1 + 1 half lengths behind
+        # the centre) crosses the line (docs/conventions.md): the passage is over only once its
+        # near end is past the line; until then, with the front over the line, the ego still
+        # has to hold (e.g. it stopped there for a pedestrian on green and the light turned).
+        tail_to_line = light["distance"] + 0.8 * half_length
+        if tail_to_line < 0.0:
+            return None
         if light["tls_id"] == self._committed_light:
             return None
         free = to_line - cfg.stop_line_margin
-        need = speed * speed / (2.0 * max(to_line, 0.05))
+        room = to_line if to_line > 0.0 else tail_to_line  # to stop before the line or tail
+        need = speed * speed / (2.0 * max(room, 0.05))
+        # Not even full braking stops in time: the infraction cannot be avoided any more, and
+        # standing in the junction is worse than finishing the passage.
+        too_late = need > self.ego.max_deceleration and speed > 1.0
         if light["signal"] in YELLOW_SIGNALS:
-            if need > cfg.yellow_max_deceleration or to_line <= 0.0:
+            # Pass a yellow only if the far tail point, ego length + 1 m behind the front
+            # bumper, clears the line at the present speed before the light switches.
+            tail_clear = (to_line + self.ego.length + 1.0) / max(speed, 0.1)
+            in_time = tail_clear < light.get("switch_in", math.inf)
+            if in_time and (need > cfg.yellow_max_deceleration or to_line <= 0.0) or too_late:
                 self._committed_light = light["tls_id"]
                 return None
-        elif need > self.ego.max_deceleration and speed > 1.0:
-            # Red and not even full braking stops before the line: standing in the junction is
-            # worse than finishing the passage (the infraction cannot be avoided any more).
+        elif too_late:
             self._committed_light = light["tls_id"]
             return None
         return _Hazard(free, light["tls_id"], 0.0)
