@@ -1,7 +1,7 @@
 """The privileged expert: TransFuser's autopilot rebuilt on cogtf-bench's ground truth.
 
 It drives the dense route it is set up with (world frame, 1 m points) and reads
-``info["privileged"]`` every step (DESIGN.md §6):
+``info["privileged"]`` every step (docs/design.md §6):
 
 - **Lateral**: a PID on the angle (rad, positive = to the right, the sign of CARLA's steer) from
   the ego's heading to the route point ``aim_distance`` (4 m) ahead of the ego's box centre.
@@ -21,7 +21,7 @@ It drives the dense route it is set up with (world frame, 1 m points) and reads
   ``creep_speed``. Red lights are never crept through.
 
 Every step the decision is kept in :attr:`ExpertAgent.last_decision` (hazard flags and target
-speed, for data collection, DESIGN.md §6).
+speed, for data collection, docs/design.md §6).
 """
 
 from __future__ import annotations
@@ -42,7 +42,7 @@ from cogtf_bench.planning.road_option import RoadOption
 from cogtf_bench.world.ego import EgoVehicleConfig
 from cogtf_bench.world.simulation import KIND_PEDESTRIAN, ActorSnapshot
 
-DT = 0.05  # s per simulation step (20 Hz, DESIGN.md §3)
+DT = 0.05  # s per simulation step (20 Hz, docs/design.md §3)
 YELLOW_SIGNALS = frozenset("yY")
 TURN_OPTIONS = (int(RoadOption.LEFT), int(RoadOption.RIGHT))
 CHANGE_OPTIONS = (int(RoadOption.CHANGE_LANE_LEFT), int(RoadOption.CHANGE_LANE_RIGHT))
@@ -244,14 +244,7 @@ class ExpertAgent(Agent):
         # Hazards, each as the free distance from the front bumper to where the ego must stop.
         half_length = 0.5 * self.ego.length
         hazard_range = max(cfg.min_hazard_range, cfg.hazard_time * speed)
-        # The light's distance counts from the route's progress point (1 m steps); re-measure it
-        # from the ego's continuous station so the stop profile is smooth.
-        light_info = dict(privileged["traffic_light"])
-        if math.isfinite(light_info["distance"]):
-            stop_station = (
-                route.cumulative[privileged["route"]["progress_index"]] + light_info["distance"]
-            )
-            light_info["distance"] = stop_station - self._station(x, y)
+        light_info = self._light_info(privileged, x, y)
         light = self._light_hazard(light_info, speed, half_length)
         station = self._station(x, y)
         if self._stopped_for_vehicle > cfg.deadlock_time:
@@ -285,15 +278,7 @@ class ExpertAgent(Agent):
             if desired < 0.5:
                 desired = 0.0
 
-        # Deadlock bookkeeping: time standing still because of a stationary vehicle only.
-        blocked_by_vehicle = (
-            vehicle is not None and light is None and pedestrian is None and speed < 0.1
-        )
-        if blocked_by_vehicle and vehicle.actor_speed < 0.1 and not creeping:
-            self._stopped_for_vehicle += DT
-        elif not blocked_by_vehicle:
-            self._stopped_for_vehicle = 0.0
-
+        self._count_deadlock(light, vehicle, pedestrian, speed, creeping)
         steer, aim = self._steer(x, y, yaw)
         throttle, brake = self._speed_control(speed, desired, free)
         self.last_decision = {
@@ -313,6 +298,29 @@ class ExpertAgent(Agent):
             "brake": brake,
         }
         return np.array([steer, throttle, brake], dtype=np.float64)
+
+    def _light_info(self, privileged: dict, x: float, y: float) -> dict:
+        """The privileged light ahead, its distance re-measured from the ego's continuous station
+        (the env counts it from the route's progress point, in 1 m steps) so that the stop
+        profile is smooth."""
+        light_info = dict(privileged["traffic_light"])
+        if math.isfinite(light_info["distance"]):
+            stop_station = (
+                self.route.cumulative[privileged["route"]["progress_index"]]
+                + light_info["distance"]
+            )
+            light_info["distance"] = stop_station - self._station(x, y)
+        return light_info
+
+    def _count_deadlock(self, light, vehicle, pedestrian, speed: float, creeping: bool) -> None:
+        """Deadlock bookkeeping: time standing still because of a stationary vehicle only."""
+        blocked_by_vehicle = (
+            vehicle is not None and light is None and pedestrian is None and speed < 0.1
+        )
+        if blocked_by_vehicle and vehicle.actor_speed < 0.1 and not creeping:
+            self._stopped_for_vehicle += DT
+        elif not blocked_by_vehicle:
+            self._stopped_for_vehicle = 0.0
 
     # ------------------------------------------------------------------------------ control
     def _steer(self, x: float, y: float, yaw: float) -> tuple[float, tuple[float, float]]:
