@@ -184,7 +184,9 @@ def _stage_data(profile, data: Path, workers: int, executor: str, address: str |
 def _stage_aux(profile, data: Path, runs: Path, results: Path) -> Path:
     """Stage 3: the SS net and TL detector (their metrics copied for the report) and the
     pre-trained image encoder; returns the encoder file every model row starts from."""
-    stage = _Stage(3, _STAGES, "auxiliary networks: segmentation and traffic-light detector")
+    stage = _Stage(
+        3, _STAGES, "auxiliary networks (segmentation, traffic-light detector) and image encoder"
+    )
     from cogtf_bench.training import train_aux
     from cogtf_bench.training.pretrain import pretrain_image_encoder
 
