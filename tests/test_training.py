@@ -339,3 +339,34 @@ def test_pretrained_encoder_initialises_a_trained_row(data_root, tmp_path):
     assert (
         described.startswith("pre-trained on collected semantic labels") and str(path) in described
     )
+
+
+def test_decoded_dataset_is_kept_and_reused_until_the_collection_changes(data_root, tmp_path):
+    import shutil
+
+    from cogtf_bench.data.dataset import DECODED_DIR, decoded_dataset
+
+    root = tmp_path / "data"
+    shutil.copytree(data_root, root)
+    disk = DrivingDataset(root, "train", 128, 128, with_semantic=True, with_tl_boxes=True)
+    first = decoded_dataset(disk, log=lambda *a: None)
+    files = list((root / DECODED_DIR).glob("*.pt"))
+    assert len(files) == 1 and not list((root / DECODED_DIR).glob("*.tmp-*"))
+    stamp = files[0].stat().st_mtime_ns
+    again = decoded_dataset(disk, log=lambda *a: None)  # loaded from the file, not decoded
+    assert files[0].stat().st_mtime_ns == stamp
+    for i in (0, len(disk) - 1):
+        a, b = first[i], again[i]
+        assert set(a) == set(b) and all(torch.equal(a[k], b[k]) for k in a)
+    # Other decoding options are another file; so is a changed collection (manifest).
+    decoded_dataset(DrivingDataset(root, "train", 64, 64, with_semantic=False), log=lambda *a: None)
+    assert len(list((root / DECODED_DIR).glob("*.pt"))) == 2
+    manifest = root / "manifest.json"
+    manifest.write_text(manifest.read_text() + "\n")
+    assert DrivingDataset(root, "train", 128, 128, with_semantic=True,
+                          with_tl_boxes=True).decode_key() != disk.decode_key()  # fmt: skip
+    # A damaged file is decoded anew and replaced.
+    files[0].write_bytes(b"not a torch file")
+    messages = []
+    repaired = decoded_dataset(disk, log=messages.append)
+    assert messages and torch.equal(repaired[0]["rgb"], first[0]["rgb"])

@@ -20,6 +20,8 @@ One sample per recorded frame that has four future frames in its run. A sample i
 
 from __future__ import annotations
 
+import hashlib
+import io
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -29,11 +31,14 @@ import numpy as np
 import torch
 from torch.utils.data import Dataset, default_collate
 
+from cogtf_bench.atomic_files import write_bytes_atomic
 from cogtf_bench.data.collection import frame_targets, read_measurements
-from cogtf_bench.data.format import DatasetError, read_manifest
+from cogtf_bench.data.format import MANIFEST, DatasetError, read_manifest
 from cogtf_bench.labels import TL_STATES
 
 HORIZON = 4
+DECODED_DIR = ".decoded"  # <dataset>/.decoded/<key>.pt: decoded splits (see decoded_dataset)
+DECODED_VERSION = 1  # bump when a sample's decoding changes: old files are then not reused
 
 
 @dataclass(frozen=True)
@@ -69,6 +74,7 @@ class DrivingDataset(Dataset):
     ) -> None:
         self.root = Path(root)
         manifest = read_manifest(self.root)
+        self.manifest_sha256 = hashlib.sha256((self.root / MANIFEST).read_bytes()).hexdigest()
         self.split = split
         self.image_size = image_size
         self.lidar_size = lidar_size
@@ -96,6 +102,15 @@ class DrivingDataset(Dataset):
 
     def __len__(self) -> int:
         return len(self.samples)
+
+    def decode_key(self) -> str:
+        """A name for this split as decoded: the manifest's sha256 (as read when the dataset
+        was built) and every decoding option."""
+        digest = hashlib.sha256(self.manifest_sha256.encode())
+        options = (DECODED_VERSION, self.split, self.image_size, self.lidar_size,
+                   self.with_semantic, self.with_lidar, self.with_tl_boxes, self.tl_classes)  # fmt: skip
+        digest.update(repr(options).encode())
+        return f"{self.split}-{digest.hexdigest()[:20]}"
 
     def _image(self, path: Path, flags: int) -> np.ndarray:
         image = cv2.imread(str(path), flags)
@@ -220,9 +235,46 @@ class InMemoryDataset(Dataset):
     def __len__(self) -> int:
         return self.length
 
+    def save(self, path: Path) -> Path:
+        """Write the decoded tensors to ``path`` atomically (a ``torch.save`` dict)."""
+        buffer = io.BytesIO()
+        torch.save({"fixed": self.fixed, "variable": self.variable, "length": self.length}, buffer)
+        return write_bytes_atomic(path, buffer.getbuffer())
+
+    @classmethod
+    def load(cls, path: Path) -> InMemoryDataset:
+        """A dataset written by :meth:`save`, memory-mapped (pages load as they are read)."""
+        payload = torch.load(path, mmap=True, weights_only=True)
+        data = cls.__new__(cls)
+        data.fixed, data.variable, data.length = (
+            payload["fixed"], payload["variable"], int(payload["length"]))  # fmt: skip
+        return data
+
     def __getitem__(self, item: int) -> dict[str, torch.Tensor]:
         out = {k: v[item] for k, v in self.fixed.items()}
         if "semantics" in out:
             out["semantics"] = out["semantics"].long()
         out.update({k: v[item] for k, v in self.variable.items()})
         return out
+
+
+def decoded_dataset(source: DrivingDataset, log=print) -> InMemoryDataset:
+    """``source`` decoded into memory once per collection and decoding options: the first call
+    writes ``<root>/.decoded/<key>.pt``, later calls (the study's other rows, a resumed run) load
+    it in seconds instead of decoding every PNG again. A new or re-collected manifest changes
+    the key; an unreadable cache file is decoded anew and replaced."""
+    path = source.root / DECODED_DIR / f"{source.decode_key()}.pt"
+    if path.is_file():
+        try:
+            data = InMemoryDataset.load(path)
+            if data.length == len(source):
+                return data
+        except (OSError, RuntimeError, KeyError, EOFError, ValueError):
+            pass
+        log(f"{path} does not match the dataset: decoding it again")
+    data = InMemoryDataset(source)
+    try:
+        data.save(path)
+    except OSError as error:  # a read-only or full disk: train anyway, without the cache
+        log(f"could not keep the decoded data at {path} ({error}); continuing without it")
+    return data

@@ -27,7 +27,7 @@ import torch
 import torch.nn as nn
 
 from cogtf_bench.configuration import ConfigError, from_mapping, to_mapping
-from cogtf_bench.data.dataset import DrivingDataset, InMemoryDataset, collate
+from cogtf_bench.data.dataset import DrivingDataset, InMemoryDataset, collate, decoded_dataset
 from cogtf_bench.data.format import sha256_of
 from cogtf_bench.models.registry import build_model, load_model_config
 from cogtf_bench.models.registry import model_row_name as _row_name
@@ -265,7 +265,7 @@ def _dataset(
         with_semantic="ss" in _heads(model_config),
         with_lidar=arch == "transfuser",
     )
-    return InMemoryDataset(data) if config.in_memory else data
+    return decoded_dataset(data) if config.in_memory else data
 
 
 def _build(model_config, config: TrainingConfig, image_init) -> nn.Module:
