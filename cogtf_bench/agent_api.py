@@ -60,6 +60,13 @@ class Agent(ABC):
     ) -> np.ndarray:
         """The action (steer, throttle, brake) for this step; see the module docstring."""
 
+    def reads_next_observation(self) -> bool:
+        """Whether the next ``run_step`` will read its camera and LiDAR inputs. An agent that
+        repeats its control between network steps returns False for those steps, and the
+        episode runner then lets the environment skip rendering them (the observation holds the
+        previous frames). Default True."""
+        return True
+
     def destroy(self) -> None:  # noqa: B027  (optional hook)
         """Called when the route ends (release resources)."""
 

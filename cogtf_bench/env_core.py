@@ -162,6 +162,8 @@ class RouteDrivingEnv(gym.Env):
         self._step_count = 0
         self.weather = config.sensors.weather
         self._episode_active = False
+        self._reuse_sensors = False
+        self._last_observation: dict[str, Any] = {}
         self._actors = ActorSnapshot.empty()
         self._last_record: dict[str, Any] | None = None
         self.ego: EgoState | None = None
@@ -296,6 +298,7 @@ class RouteDrivingEnv(gym.Env):
         if self._suite is not None:
             self._suite.start_episode(self.weather)
         self._step_count = 0
+        self._reuse_sensors, self._last_observation = False, {}
         self.ego = EgoState(float(route.points[0, 0]), float(route.points[0, 1]),
                             float(route.yaw[0]))  # fmt: skip
         actors = self._start_world(world_seed)
@@ -367,6 +370,15 @@ class RouteDrivingEnv(gym.Env):
             info["route_record"] = self._record()
         return self._observation(), float(reward), terminated, truncated, info
 
+    def reuse_sensors_next_step(self) -> None:
+        """Let the next :meth:`step` return this step's camera and LiDAR arrays (the same
+        objects) instead of rendering new ones; ``speed``, ``target_point`` and ``command`` stay
+        fresh. For agents that will not look at them on that step — a learned agent running its
+        network every second step, as the released TransFuser agent does (the episode runner asks
+        :meth:`Agent.reads_next_observation`) — so their evaluation does not pay for unused
+        frames. The world, the criteria and the info are unaffected; one step only."""
+        self._reuse_sensors = True
+
     def _crash(self, message: str) -> tuple[dict[str, Any], float, bool, bool, dict[str, Any]]:
         self._episode_active = False
         self._close_world()  # a crashed simulator is not reused: the next reset starts afresh
@@ -429,7 +441,11 @@ class RouteDrivingEnv(gym.Env):
         tx, ty = point_to_ego(float(route.points[point_index, 0]), float(route.points[point_index, 1]),
                               self.ego.x, self.ego.y, self.ego.yaw)  # fmt: skip
         observations = self.config.sensors.observations
-        observation = self.render_sensors(observations) if observations else {}
+        if self._reuse_sensors and self._last_observation:
+            observation = {key: self._last_observation[key] for key in observations}
+        else:
+            observation = self.render_sensors(observations) if observations else {}
+        self._reuse_sensors = False
         observation.update(
             speed=np.array([self.ego.speed], dtype=np.float32),
             target_point=np.array([tx, ty], dtype=np.float32),

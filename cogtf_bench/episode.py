@@ -13,7 +13,7 @@ import time
 import traceback
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, ClassVar
 
 import numpy as np
 
@@ -78,6 +78,10 @@ class EpisodeHook:
     environment's whole observation and ``info`` its info of the last reset or step.
     """
 
+    #: Whether the hook looks at observations. Only when no hook does may the runner let the
+    #: environment skip rendering the frames the agent will not read (reads_next_observation).
+    reads_observations: ClassVar[bool] = True
+
     def before_step(self, step: int, observation: dict[str, Any], info: dict[str, Any]) -> None:
         """Before the agent acts (a frame grab sees the state the agent sees)."""
 
@@ -87,6 +91,18 @@ class EpisodeHook:
         """After the agent acts, before the environment steps: may record or alter ``action``
         (float64, steer/throttle/brake); returns the action the environment gets."""
         return action
+
+
+class StartClock(EpisodeHook):
+    """``started``: the wall time (``time.perf_counter``) of the first step, after the untimed
+    reset (the speed benches' clock)."""
+
+    reads_observations = False
+    started = 0.0
+
+    def before_step(self, step, observation, info):
+        if step == 0:
+            self.started = time.perf_counter()
 
 
 class SteerNoise(EpisodeHook):
@@ -125,6 +141,10 @@ def run_episode(
     exception of ``reset`` always propagates.
     """
     keys = validate_sensors(agent)
+    core = env.unwrapped
+    skippable = hasattr(core, "reuse_sensors_next_step") and not any(
+        hook.reads_observations for hook in hooks
+    )
     options = {"route": route, **({"weather": weather} if weather else {})}
     observation, info = env.reset(seed=seed, options=options)
     steps, timing = 0, _Timing()
@@ -142,6 +162,8 @@ def run_episode(
             action = np.asarray(action, dtype=np.float64)
             for hook in hooks:
                 action = hook.on_action(steps, observation, info, action)
+            if skippable and not agent.reads_next_observation():
+                core.reuse_sensors_next_step()  # frames nobody reads are not rendered
             observation, _, terminated, truncated, info = env.step(action)
             steps += 1
             events.extend(info["events"])

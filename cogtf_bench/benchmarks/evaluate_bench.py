@@ -20,7 +20,7 @@ import torch
 
 from cogtf_bench.agent_config import build_agent, load_agent_spec
 from cogtf_bench.configuration import to_mapping
-from cogtf_bench.episode import EpisodeHook, run_episode
+from cogtf_bench.episode import StartClock, run_episode
 from cogtf_bench.planning.route_files import load_route_set
 
 EXPERT_MEAN_SPEED = 6.0  # m/s over Town05 Long, measured (docs/benchmarks.md)
@@ -55,16 +55,6 @@ def _random_checkpoint(name: str, profile: str, folder: Path) -> Path:
     return path
 
 
-class _StartClock(EpisodeHook):
-    """The wall time of the first step (after the untimed reset)."""
-
-    started = 0.0
-
-    def before_step(self, step, observation, info):
-        if step == 0:
-            self.started = time.perf_counter()
-
-
 def _drive(
     agent_name: str, checkpoint: Path | None, seconds: float, route: str
 ) -> tuple[float, float]:
@@ -78,7 +68,7 @@ def _drive(
     )
     observations = [k for k in agent.sensors if k in ("rgb", "lidar")]
     env = CogTFEnv("Town05Long", config={"sensors": {"observations": observations}})
-    clock = _StartClock()
+    clock = StartClock()
     try:
         result = run_episode(env, agent, route, seed=0, max_seconds=seconds, hooks=(clock,))
         return result.last_info["time"], time.perf_counter() - clock.started

@@ -173,9 +173,10 @@ def report_lines(rows: list[ThroughputRow]) -> list[str]:
 
 CLOSED_LOOP = (
     # (name, ModelAgent keyword arguments): cumulative, as the training chain.
-    ("every step (baseline)", {"inference_every": 1, "bf16": False}),
-    ("every 2nd step", {"inference_every": 2, "bf16": False}),
-    ("every 2nd step, bf16", {"inference_every": 2, "bf16": True}),
+    ("every step (baseline)", {"inference_every": 1, "skip_sensors": False, "bf16": False}),
+    ("every 2nd step", {"inference_every": 2, "skip_sensors": False, "bf16": False}),
+    ("+ sensors skipped between", {"inference_every": 2, "skip_sensors": True, "bf16": False}),
+    ("+ bf16", {"inference_every": 2, "skip_sensors": True, "bf16": True}),
 )
 
 
@@ -196,17 +197,16 @@ def _drive(
     """(simulated s, wall s) of ``seconds`` of one Town05 Long route; the reset is not timed."""
     from cogtf_bench.agent_config import build_agent, load_agent_spec
     from cogtf_bench.env import CogTFEnv
-    from cogtf_bench.episode import run_episode
+    from cogtf_bench.episode import StartClock, run_episode
     from cogtf_bench.world.ego import EgoVehicleConfig
 
     agent = build_agent(load_agent_spec("transfuser"), checkpoint=str(checkpoint),
                         ego=EgoVehicleConfig(), **options)  # fmt: skip
     env = CogTFEnv("Town05Long", config={"sensors": {"observations": ["rgb", "lidar"]}})
-    started: list[float] = []
+    clock = StartClock()
     try:
-        result = run_episode(env, agent, route, seed=0, max_seconds=seconds,
-                             before_step=lambda: started or started.append(time.perf_counter()))  # fmt: skip
-        return result.last_info["time"], time.perf_counter() - started[0]
+        result = run_episode(env, agent, route, seed=0, max_seconds=seconds, hooks=(clock,))
+        return result.last_info["time"], time.perf_counter() - clock.started
     finally:
         env.close()
 

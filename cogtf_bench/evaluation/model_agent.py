@@ -113,6 +113,8 @@ class ModelAgent(Agent):
             between (the released TransFuser agent: 2; the first step always runs it);
             ``last_step_inferred`` says which steps ran it (the recorded inference time is theirs).
         bf16: inference in bfloat16 (the model's weights cast; CPU AMX-BF16 or a GPU).
+        skip_sensors: between network steps, tell the episode runner the camera and LiDAR will
+            not be read, so the environment does not render them (``reads_next_observation``).
     """
 
     privileged = False
@@ -125,6 +127,7 @@ class ModelAgent(Agent):
         optimize: bool = True,
         inference_every: int = 2,
         bf16: bool = False,
+        skip_sensors: bool = True,
         **_: Any,
     ) -> None:
         from cogtf_bench.models.registry import build_model, model_config_from_mapping
@@ -149,6 +152,7 @@ class ModelAgent(Agent):
         if inference_every < 1:
             raise ConfigError(f"inference_every must be >= 1, got {inference_every}")
         self.inference_every = inference_every
+        self.skip_sensors = skip_sensors
         self.dtype = torch.bfloat16 if bf16 else torch.float32
         if bf16:
             self.model = self.model.to(torch.bfloat16)
@@ -200,6 +204,12 @@ class ModelAgent(Agent):
             return self._last_action.copy()  # between network steps: the last control again
         self._last_action = self._act(observation)
         return self._last_action.copy()
+
+    def reads_next_observation(self) -> bool:
+        """False for the steps between network steps (they repeat the last control)."""
+        if not self.skip_sensors or self._last_action is None:
+            return True
+        return not self._step % self.inference_every
 
     def _act(self, observation: dict[str, Any]) -> np.ndarray:
         cfg = self.model_config
