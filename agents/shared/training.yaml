@@ -20,6 +20,7 @@ quick:  # minutes on a 2-core laptop CPU: ~3k frames, 128 px inputs, width x0.25
     log_every: 20
   ss:
     epochs: 2
+    max_steps_per_epoch: 200   # ≈3.2k samples a pass: the hour's budget at ≈8k quick frames
     batch_size: 16
     lr: 1.0e-3           # a from-scratch segmentation net learns slowly at the paper's 1e-4
     image_size: 128      # = the quick models' image_size (the fused net sees the model input)
@@ -27,6 +28,7 @@ quick:  # minutes on a 2-core laptop CPU: ~3k frames, 128 px inputs, width x0.25
     threads: 2
   tl:
     epochs: 2
+    max_steps_per_epoch: 200
     batch_size: 16
     lr: 1.0e-3
     image_size: 128
