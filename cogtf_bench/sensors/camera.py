@@ -18,7 +18,7 @@ How a frame is made (docs/sensors.md "How it is rendered"):
   image and one take of a label table the semantic image.
 * Ground and sky: the world is flat and the camera rigid, so each pixel below the horizon always
   sees the ground at the same ego-frame point and depth (precomputed). A frame moves those points
-  into the world (the affine map of one ``cv2.remap``) and reads the town's material raster and a
+  into the world (one affine map, in a compiled kernel) and reads the town's material raster and a
   tiling asphalt-noise texture; code = row band × material × noise, so lighting, wetness and fog
   by depth live in the colour table (cached per weather). Sky pixels have fixed codes.
 * Boxes: per-pixel depth, a z-buffer (cogtf_bench/sensors/raster.py): every box in view is
@@ -41,7 +41,8 @@ import cv2
 import numpy as np
 
 from cogtf_bench.configuration import ConfigError
-from cogtf_bench.sensors.raster import FACE_CODES, GLASS, ColumnRaster, key_codes, key_depths
+from cogtf_bench.sensors.compiled import kernel
+from cogtf_bench.sensors.raster import FACE_CODES, GLASS, ColumnRaster, key_depths
 from cogtf_bench.sensors.scene import (
     BUS,
     CAR,
@@ -249,11 +250,6 @@ class Camera:
         gx = cfg.mount_x + t * ray[hz:, :, 0]  # ego frame ground hit
         gy = cfg.mount_y + t * ray[hz:, :, 1]
         res = scene.ground.resolution
-        if max(scene.ground.material.shape) >= 32767:  # cv2.remap's limit on its source
-            raise ValueError(
-                f"the ground map is {scene.ground.material.shape} cells, more than the camera's "
-                "32766 per side; build the town's scene at a coarser ground resolution"
-            )
         self._gx = (gx / res).astype(np.float32)  # in ground cells, for one affine per frame
         self._gy = (gy / res).astype(np.float32)
         self.ground_depth = t[:, 0].astype(np.float32)  # per ground row (constant along a row)
@@ -290,6 +286,8 @@ class Camera:
         tex = 0.55 * fine + 0.45 * np.clip(0.5 + 0.18 * coarse, 0, 1)
         self._noise_flat = np.clip(tex * NOISE_LEVELS, 0, NOISE_LEVELS - 1).astype(np.uint8).ravel()
         self._frame = 0
+        self._ground_out = np.empty((h, w), np.int32)
+        self._no_sem = np.empty((0, 0), np.uint8)
         self._init_lamps()
 
     def _init_lamps(self) -> None:
@@ -404,14 +402,14 @@ class Camera:
         view = self._in_view(cam_x, cam_y, ego_yaw, dynamic)
         t2 = time.perf_counter()
         keys = self.raster.render(view.boxes, view.glass, code)
-        code = key_codes(keys)
+        code = self.raster.codes
         self._box_colours(view, c, s)
         self._draw_lamps(code, view, cam_x, cam_y, c, s, lamps)
         t3 = time.perf_counter()
 
-        rgba = self._lut32.take(code).view(np.uint8).reshape(h, w, 4)
-        rgb = cv2.cvtColor(rgba, cv2.COLOR_RGBA2RGB)
-        sem = self._sem_lut.take(code) if semantic else None
+        rgb = np.empty((h, w, 3), np.uint8)
+        sem = np.empty((h, w), np.uint8) if semantic else None
+        _colour_kernel(code, self._lut, self._sem_lut, rgb, self._no_sem if sem is None else sem)
         t4 = time.perf_counter()
         box_depth = key_depths(keys) if depth or self._per_pixel else None
         if self._per_pixel:
@@ -450,27 +448,15 @@ class Camera:
     # --------------------------------------------------------------------------- parts
     def _ground_codes(self, ego_x: float, ego_y: float, c: float, s: float) -> np.ndarray:
         """The code image of ground and sky alone: ego-frame ground points → world cells
-        (one affine map, read by ``cv2.remap``) → material and noise codes per pixel."""
+        (one affine map) → material and noise codes per pixel (compiled: ``_ground_kernel``)."""
         ground = self.scene.ground
         inv = 1.0 / ground.resolution
-        # remap's nearest neighbour rounds; half a cell less makes it the floor (cell lookup).
+        # Nearest-cell lookup as cv2.remap did it (it rounds: half a cell less makes it the floor).
         ox = np.float32((ego_x - ground.x0) * inv - 0.5)
         oy = np.float32((ego_y - ground.y0) * inv - 0.5)
-        map_x = c * self._gx - s * self._gy + ox
-        map_y = s * self._gx + c * self._gy + oy
-        material = cv2.remap(ground.material, map_x, map_y, cv2.INTER_NEAREST,
-                             borderMode=cv2.BORDER_REPLICATE)  # fmt: skip
-        # The texture tiles every 256 cells (a wrap that remap does slower than a take).
-        col = (map_x + 0.5).astype(np.int32)
-        row = (map_y + 0.5).astype(np.int32)
-        np.bitwise_and(col, 255, out=col)
-        np.bitwise_and(row, 255, out=row)
-        np.left_shift(row, 8, out=row)
-        np.bitwise_or(row, col, out=row)
-        np.left_shift(material, 4, out=material)  # × NOISE_LEVELS (≤ 6 · 16 + 15 fits uint8)
-        material += self._noise_flat.take(row)
-        code = self._code_base.copy()
-        code[self.horizon_row :] += material
+        code = self._ground_out
+        _ground_kernel(self._gx, self._gy, np.float32(c), np.float32(s), ox, oy, ground.material,
+                       self._noise_flat, self._code_base, self.horizon_row, code)  # fmt: skip
         return code
 
     def _in_view(self, cam_x: float, cam_y: float, ego_yaw: float, dynamic) -> _View:
@@ -679,6 +665,44 @@ class _View:
 
     def __len__(self) -> int:
         return len(self.boxes)
+
+
+@kernel
+def _ground_kernel(gx, gy, c, s, ox, oy, material, noise, code_base, horizon_row, out):
+    """``out`` = ``code_base`` plus, below the horizon, material × 16 + noise of the world cell
+    under each pixel's ground point (``gx``, ``gy``: ego frame, in cells; ``c``, ``s``: the ego's
+    yaw; ``ox``, ``oy``: its cell minus ½), all float32 as the NumPy + cv2.remap code was:
+    the cell is the rounded coordinate (half to even) clamped to the map, the texture cell the
+    truncated coordinate + ½ modulo 256."""
+    rows, cols = material.shape
+    height, width = out.shape
+    half = np.float32(0.5)
+    for r in range(horizon_row):
+        for j in range(width):
+            out[r, j] = code_base[r, j]
+    for r in range(horizon_row, height):
+        for j in range(width):
+            x, y = gx[r - horizon_row, j], gy[r - horizon_row, j]
+            map_x = c * x - s * y + ox
+            map_y = s * x + c * y + oy
+            col = min(max(int(np.rint(map_x)), 0), cols - 1)
+            row = min(max(int(np.rint(map_y)), 0), rows - 1)
+            tex = ((np.int32(map_y + half) & 255) << 8) | (np.int32(map_x + half) & 255)
+            out[r, j] = code_base[r, j] + ((material[row, col] << 4) + noise[tex])
+
+
+@kernel
+def _colour_kernel(code, lut, sem_lut, rgb, sem):
+    """``rgb`` (H, W, 3) = ``lut[code]``; ``sem`` (H, W) = ``sem_lut[code]`` (a 0 × 0 ``sem``:
+    no semantic image)."""
+    height, width = code.shape
+    labels = sem.size > 0
+    for r in range(height):
+        for j in range(width):
+            k = code[r, j]
+            rgb[r, j, 0], rgb[r, j, 1], rgb[r, j, 2] = lut[k, 0], lut[k, 1], lut[k, 2]
+            if labels:
+                sem[r, j] = sem_lut[k]
 
 
 def semantic_palette() -> np.ndarray:

@@ -12,10 +12,13 @@ rows that see it are one run of at most three spans:
 * the bottom face below it (a lifted box above the camera), depth ``(z0 − h) / slope(row)``.
 
 Every pixel of every span is a fragment with the key ``float32 bits of its depth << 32 | code``
-(positive floats order like their bits); ``np.minimum.at`` over the z-buffer keeps the nearest
-fragment of each pixel, so occlusion is exact per pixel whatever the sizes and angles of the boxes.
-Fragments behind a column's nearest wall (a ground-standing box taller than the camera) and below
-its top edge are never generated: they could not win.
+(positive floats order like their bits); the z-buffer keeps the smallest key of each pixel, so
+occlusion is exact per pixel whatever the sizes and angles of the boxes. Fragments behind a
+column's nearest wall (a ground-standing box taller than the camera) and below its top edge are
+never generated: they could not win.
+
+The loops (boxes → columns → rows) are one compiled kernel (cogtf_bench/sensors/compiled.py):
+NumPy spent most of this in per-call overhead and memory passes over ≈ 2000 (column, box) pairs.
 
 The z-buffer starts from a background code image (the ground and sky) at infinite depth, so after
 the minimum the low 32 bits of every key are the pixel's final code. Box codes:
@@ -26,16 +29,17 @@ to j + 1 of the corners (+l, +w), (−l, +w), (−l, −w), (+l, −w): the +y, 
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
+
+from cogtf_bench.sensors.compiled import kernel
 
 FACE_CODES = 10
 TOP, BOTTOM, GLASS = 4, 5, 6
-NO_HIT = np.int64(0x7FFFFFFFFFFFFFFF)  # per column, for the wall search
 _FAR = np.int64(np.float32(np.inf).view(np.int32)) << 32  # the background's depth: inf
-_CODE_MASK = np.int64(0xFFFFFFFF)
 _SX = np.array([1.0, -1.0, -1.0, 1.0])  # footprint corners (+l, +w), (−l, +w), (−l, −w), (+l, −w)
 _SY = np.array([1.0, 1.0, -1.0, -1.0])
-_NEXT = np.array([1, 2, 3, 0])
 
 
 class ColumnRaster:
@@ -53,12 +57,11 @@ class ColumnRaster:
             # Depth per metre of height below/above the camera, per row (caps: X = dz · this).
             self.depth_per_dz = (1.0 / slope).astype(np.float32)
         self._zbuffer = np.empty(width * height, np.int64)
+        self.codes = np.empty((height, width), np.int32)  # the last render's codes
         self.fragments = 0  # of the last render (for the benchmark)
-        self._ramp = np.arange(1 << 16, dtype=np.int32)  # 0, 1, 2, … (grown on demand)
-        self._ramp_rows = self._ramp * np.int32(width)  # … and as row offsets in the buffer
         self._wall_z0 = 0.05 - mount_z  # boxes standing on the ground start below this
+        self._no_glass = np.full((1, 3), np.nan)
 
-    # ----------------------------------------------------------------------------- public
     def render(
         self,
         boxes: np.ndarray,
@@ -72,158 +75,188 @@ class ColumnRaster:
         ``background`` (height, width) int32 codes at infinite depth.
         ``glass`` (B, 3): glass band bottom and top (relative heights, m) and the inset fraction
         at each end of a side, NaN rows for boxes without glass (None: no glass at all).
-        Decode with :func:`key_codes` (every pixel's code) and :func:`key_depths`."""
-        zb = self._zbuffer
-        np.bitwise_or(background.reshape(-1), _FAR, out=zb)
-        self.fragments = 0
-        boxes = np.asarray(boxes, np.float64).reshape(-1, 8)
-        if len(boxes):
-            pairs = self._pairs(boxes)
-            if len(pairs[0]):
-                self._draw(zb, boxes, glass, box_code_base, *pairs)
-        return zb.reshape(self.height, self.width)
+        Decode with :func:`key_codes` (every pixel's code; also left in ``self.codes``) and
+        :func:`key_depths`."""
+        boxes = np.ascontiguousarray(boxes, np.float64).reshape(-1, 8)
+        has_glass = glass is not None
+        glass = np.ascontiguousarray(glass, np.float64) if has_glass else self._no_glass
+        self.fragments = _render(
+            boxes, glass, has_glass, int(box_code_base), np.ascontiguousarray(background, np.int32),
+            self.column_slope, self.depth_per_dz, self.fx, self.fy, self.cx, self.cy, self.near,
+            self._wall_z0, self._zbuffer, self.codes,
+        )  # fmt: skip
+        return self._zbuffer.reshape(self.height, self.width)
 
-    # ----------------------------------------------------------------------------- pairs
-    def _column_ranges(self, boxes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """First and last column (inclusive) whose ray centre sees each footprint's part in front
-        of the near plane (last < first: none)."""
-        x, y, c, s, hl, hw = (boxes[:, i : i + 1] for i in range(6))
-        px = x + c * (_SX * hl) - s * (_SY * hw)  # (B, 4) footprint corners, counter-clockwise
-        py = y + s * (_SX * hl) + c * (_SY * hw)
-        near = self.near
-        ahead = px.min(1) >= near
-        u_min, u_max = np.empty(len(boxes)), np.empty(len(boxes))
-        u = self.cx - self.fx * py[ahead] / px[ahead]  # the common case: wholly in front
-        u_min[ahead], u_max[ahead] = u.min(1), u.max(1)
-        cut = np.flatnonzero(~ahead)
-        if len(cut):  # the corners in front and the edges' crossings of the near plane
-            px, py = px[cut], py[cut]
-            qx, qy = px[:, _NEXT], py[:, _NEXT]
-            cross = (px - near) * (qx - near) < 0
-            with np.errstate(divide="ignore", invalid="ignore"):
-                u_corner = np.where(px >= near, self.cx - self.fx * py / px, np.nan)
-                cut_y = py + (near - px) / (qx - px) * (qy - py)
-                u_cut = np.where(cross, self.cx - (self.fx / near) * cut_y, np.nan)
-            u = np.concatenate([u_corner, u_cut], 1)
-            seen = ~np.isnan(u).all(1)
-            u_min[cut] = np.where(seen, np.fmin.reduce(u, 1), np.inf)
-            u_max[cut] = np.where(seen, np.fmax.reduce(u, 1), -np.inf)
-        first = np.ceil(np.clip(u_min, -1.0, self.width)).astype(np.int64)
-        last = np.floor(np.clip(u_max, -1.0, self.width)).astype(np.int64)
-        return np.maximum(first, 0), np.minimum(last, self.width - 1)
 
-    def _pairs(self, boxes: np.ndarray):
-        """(column, box) pairs whose ray meets the footprint in front of the near plane: column,
-        box, X_in, X_out, entry side (0–3), the entry point's fraction along that side, and the
-        last row not hidden behind the column's nearest wall (a ground-standing box taller than
-        the camera, whose far side lies nearer than this pair's entry)."""
-        first, last = self._column_ranges(boxes)
-        count = np.maximum(last - first + 1, 0)
-        box = np.repeat(np.arange(len(boxes)), count)
-        start = np.cumsum(count) - count
-        column = np.repeat(first - start, count) + np.arange(len(box))
-        x, y, c, s, hl, hw = boxes[box, :6].T
-        k = self.column_slope[column]
-        ox, oy = -(c * x + s * y), s * x - c * y  # the camera in the box frame
-        dx, dy = c + s * k, c * k - s  # the ray (1, k) per metre of X, in the box frame
-        with np.errstate(divide="ignore", invalid="ignore"):
-            inv_x, inv_y = 1.0 / dx, 1.0 / dy
-            ax, bx = (-hl - ox) * inv_x, (hl - ox) * inv_x
-            ay, by = (-hw - oy) * inv_y, (hw - oy) * inv_y
-            near_x, near_y = np.minimum(ax, bx), np.minimum(ay, by)
-            x_in = np.maximum(near_x, near_y)
-            x_out = np.minimum(np.maximum(ax, bx), np.maximum(ay, by))
-        m = np.flatnonzero((x_in <= x_out) & (x_out >= self.near))
-        column, box, x_in, x_out = column[m], box[m], np.maximum(x_in[m], self.near), x_out[m]
-        by_x = near_x[m] >= near_y[m]  # entered through an end (±x face)
-        dx, dy = dx[m], dy[m]
-        side = np.where(by_x, np.where(dx > 0, 1, 3), np.where(dy > 0, 2, 0))
-        ex, ey = ox[m] + x_in * dx, oy[m] + x_in * dy  # entry point, box frame
-        frac = np.where(by_x, (ey + hw[m]) / (2 * hw[m]), (ex + hl[m]) / (2 * hl[m]))
+# --------------------------------------------------------------------------------- kernels
+# Each step rounds as the NumPy version of this rasteriser did (same operations, same order,
+# float64 unless noted), so the images are bit-identical to it.
+@kernel
+def _nmin(a, b):
+    return a if (a < b or a != a) else b  # np.minimum: NaN wins
 
-        # Occlusion cull (saves fragments, changes no pixel): rays that reach past a wall went
-        # over its top edge, so rows below that edge cannot see anything behind it.
-        z0, z1 = boxes[box, 6], boxes[box, 7]
-        limit = np.full(len(box), self.height - 1, np.int64)
-        wall = np.flatnonzero((z1 >= 0) & (z0 <= self._wall_z0))
-        if len(wall):
-            nearest = np.full(self.width, NO_HIT)
-            key = (x_out[wall].astype(np.float32).view(np.int32).astype(np.int64) << 32) | wall
-            np.minimum.at(nearest, column[wall], key)
-            has = nearest != NO_HIT
-            pair = (nearest[has] & _CODE_MASK).astype(np.int64)
-            occ_x = np.full(self.width, np.inf)
-            occ_x[has] = x_out[pair]
-            occ_top = np.zeros(self.width, np.int64)
-            occ_top[has] = np.ceil(self.cy - self.fy * z1[pair] / x_in[pair]) - 1
-            behind = x_in > occ_x[column]
-            limit[behind] = occ_top[column[behind]]
-        return column, box, x_in, x_out, side, frac, z0, z1, limit
 
-    # ----------------------------------------------------------------------------- spans
-    def _draw(self, zb, boxes, glass, code_base, column, box, x_in, x_out, side, frac, z0, z1,
-              limit):  # fmt: skip
-        """Every fragment of every pair into the z-buffer (nearest key wins)."""
-        cy, fy = self.cy, self.fy
-        first = np.ceil(cy - fy * z1 / x_in)  # the side face's rows, unclipped
-        last = np.floor(cy - fy * z0 / x_in)
-        code = box * FACE_CODES + code_base
-        # Constant-depth spans: the side face (split around its glass band where it has one).
-        r0, r1, span_code, pair = first, np.minimum(last, limit), code + side, None
-        if glass is not None:
-            g = glass[box]
-            glazed = np.flatnonzero((frac >= g[:, 2]) & (frac <= 1.0 - g[:, 2]))  # NaN: never
-            if len(glazed):
-                g0 = np.ceil(cy - fy * g[glazed, 1] / x_in[glazed])
-                g1 = np.floor(cy - fy * g[glazed, 0] / x_in[glazed])
-                upper = r1.copy()
-                upper[glazed] = np.minimum(upper[glazed], g0 - 1)
-                f, r = first[glazed], r1[glazed]
-                r0 = np.concatenate([first, np.maximum(f, g0), np.maximum(f, g1 + 1)])
-                r1 = np.concatenate([upper, np.minimum(r, g1), r])
-                c, sg = code[glazed], side[glazed]
-                span_code = np.concatenate([span_code, c + GLASS + sg, c + sg])
-                pair = np.concatenate([np.arange(len(box)), glazed, glazed])
-        span_x = x_in if pair is None else x_in[pair]
-        cols = column if pair is None else column[pair]
-        key = (span_x.astype(np.float32).view(np.int32).astype(np.int64) << 32) | span_code
-        pixel, count, _ = self._spans(cols, r0, r1)
-        np.minimum.at(zb, pixel, np.repeat(key, count))
-        self.fragments = len(pixel)
+@kernel
+def _nmax(a, b):
+    return a if (a > b or a != a) else b
 
-        # Caps: the top of a box below the camera, the bottom of one above it.
-        top = np.flatnonzero(z1 < 0)
-        bottom = np.flatnonzero(z0 > 0)
-        if len(top) + len(bottom) == 0:
-            return
-        r0 = np.concatenate([np.ceil(cy - fy * z1[top] / x_out[top]), last[bottom] + 1])
-        r1 = np.concatenate([first[top] - 1, np.floor(cy - fy * z0[bottom] / x_out[bottom])])
-        sel = np.concatenate([top, bottom])
-        dz = np.concatenate([z1[top], z0[bottom]]).astype(np.float32)
-        cap_code = np.concatenate([code[top] + TOP, code[bottom] + BOTTOM])
-        pixel, count, rows = self._spans(column[sel], r0, np.minimum(r1, limit[sel]), rows=True)
-        depth = np.repeat(dz, count) * self.depth_per_dz[rows]
-        key = (depth.view(np.int32).astype(np.int64) << 32) | np.repeat(cap_code, count)
-        np.minimum.at(zb, pixel, key)
-        self.fragments += len(pixel)
 
-    def _spans(self, column, r0, r1, rows: bool = False):
-        """Row-major pixel indices (int32) of rows r0…r1 (clipped to the image) of each span in
-        ``column``, the clipped row count of each span, and (``rows``) each pixel's row."""
-        w = self.width
-        r0 = np.maximum(r0, 0).astype(np.int32)
-        count = np.minimum(r1, self.height - 1).astype(np.int32) - r0 + 1
-        np.maximum(count, 0, out=count)
-        start = np.cumsum(count, dtype=np.int32) - count
-        total = int(start[-1] + count[-1]) if len(count) else 0
-        if total > len(self._ramp):
-            self._ramp = np.arange(2 * total, dtype=np.int32)
-            self._ramp_rows = self._ramp * np.int32(w)
-        if not rows:  # pixel = (r0 + i) · w + column, i counting from each span's start
-            base = (r0 - start) * np.int32(w) + column.astype(np.int32)
-            return np.repeat(base, count) + self._ramp_rows[:total], count, None
-        row = np.repeat(r0 - start, count) + self._ramp[:total]
-        return row * np.int32(w) + np.repeat(column.astype(np.int32), count), count, row
+@kernel
+def _key(depth, code):
+    """The z-buffer key of a fragment: float32 bits of ``depth`` above the int32 ``code``."""
+    return (np.int64(np.float32(depth).view(np.int32)) << 32) | code
+
+
+@kernel
+def _column_range(x, y, c, s, hl, hw, fx, cx, near, width):
+    """First and last column (inclusive) whose ray centre sees the footprint's part in front of
+    the near plane (last < first: none)."""
+    px, py = np.empty(4), np.empty(4)
+    for j in range(4):
+        px[j] = x + c * (_SX[j] * hl) - s * (_SY[j] * hw)
+        py[j] = y + s * (_SX[j] * hl) + c * (_SY[j] * hw)
+    u_min, u_max = np.inf, -np.inf
+    if px.min() >= near:  # the common case: wholly in front
+        for j in range(4):
+            u = cx - fx * py[j] / px[j]
+            u_min, u_max = min(u_min, u), max(u_max, u)
+    else:  # the corners in front and the edges' crossings of the near plane
+        for j in range(4):
+            q = (j + 1) % 4
+            if px[j] >= near:
+                u = cx - fx * py[j] / px[j]
+                u_min, u_max = min(u_min, u), max(u_max, u)
+            if (px[j] - near) * (px[q] - near) < 0:
+                cut_y = py[j] + (near - px[j]) / (px[q] - px[j]) * (py[q] - py[j])
+                u = cx - (fx / near) * cut_y
+                u_min, u_max = min(u_min, u), max(u_max, u)
+    first = math.ceil(min(max(u_min, -1.0), width))
+    last = math.floor(min(max(u_max, -1.0), width))
+    return max(first, 0), min(last, width - 1)
+
+
+@kernel
+def _slab(x, y, c, s, hl, hw, k, near):
+    """The column ray (1, k) per metre of X against the footprint: whether it meets it in front
+    of the near plane, X_in (≥ near), X_out, the entry side (0–3) and the entry point's fraction
+    along that side."""
+    ox, oy = -(c * x + s * y), s * x - c * y  # the camera in the box frame
+    dx, dy = c + s * k, c * k - s  # the ray per metre of X, in the box frame
+    inv_x, inv_y = 1.0 / dx, 1.0 / dy
+    ax, bx = (-hl - ox) * inv_x, (hl - ox) * inv_x
+    ay, by = (-hw - oy) * inv_y, (hw - oy) * inv_y
+    near_x, near_y = _nmin(ax, bx), _nmin(ay, by)
+    x_in = _nmax(near_x, near_y)
+    x_out = _nmin(_nmax(ax, bx), _nmax(ay, by))
+    if not (x_in <= x_out and x_out >= near):
+        return False, 0.0, 0.0, 0, 0.0
+    x_in = _nmax(x_in, near)
+    if near_x >= near_y:  # entered through an end (±x face)
+        side = 1 if dx > 0 else 3
+        frac = (oy + x_in * dy + hw) / (2 * hw)
+    else:
+        side = 2 if dy > 0 else 0
+        frac = (ox + x_in * dx + hl) / (2 * hl)
+    return True, x_in, x_out, side, frac
+
+
+@kernel
+def _span(zb, column, r0, r1, key, width, height):
+    """Rows r0…r1 (floats, clipped to the image) of ``column`` at one key; the pixels drawn."""
+    first = np.int32(max(r0, 0.0))
+    last = np.int32(min(r1, height - 1.0))
+    for row in range(first, last + 1):
+        i = row * width + column
+        if key < zb[i]:
+            zb[i] = key
+    return max(last - first + 1, 0)
+
+
+@kernel
+def _cap(zb, column, r0, r1, dz, code, depth_per_dz, width, height):
+    """A top or bottom face's rows r0…r1 of ``column``: depth dz · depth_per_dz[row] (float32)."""
+    first = np.int32(max(r0, 0.0))
+    last = np.int32(min(r1, height - 1.0))
+    dz32 = np.float32(dz)
+    for row in range(first, last + 1):
+        i = row * width + column
+        key = _key(dz32 * depth_per_dz[row], code)
+        if key < zb[i]:
+            zb[i] = key
+    return max(last - first + 1, 0)
+
+
+@kernel
+def _walls(boxes, columns, column_slope, fx, fy, cx, cy, near, wall_z0, width):
+    """Per column, the depth X_out of its nearest wall (a ground-standing box taller than the
+    camera; inf: none) and the last row above that wall's top edge."""
+    occ_x32 = np.full(width, np.float32(np.inf))
+    occ_x = np.full(width, np.inf)
+    occ_top = np.zeros(width, np.int64)
+    for b in range(boxes.shape[0]):
+        x, y, c, s, hl, hw, z0, z1 = boxes[b]
+        if not (z1 >= 0 and z0 <= wall_z0):
+            continue
+        for col in range(columns[b, 0], columns[b, 1] + 1):
+            hit, x_in, x_out, _, _ = _slab(x, y, c, s, hl, hw, column_slope[col], near)
+            # The nearest by float32 depth, the first box on ties (as a packed-key minimum).
+            if hit and np.float32(x_out) < occ_x32[col]:
+                occ_x32[col], occ_x[col] = np.float32(x_out), x_out
+                occ_top[col] = np.int64(math.ceil(cy - fy * z1 / x_in)) - 1
+    return occ_x, occ_top
+
+
+@kernel
+def _render(boxes, glass, has_glass, code_base, background, column_slope, depth_per_dz, fx, fy,
+            cx, cy, near, wall_z0, zb, codes):  # fmt: skip
+    """Fill ``zb`` (H·W int64 keys) and ``codes`` (H, W) int32; the number of fragments."""
+    height, width = codes.shape
+    far = np.int64(np.float32(np.inf).view(np.int32)) << 32
+    flat_bg = background.reshape(-1)
+    for i in range(zb.shape[0]):
+        zb[i] = far | flat_bg[i]
+    n = boxes.shape[0]
+    columns = np.empty((n, 2), np.int64)
+    for b in range(n):
+        x, y, c, s, hl, hw = boxes[b, :6]
+        columns[b, 0], columns[b, 1] = _column_range(x, y, c, s, hl, hw, fx, cx, near, width)
+    occ_x, occ_top = _walls(boxes, columns, column_slope, fx, fy, cx, cy, near, wall_z0, width)
+    fragments = 0
+    for b in range(n):
+        x, y, c, s, hl, hw, z0, z1 = boxes[b]
+        code = b * 10 + code_base
+        g_lo, g_hi, inset = glass[b] if has_glass else glass[0]
+        for col in range(columns[b, 0], columns[b, 1] + 1):
+            hit, x_in, x_out, side, frac = _slab(x, y, c, s, hl, hw, column_slope[col], near)
+            if not hit:
+                continue
+            limit = float(occ_top[col]) if x_in > occ_x[col] else height - 1.0
+            first = math.ceil(cy - fy * z1 / x_in)  # the side face's rows, unclipped
+            last = math.floor(cy - fy * z0 / x_in)
+            r1 = min(float(last), limit)
+            key = _key(x_in, code + side)
+            if frac >= inset and frac <= 1.0 - inset:  # glazed (NaN: never)
+                g0 = math.ceil(cy - fy * g_hi / x_in)
+                g1 = math.floor(cy - fy * g_lo / x_in)
+                glass_key = _key(x_in, code + 6 + side)
+                fragments += _span(zb, col, first, min(r1, g0 - 1.0), key, width, height)
+                fragments += _span(zb, col, max(first, g0), min(r1, g1), glass_key, width, height)
+                fragments += _span(zb, col, max(first, g1 + 1), r1, key, width, height)
+            else:
+                fragments += _span(zb, col, first, r1, key, width, height)
+            # Caps: the top of a box below the camera, the bottom of one above it.
+            if z1 < 0:
+                r0 = math.ceil(cy - fy * z1 / x_out)
+                fragments += _cap(zb, col, r0, min(first - 1.0, limit), z1, code + 4,
+                                  depth_per_dz, width, height)  # fmt: skip
+            elif z0 > 0:
+                r_end = math.floor(cy - fy * z0 / x_out)
+                fragments += _cap(zb, col, last + 1.0, min(float(r_end), limit), z0, code + 5,
+                                  depth_per_dz, width, height)  # fmt: skip
+    flat_codes = codes.reshape(-1)
+    for i in range(zb.shape[0]):
+        flat_codes[i] = np.int32(zb[i] & 0xFFFFFFFF)
+    return fragments
 
 
 def key_codes(keys: np.ndarray) -> np.ndarray:
