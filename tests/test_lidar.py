@@ -287,3 +287,99 @@ def test_bench_lidar_reports_per_part_timings():
     for key in ("bev_cast_ms", "bev_hist_ms", "bev_total_ms", "full_cast_ms", "full_total_ms"):
         assert result[key] > 0
     assert result["full_points"] > 30000
+
+
+# -------------------------------------------------- the previous NumPy cast, as a reference
+def _numpy_cast(lidar: Lidar, x, y, yaw, dynamic, full: bool):
+    """The NumPy cast the compiled kernel replaced (commit b575e39, vectorised over (column, box)
+    pairs and beams): (column, channel, distance, semantic) of every ray's first box hit, in
+    (box, column, channel) order."""
+    c = lidar.config
+    boxes, semantic = lidar._candidates(x, y, yaw, dynamic, full)
+    n_az = c.azimuth_steps
+    u, v, cb, sb, hl, hw = boxes[:, :6].T
+    ox, oy = -(cb * u + sb * v), sb * u - cb * v
+    corner_l = np.array([1.0, 1.0, -1.0, -1.0]) * hl[:, None]
+    corner_w = np.array([1.0, -1.0, 1.0, -1.0]) * hw[:, None]
+    cu = u[:, None] + cb[:, None] * corner_l - sb[:, None] * corner_w
+    cv = v[:, None] + sb[:, None] * corner_l + cb[:, None] * corner_w
+    bearing = np.arctan2(v, u)
+    delta = np.arctan2(u[:, None] * cv - v[:, None] * cu, u[:, None] * cu + v[:, None] * cv)
+    step = 2 * math.pi / n_az
+    first = np.floor((bearing + delta.min(axis=1)) / step).astype(np.int64)
+    last = np.ceil((bearing + delta.max(axis=1)) / step).astype(np.int64)
+    inside = (np.abs(ox) <= hl) & (np.abs(oy) <= hw)
+    first[inside], last[inside] = 0, n_az - 1
+    count = np.minimum(last - first + 1, n_az)
+    box = np.repeat(np.arange(len(boxes)), count)
+    column = (np.repeat(first - (np.cumsum(count) - count), count) + np.arange(len(box))) % n_az
+    cos_az, sin_az = lidar._cos_az[column], lidar._sin_az[column]
+    dx = (cos_az * cb[box] + sin_az * sb[box]).astype(np.float32)
+    dy = (sin_az * cb[box] - cos_az * sb[box]).astype(np.float32)
+    oxp, oyp = ox[box].astype(np.float32), oy[box].astype(np.float32)
+    hlp, hwp = hl[box].astype(np.float32), hw[box].astype(np.float32)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        inv_x, inv_y = 1 / dx, 1 / dy
+        ax, bx = (-hlp - oxp) * inv_x, (hlp - oxp) * inv_x
+        ay, by = (-hwp - oyp) * inv_y, (hwp - oyp) * inv_y
+        s_in = np.maximum(np.maximum(np.minimum(ax, bx), np.minimum(ay, by)), 0)
+        s_out = np.minimum(np.maximum(ax, bx), np.maximum(ay, by))
+    if not full:
+        s_out = np.minimum(s_out, lidar._bev_exit[column])
+    meets = s_in <= s_out
+    column, box, s_in, s_out = column[meets], box[meets], s_in[meets], s_out[meets]
+    n_up, inv_tan = lidar._n_up, lidar._inv_tan
+    z0 = boxes[box, 6].astype(np.float32)[:, None]
+    z1 = boxes[box, 7].astype(np.float32)[:, None]
+    lo = np.concatenate([z0 * inv_tan[None, :n_up], z1 * inv_tan[None, n_up:]], 1)
+    hi = np.concatenate([z1 * inv_tan[None, :n_up], z0 * inv_tan[None, n_up:]], 1)
+    lo, hi = np.maximum(lo, s_in[:, None]), np.minimum(hi, s_out[:, None])
+    if full:
+        hi = np.minimum(hi, lidar._s_range[None, :])
+    flat = np.flatnonzero(lo <= hi)
+    pair, channel = np.divmod(flat, c.channels)
+    lo = lo.reshape(-1)[flat]
+    ray = column[pair] * c.channels + channel
+    key = (lo.view(np.int32).astype(np.int64) << 20) | box[pair]
+    table = np.full(c.rays_per_sweep, np.iinfo(np.int64).max)
+    np.minimum.at(table, ray, key)
+    first_hit = table[ray] == key
+    pair = pair[first_hit]
+    return column[pair], channel[first_hit], lo[first_hit], semantic[box[pair]]
+
+
+def _numpy_bev_histogram(points: np.ndarray) -> np.ndarray:
+    """The previous NumPy binning (float32 cell arithmetic) of ego-frame points."""
+    _, rows, cols = CONFIG.bev_shape
+    x, y, z = (points[:, i].astype(np.float32) for i in range(3))
+    ppm = np.float32(CONFIG.bev_pixels_per_m)
+    ahead = np.floor(x * ppm)
+    left = np.floor((y + np.float32(CONFIG.bev_half_width_m)) * ppm)
+    inside = (ahead >= 0) & (ahead < rows) & (left >= 0) & (left < cols)
+    cell = (z > np.float32(CONFIG.bev_split_m)).astype(np.float32) * np.float32(rows * cols)
+    cell += np.float32(rows * cols - 1) - ahead * np.float32(cols) - left
+    cells = cell[inside].astype(np.int64)
+    counts = np.bincount(cells, minlength=2 * rows * cols)
+    scale = np.float32(CONFIG.bev_max_count)
+    return (np.minimum(counts, CONFIG.bev_max_count).astype(np.float32) / scale).reshape(
+        CONFIG.bev_shape
+    )
+
+
+def test_the_compiled_cast_is_the_numpy_cast_bit_for_bit(town05):
+    """Hits, their order and the histogram equal the previous NumPy implementation's on town
+    poses with actors, in both modes (so the observation did not change)."""
+    lidar = Lidar(CONFIG, town05)
+    for x, y, yaw, dynamic in _town_cases(town05, 10):
+        for full in (False, True):
+            hits = lidar.cast(x, y, yaw, dynamic, full)
+            got = (hits.column, hits.channel, hits.distance, hits.semantic)
+            want = _numpy_cast(lidar, x, y, yaw, dynamic, full)
+            assert len(want[0]) > 1000
+            for a, b in zip(got, want, strict=True):
+                np.testing.assert_array_equal(a, b)
+        # The ground-only histogram corrected by the hits = every point binned afresh.
+        points = lidar.sweep(x, y, yaw, dynamic, full=True, labels=False)
+        reference = _numpy_bev_histogram(points)
+        np.testing.assert_array_equal(bev_histogram(points, CONFIG), reference)
+        np.testing.assert_array_equal(lidar.histogram(x, y, yaw, dynamic), reference)

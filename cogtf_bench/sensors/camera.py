@@ -677,6 +677,9 @@ def _ground_kernel(gx, gy, c, s, ox, oy, material, noise, code_base, horizon_row
     rows, cols = material.shape
     height, width = out.shape
     half = np.float32(0.5)
+    # Adding and subtracting 1.5 · 2^23 rounds a float32 to an integer, half to even (as
+    # cv2.remap and np.rint do), exactly for |x| < 2^22 cells: far faster than a rint call.
+    magic = np.float32(12582912.0)
     for r in range(horizon_row):
         for j in range(width):
             out[r, j] = code_base[r, j]
@@ -685,8 +688,8 @@ def _ground_kernel(gx, gy, c, s, ox, oy, material, noise, code_base, horizon_row
             x, y = gx[r - horizon_row, j], gy[r - horizon_row, j]
             map_x = c * x - s * y + ox
             map_y = s * x + c * y + oy
-            col = min(max(int(np.rint(map_x)), 0), cols - 1)
-            row = min(max(int(np.rint(map_y)), 0), rows - 1)
+            col = min(max(np.int32((map_x + magic) - magic), 0), cols - 1)
+            row = min(max(np.int32((map_y + magic) - magic), 0), rows - 1)
             tex = ((np.int32(map_y + half) & 255) << 8) | (np.int32(map_x + half) & 255)
             out[r, j] = code_base[r, j] + ((material[row, col] << 4) + noise[tex])
 

@@ -18,3 +18,15 @@ def kernel(function):
     """Compile ``function`` in nopython mode, cached on disk, without the GIL; division by zero
     gives inf or NaN as in NumPy (numba's ``error_model="numpy"``), not an exception."""
     return numba.njit(cache=True, nogil=True, error_model="numpy")(function)
+
+
+@kernel
+def nan_min(a, b):
+    """``np.minimum`` of two scalars in a kernel: NaN when either is NaN."""
+    return a if (a < b or a != a) else b
+
+
+@kernel
+def nan_max(a, b):
+    """``np.maximum`` of two scalars in a kernel: NaN when either is NaN."""
+    return a if (a > b or a != a) else b

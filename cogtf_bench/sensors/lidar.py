@@ -31,6 +31,7 @@ from typing import Protocol
 
 import numpy as np
 
+from cogtf_bench.sensors.compiled import kernel, nan_max, nan_min
 from cogtf_bench.sensors.scene import (
     IGNORE,
     MATERIAL_SEMANTIC,
@@ -43,7 +44,6 @@ from cogtf_bench.sensors.scene import (
 _BOX_BITS = 20
 _BOX_MASK = (1 << _BOX_BITS) - 1
 _NO_HIT_KEY = int(np.float32(np.inf).view(np.int32)) << _BOX_BITS
-_CHUNK_PAIRS = 16384  # (column, box) pairs per vertical slab test: 16384 × 64 float32 = 4 MB
 
 
 @dataclass(frozen=True)
@@ -152,6 +152,9 @@ class Lidar:
         self._sin_az32 = self._sin_az.astype(np.float32)
         self._bev_exit = self._bev_exit_distances().astype(np.float32)
         self._first_key = np.full(c.rays_per_sweep, _NO_HIT_KEY, dtype=np.int64)
+        n = c.rays_per_sweep  # at most one box hit per ray: the kernel's output buffers
+        self._hits = (np.empty(n, np.int64), np.empty(n, np.int64), np.empty(n, np.float32),
+                      np.empty(n, np.int64))  # fmt: skip
 
         # Ground hits (s = h / tan(-elevation) for downward beams) are constant in the ego frame.
         ids, points = self._ground_table()
@@ -227,17 +230,12 @@ class Lidar:
         # Start from the ground-only histogram and recount only the cells that rays blocked by
         # boxes leave or land in (a few thousand), in a scratch copy of the ground counts.
         hist = self._ground_hist.copy()
-        counts = self._scratch_counts
-        ground_cells = self._ground_cell_of_ray[hits.column * c.channels + hits.channel]
-        ground_cells = ground_cells[ground_cells >= 0]
-        box_cells = _bev_cells(*self._hit_xyz(hits), c)
-        box_cells = box_cells[box_cells >= 0]
-        touched = np.concatenate([ground_cells, box_cells])
-        change = np.ones(len(touched), dtype=counts.dtype)
-        change[: len(ground_cells)] = -1
-        np.add.at(counts, touched, change)  # unbuffered: cells repeat
-        hist[touched] = self._count_scale[np.minimum(counts[touched], c.bev_max_count)]
-        counts[touched] = self._ground_counts[touched]  # restore the scratch
+        _, rows, cols = c.bev_shape
+        _recount(hits.column * c.channels + hits.channel, *self._hit_xyz(hits),
+                 self._ground_cell_of_ray, np.float32(c.bev_pixels_per_m),
+                 np.float32(c.bev_half_width_m), np.float32(c.bev_split_m), rows, cols,
+                 self._scratch_counts, self._ground_counts, self._count_scale, c.bev_max_count,
+                 hist)  # fmt: skip
         return hist.reshape(c.bev_shape)
 
     def cast(
@@ -245,8 +243,13 @@ class Lidar:
     ) -> LidarHits:
         """The rays whose first hit is a box (the others hit the ground or nothing)."""
         boxes, semantic = self._candidates(ego_x, ego_y, ego_yaw, dynamic, full)
-        column, box, s_in, s_out = self._column_pairs(boxes, full)
-        return self._first_hits(boxes, semantic, column, box, s_in, s_out, full)
+        if len(boxes) > _BOX_MASK:
+            raise ValueError(f"{len(boxes)} boxes in range: the LiDAR packs at most {_BOX_MASK}")
+        column, channel, distance, box = self._hits
+        n = _cast(boxes, self._cos_az, self._sin_az, self._inv_tan, self._n_up, self._bev_exit,
+                  self._s_range, full, self._first_key, column, channel, distance, box)  # fmt: skip
+        return LidarHits(column[:n].copy(), channel[:n].copy(), distance[:n].copy(),
+                         semantic[box[:n]])  # fmt: skip
 
     # ----------------------------------------------------------------------------- tables
     def _bev_exit_distances(self) -> np.ndarray:
@@ -321,118 +324,6 @@ class Lidar:
         boxes[:, 6:8] -= c.mount_z  # heights relative to the sensor
         return boxes, np.concatenate(semantic)
 
-    def _column_pairs(
-        self, boxes: np.ndarray, full: bool
-    ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-        """(azimuth column, box) pairs whose horizontal ray crosses the box footprint, with the
-        horizontal entry and exit distances s_in <= s_out (float32, m from the sensor; s_out is
-        cut at the BEV edge in BEV-only mode)."""
-        n_az = self.config.azimuth_steps
-        u, v, cb, sb, hl, hw = boxes[:, :6].T
-        ox = -(cb * u + sb * v)  # the sensor in each box's frame
-        oy = sb * u - cb * v
-
-        # Azimuth interval of each footprint: its corners' bearings about the centre's bearing.
-        corner_l = np.array([1.0, 1.0, -1.0, -1.0]) * hl[:, None]
-        corner_w = np.array([1.0, -1.0, 1.0, -1.0]) * hw[:, None]
-        cu = u[:, None] + cb[:, None] * corner_l - sb[:, None] * corner_w
-        cv = v[:, None] + sb[:, None] * corner_l + cb[:, None] * corner_w
-        bearing = np.arctan2(v, u)
-        delta = np.arctan2(u[:, None] * cv - v[:, None] * cu, u[:, None] * cu + v[:, None] * cv)
-        step = 2 * math.pi / n_az
-        first = np.floor((bearing + delta.min(axis=1)) / step).astype(np.int64)  # ≥ 1-column
-        last = np.ceil((bearing + delta.max(axis=1)) / step).astype(np.int64)  # margins
-        inside = (np.abs(ox) <= hl) & (np.abs(oy) <= hw)  # sensor over/under/in the footprint
-        first[inside], last[inside] = 0, n_az - 1
-        count = np.minimum(last - first + 1, n_az)
-
-        box = np.repeat(np.arange(len(boxes)), count)
-        column = (np.repeat(first - (np.cumsum(count) - count), count) + np.arange(len(box))) % n_az
-
-        # 2-D slab test of the horizontal ray against the footprint, in the box's frame.
-        cos_az, sin_az = self._cos_az[column], self._sin_az[column]
-        cbp, sbp = cb[box], sb[box]
-        dx = (cos_az * cbp + sin_az * sbp).astype(np.float32)
-        dy = (sin_az * cbp - cos_az * sbp).astype(np.float32)
-        oxp, oyp = ox[box].astype(np.float32), oy[box].astype(np.float32)
-        hlp, hwp = hl[box].astype(np.float32), hw[box].astype(np.float32)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            inv_x, inv_y = 1 / dx, 1 / dy
-            ax, bx = (-hlp - oxp) * inv_x, (hlp - oxp) * inv_x
-            ay, by = (-hwp - oyp) * inv_y, (hwp - oyp) * inv_y
-            s_in = np.maximum(np.maximum(np.minimum(ax, bx), np.minimum(ay, by)), 0)
-            s_out = np.minimum(np.maximum(ax, bx), np.maximum(ay, by))
-        if not full:
-            s_out = np.minimum(s_out, self._bev_exit[column])
-        meets = s_in <= s_out
-        return column[meets], box[meets], s_in[meets], s_out[meets]
-
-    def _first_hits(
-        self,
-        boxes: np.ndarray,
-        semantic: np.ndarray,
-        column: np.ndarray,
-        box: np.ndarray,
-        s_in: np.ndarray,
-        s_out: np.ndarray,
-        full: bool,
-    ) -> LidarHits:
-        """For each (column, box) pair, the beams that hit the box (the vertical slab test, all
-        beams at once), then the nearest hit per ray."""
-        c = self.config
-        pairs, channels, distances = [], [], []
-        for start in range(0, max(len(box), 1), _CHUNK_PAIRS):  # bounded memory: ≤ 4 MB per array
-            part = slice(start, start + _CHUNK_PAIRS)
-            pair, channel, lo = self._beam_hits(boxes[box[part]], s_in[part], s_out[part], full)
-            pairs.append(pair + start)
-            channels.append(channel)
-            distances.append(lo)
-        pair, channel, lo = (
-            np.concatenate(pairs),
-            np.concatenate(channels),
-            np.concatenate(distances),
-        )
-
-        # Nearest hit per ray: an integer minimum over keys (float32 bits of the distance, which
-        # order like the floats for s >= 0, above the box index), so ties cannot double up.
-        ray = column[pair] * c.channels + channel
-        key = lo.view(np.int32).astype(np.int64) << _BOX_BITS
-        key |= box[pair]
-        table = self._first_key
-        np.minimum.at(table, ray, key)
-        first = table[ray] == key
-        table[ray] = _NO_HIT_KEY  # reset for the next sweep
-        pair = pair[first]
-        return LidarHits(column[pair], channel[first], lo[first], semantic[box[pair]])
-
-    def _beam_hits(
-        self, boxes: np.ndarray, s_in: np.ndarray, s_out: np.ndarray, full: bool
-    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """The vertical slab test of all beams against one box per pair (``boxes`` row per pair):
-        (pair, beam) indices of the hits and their horizontal distances (float32)."""
-        c = self.config
-        n_up = self._n_up
-        z0 = boxes[:, 6].astype(np.float32)[:, None]  # relative to the sensor
-        z1 = boxes[:, 7].astype(np.float32)[:, None]
-        # In the ray's vertical plane the box is the rectangle [s_in, s_out] × [z0, z1]; a beam of
-        # slope tan is inside the height band between z/tan of the two faces it crosses (z0 then
-        # z1 going up, z1 then z0 going down), so it hits where that interval overlaps
-        # [s_in, s_out], first at ``lo``: a side face (lo = s_in), the top or the bottom.
-        lo = np.empty((len(boxes), c.channels), dtype=np.float32)
-        hi = np.empty_like(lo)
-        up, down = self._inv_tan[None, :n_up], self._inv_tan[None, n_up:]
-        np.multiply(z0, up, out=lo[:, :n_up])
-        np.multiply(z1, down, out=lo[:, n_up:])
-        np.multiply(z1, up, out=hi[:, :n_up])
-        np.multiply(z0, down, out=hi[:, n_up:])
-        np.maximum(lo, s_in[:, None], out=lo)
-        np.minimum(hi, s_out[:, None], out=hi)
-        if full:
-            np.minimum(hi, self._s_range[None, :], out=hi)
-        flat = np.flatnonzero(lo <= hi)  # 1-D: much faster than a 2-D nonzero
-        pair, channel = np.divmod(flat, c.channels)
-        return pair, channel, lo.reshape(-1)[flat]
-
     # ----------------------------------------------------------------------------- points
     def _hit_xyz(self, hits: LidarHits) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Ego-frame x, y, z (float32) of box hits (one formula for points and histogram)."""
@@ -478,25 +369,154 @@ class Lidar:
         return points
 
 
+# ------------------------------------------------------------------------------- the kernel
+# Each step rounds as the NumPy version of the cast did (the same float32 and float64 operations
+# in the same order), so the hits and the histogram are bit-identical to it.
+@kernel
+def _azimuth_range(u, v, cb, sb, hl, hw, n_az):
+    """First azimuth column (may be negative: it wraps) and the number of columns whose ray can
+    cross a footprint: its corners' bearings about the centre's, with ≥ 1-column margins."""
+    bearing = math.atan2(v, u)
+    lo, hi = np.inf, -np.inf
+    for sl, sw in ((1.0, 1.0), (1.0, -1.0), (-1.0, 1.0), (-1.0, -1.0)):
+        cu = u + cb * (sl * hl) - sb * (sw * hw)
+        cv = v + sb * (sl * hl) + cb * (sw * hw)
+        delta = math.atan2(u * cv - v * cu, u * cu + v * cv)
+        lo, hi = min(lo, delta), max(hi, delta)
+    step = 2 * math.pi / n_az
+    first, last = math.floor((bearing + lo) / step), math.ceil((bearing + hi) / step)
+    ox, oy = -(cb * u + sb * v), sb * u - cb * v  # the sensor in the box's frame
+    if abs(ox) <= hl and abs(oy) <= hw:  # sensor over/under/in the footprint
+        first, last = 0, n_az - 1
+    return first, min(last - first + 1, n_az)
+
+
+@kernel
+def _horizontal_slab(u, v, cb, sb, hl, hw, cos_az, sin_az):
+    """The horizontal ray of one azimuth against a footprint: entry and exit distances s_in, s_out
+    (float32, m from the sensor; they meet when s_in <= s_out)."""
+    dx = np.float32(cos_az * cb + sin_az * sb)  # the ray in the box's frame
+    dy = np.float32(sin_az * cb - cos_az * sb)
+    ox, oy = np.float32(-(cb * u + sb * v)), np.float32(sb * u - cb * v)
+    hlp, hwp = np.float32(hl), np.float32(hw)
+    inv_x, inv_y = np.float32(1.0) / dx, np.float32(1.0) / dy
+    ax, bx = (-hlp - ox) * inv_x, (hlp - ox) * inv_x
+    ay, by = (-hwp - oy) * inv_y, (hwp - oy) * inv_y
+    s_in = nan_max(nan_max(nan_min(ax, bx), nan_min(ay, by)), np.float32(0.0))
+    return s_in, nan_min(nan_max(ax, bx), nan_max(ay, by))
+
+
+@kernel
+def _cast(boxes, cos_az, sin_az, inv_tan, n_up, bev_exit, s_range, full, table, out_column,
+          out_channel, out_distance, out_box):  # fmt: skip
+    """The first box hit of every ray: for each (azimuth column, box) pair whose horizontal ray
+    crosses the footprint, the beams inside the box's height band ([s_in, s_out] × [z0, z1] in
+    the ray's vertical plane: hit first at ``lo``, a side, the top or the bottom); the smallest
+    (float32 distance bits, box) key per ray in ``table`` (all no-hit on entry and on return).
+    Writes the hits, in (box, column, channel) order, to ``out_*``; returns their number."""
+    n_az, channels = cos_az.shape[0], inv_tan.shape[0]
+    n = boxes.shape[0]
+    ranges = np.empty((n, 2), np.int64)
+    for b in range(n):
+        u, v, cb, sb, hl, hw = boxes[b, :6]
+        ranges[b, 0], ranges[b, 1] = _azimuth_range(u, v, cb, sb, hl, hw, n_az)
+    met = np.empty((max(ranges[:, 1].sum(), 1), 2), np.int64)  # (box, column) pairs that meet
+    n_met = 0
+    for b in range(n):
+        u, v, cb, sb, hl, hw = boxes[b, :6]
+        z0, z1 = np.float32(boxes[b, 6]), np.float32(boxes[b, 7])
+        for i in range(ranges[b, 1]):
+            col = (ranges[b, 0] + i) % n_az
+            s_in, s_out = _horizontal_slab(u, v, cb, sb, hl, hw, cos_az[col], sin_az[col])
+            if not full:
+                s_out = nan_min(s_out, bev_exit[col])
+            if not s_in <= s_out:
+                continue
+            met[n_met, 0], met[n_met, 1] = b, col
+            n_met += 1
+            for k in range(channels):
+                # z0 then z1 going up, z1 then z0 going down.
+                lo = (z0 if k < n_up else z1) * inv_tan[k]
+                hi = (z1 if k < n_up else z0) * inv_tan[k]
+                lo, hi = nan_max(lo, s_in), nan_min(hi, s_out)
+                if full:
+                    hi = nan_min(hi, s_range[k])
+                if lo <= hi:
+                    ray = col * channels + k
+                    key = (np.int64(np.float32(lo).view(np.int32)) << _BOX_BITS) | b
+                    if key < table[ray]:
+                        table[ray] = key
+    hits = 0
+    for p in range(n_met):  # the pairs again, emitting each ray's owner (and resetting it)
+        b, col = met[p, 0], met[p, 1]
+        for k in range(channels):
+            ray = col * channels + k
+            key = table[ray]
+            if key != _NO_HIT_KEY and (key & _BOX_MASK) == b:
+                out_column[hits], out_channel[hits], out_box[hits] = col, k, b
+                out_distance[hits] = np.int32(key >> _BOX_BITS).view(np.float32)
+                table[ray] = _NO_HIT_KEY
+                hits += 1
+    return hits
+
+
 def _in_bev_area(x: np.ndarray, y: np.ndarray, c: LidarConfig) -> np.ndarray:
     """Ego-frame points inside the closed BEV rectangle (what a BEV-only sweep returns)."""
     return (x >= 0) & (x <= c.bev_ahead_m) & (np.abs(y) <= c.bev_half_width_m)
 
 
 def _bev_cells(x: np.ndarray, y: np.ndarray, z: np.ndarray, c: LidarConfig) -> np.ndarray:
-    """Flat index into the (2, rows, cols) histogram of ego-frame float32 points, −1 outside.
-
-    One function for ``bev_histogram`` and the incremental ``Lidar.histogram_of``, so both bin
-    every point identically. Integer-valued float32 arithmetic is exact here (< 2^24).
-    """
+    """Flat index into the (2, rows, cols) histogram of ego-frame float32 points, −1 outside
+    (``_cell`` per point: the one binning rule of ``bev_histogram`` and ``Lidar.histogram_of``)."""
     _, rows, cols = c.bev_shape
-    ppm = np.float32(c.bev_pixels_per_m)
-    ahead = np.floor(x * ppm)  # whole cells ahead of the ego origin
-    left = np.floor((y + np.float32(c.bev_half_width_m)) * ppm)  # whole cells from the right
-    inside = (ahead >= 0) & (ahead < rows) & (left >= 0) & (left < cols)
-    cell = (z > np.float32(c.bev_split_m)).astype(np.float32) * np.float32(rows * cols)
-    cell += np.float32(rows * cols - 1) - ahead * np.float32(cols) - left
-    return np.where(inside, cell, np.float32(-1)).astype(np.int64)
+    out = np.empty(len(x), np.int64)
+    _cells(np.ascontiguousarray(x, np.float32), np.ascontiguousarray(y, np.float32),
+           np.ascontiguousarray(z, np.float32), np.float32(c.bev_pixels_per_m),
+           np.float32(c.bev_half_width_m), np.float32(c.bev_split_m), rows, cols, out)  # fmt: skip
+    return out
+
+
+@kernel
+def _cell(x, y, z, ppm, half, split, rows, cols):
+    """The histogram cell of one float32 point (−1 outside): ``ahead`` whole cells ahead of the
+    ego origin, ``left`` whole cells from the right edge, channel 1 above ``split``."""
+    ahead = math.floor(x * ppm)
+    left = math.floor((y + half) * ppm)
+    if not (0 <= ahead < rows and 0 <= left < cols):
+        return -1
+    return (rows * cols if z > split else 0) + rows * cols - 1 - ahead * cols - left
+
+
+@kernel
+def _cells(x, y, z, ppm, half, split, rows, cols, out):
+    for i in range(x.shape[0]):
+        out[i] = _cell(x[i], y[i], z[i], ppm, half, split, rows, cols)
+
+
+@kernel
+def _recount(rays, x, y, z, ground_cell_of_ray, ppm, half, split, rows, cols, counts,
+             ground_counts, count_scale, max_count, hist):  # fmt: skip
+    """Correct ``hist`` (the ground-only histogram, flat) for box hits: each hit ray leaves its
+    ground cell and lands in the cell of its hit point (x, y, z); ``counts`` is a scratch copy
+    of ``ground_counts``, restored on return."""
+    n = rays.shape[0]
+    moved = np.empty(2 * n, np.int64)
+    m = 0
+    for i in range(n):
+        cell = ground_cell_of_ray[rays[i]]
+        if cell >= 0:
+            counts[cell] -= 1
+            moved[m] = cell
+            m += 1
+        cell = _cell(x[i], y[i], z[i], ppm, half, split, rows, cols)
+        if cell >= 0:
+            counts[cell] += 1
+            moved[m] = cell
+            m += 1
+    for i in range(m):
+        hist[moved[i]] = count_scale[min(counts[moved[i]], max_count)]
+    for i in range(m):
+        counts[moved[i]] = ground_counts[moved[i]]
 
 
 def bev_histogram(points: np.ndarray, config: LidarConfig | None = None) -> np.ndarray:

@@ -33,7 +33,7 @@ import math
 
 import numpy as np
 
-from cogtf_bench.sensors.compiled import kernel
+from cogtf_bench.sensors.compiled import kernel, nan_max, nan_min
 
 FACE_CODES = 10
 TOP, BOTTOM, GLASS = 4, 5, 6
@@ -92,16 +92,6 @@ class ColumnRaster:
 # Each step rounds as the NumPy version of this rasteriser did (same operations, same order,
 # float64 unless noted), so the images are bit-identical to it.
 @kernel
-def _nmin(a, b):
-    return a if (a < b or a != a) else b  # np.minimum: NaN wins
-
-
-@kernel
-def _nmax(a, b):
-    return a if (a > b or a != a) else b
-
-
-@kernel
 def _key(depth, code):
     """The z-buffer key of a fragment: float32 bits of ``depth`` above the int32 ``code``."""
     return (np.int64(np.float32(depth).view(np.int32)) << 32) | code
@@ -145,12 +135,12 @@ def _slab(x, y, c, s, hl, hw, k, near):
     inv_x, inv_y = 1.0 / dx, 1.0 / dy
     ax, bx = (-hl - ox) * inv_x, (hl - ox) * inv_x
     ay, by = (-hw - oy) * inv_y, (hw - oy) * inv_y
-    near_x, near_y = _nmin(ax, bx), _nmin(ay, by)
-    x_in = _nmax(near_x, near_y)
-    x_out = _nmin(_nmax(ax, bx), _nmax(ay, by))
+    near_x, near_y = nan_min(ax, bx), nan_min(ay, by)
+    x_in = nan_max(near_x, near_y)
+    x_out = nan_min(nan_max(ax, bx), nan_max(ay, by))
     if not (x_in <= x_out and x_out >= near):
         return False, 0.0, 0.0, 0, 0.0
-    x_in = _nmax(x_in, near)
+    x_in = nan_max(x_in, near)
     if near_x >= near_y:  # entered through an end (±x face)
         side = 1 if dx > 0 else 3
         frac = (oy + x_in * dy + hw) / (2 * hw)
