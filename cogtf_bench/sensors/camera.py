@@ -265,9 +265,8 @@ class Camera:
         self._code_base[:hz] = (self._sky_base + np.arange(hz * w)).reshape(hz, w)
         band = np.arange(self._ground_rows, dtype=np.int32)[:, None] * GROUND_CODES
         self._code_base[hz:] = self._ground_base + band
-        self._lut4 = np.zeros((n_codes, 4), np.uint8)  # RGBA rows; taken as packed uint32
+        self._lut4 = np.zeros((n_codes, 4), np.uint8)  # RGBA rows (A unused)
         self._lut = self._lut4[:, :3]
-        self._lut32 = self._lut4.view(np.uint32).reshape(n_codes)
         self._sem_lut = np.zeros(n_codes, np.uint8)
         self._sem_lut[self._lamp_base : self._sky_base] = TRAFFIC_LIGHT
         self._sem_lut[self._sky_base : self._ground_base] = SKY
@@ -286,7 +285,8 @@ class Camera:
         tex = 0.55 * fine + 0.45 * np.clip(0.5 + 0.18 * coarse, 0, 1)
         self._noise_flat = np.clip(tex * NOISE_LEVELS, 0, NOISE_LEVELS - 1).astype(np.uint8).ravel()
         self._frame = 0
-        self._ground_out = np.empty((h, w), np.int32)
+        self._ground_out = self._code_base.copy()  # the sky rows stay; the ground is per frame
+        self._band_base = self._code_base[hz:, 0].copy()  # the ground code base of each row
         self._no_sem = np.empty((0, 0), np.uint8)
         self._init_lamps()
 
@@ -456,7 +456,7 @@ class Camera:
         oy = np.float32((ego_y - ground.y0) * inv - 0.5)
         code = self._ground_out
         _ground_kernel(self._gx, self._gy, np.float32(c), np.float32(s), ox, oy, ground.material,
-                       self._noise_flat, self._code_base, self.horizon_row, code)  # fmt: skip
+                       self._noise_flat, self._band_base, self.horizon_row, code)  # fmt: skip
         return code
 
     def _in_view(self, cam_x: float, cam_y: float, ego_yaw: float, dynamic) -> _View:
@@ -469,13 +469,10 @@ class Camera:
             tables.append(_BoxTable.of(dynamic))
         picks = []
         for t in tables:
-            dx, dy = t.geometry[:, 0] - cam_x, t.geometry[:, 1] - cam_y
-            x, y = c * dx + s * dy, c * dy - s * dx
-            r = t.radius
-            keep = (x > -r) & (x < cfg.max_distance + r)
-            keep &= np.abs(y) - self._cone * x <= r * self._cone_pad
-            idx = np.flatnonzero(keep)
-            picks.append((t, idx, x[idx], y[idx]))
+            idx, xy = np.empty(len(t.geometry), np.int64), np.empty((len(t.geometry), 2))
+            n = _cone_cull(t.geometry, t.radius, cam_x, cam_y, c, s, cfg.max_distance,
+                           self._cone, self._cone_pad, idx, xy)  # fmt: skip
+            picks.append((t, idx[:n], xy[:n, 0], xy[:n, 1]))
         x = np.concatenate([p[2] for p in picks])
         order = np.argsort(x)[:MAX_BOXES] if len(x) > MAX_BOXES else slice(None)
 
@@ -668,22 +665,35 @@ class _View:
 
 
 @kernel
-def _ground_kernel(gx, gy, c, s, ox, oy, material, noise, code_base, horizon_row, out):
-    """``out`` = ``code_base`` plus, below the horizon, material × 16 + noise of the world cell
-    under each pixel's ground point (``gx``, ``gy``: ego frame, in cells; ``c``, ``s``: the ego's
-    yaw; ``ox``, ``oy``: its cell minus ½), all float32 as the NumPy + cv2.remap code was:
+def _cone_cull(geometry, radius, cam_x, cam_y, c, s, max_distance, cone, cone_pad, idx, xy):
+    """The boxes (rows of ``geometry``) whose bounding circle (``radius`` m) meets the view cone
+    |Y| <= ``cone`` · X within ``max_distance``: their indices and camera-frame centres (X, Y) m
+    in ``idx`` and ``xy``; returns how many."""
+    n = 0
+    for i in range(geometry.shape[0]):
+        dx, dy = geometry[i, 0] - cam_x, geometry[i, 1] - cam_y
+        x, y, r = c * dx + s * dy, c * dy - s * dx, radius[i]
+        if x > -r and x < max_distance + r and abs(y) - cone * x <= r * cone_pad:
+            idx[n], xy[n, 0], xy[n, 1] = i, x, y
+            n += 1
+    return n
+
+
+@kernel
+def _ground_kernel(gx, gy, c, s, ox, oy, material, noise, band_base, horizon_row, out):
+    """Below the horizon, ``out`` = the row's ``band_base`` + material × 16 + noise of the world
+    cell under each pixel's ground point (``gx``, ``gy``: ego frame, in cells; ``c``, ``s``: the
+    ego's yaw; ``ox``, ``oy``: its cell minus ½), all float32 as the NumPy + cv2.remap code was:
     the cell is the rounded coordinate (half to even) clamped to the map, the texture cell the
-    truncated coordinate + ½ modulo 256."""
+    truncated coordinate + ½ modulo 256. The sky rows are left as they are."""
     rows, cols = material.shape
     height, width = out.shape
     half = np.float32(0.5)
     # Adding and subtracting 1.5 · 2^23 rounds a float32 to an integer, half to even (as
     # cv2.remap and np.rint do), exactly for |x| < 2^22 cells: far faster than a rint call.
     magic = np.float32(12582912.0)
-    for r in range(horizon_row):
-        for j in range(width):
-            out[r, j] = code_base[r, j]
     for r in range(horizon_row, height):
+        base = band_base[r - horizon_row]
         for j in range(width):
             x, y = gx[r - horizon_row, j], gy[r - horizon_row, j]
             map_x = c * x - s * y + ox
@@ -691,7 +701,7 @@ def _ground_kernel(gx, gy, c, s, ox, oy, material, noise, code_base, horizon_row
             col = min(max(np.int32((map_x + magic) - magic), 0), cols - 1)
             row = min(max(np.int32((map_y + magic) - magic), 0), rows - 1)
             tex = ((np.int32(map_y + half) & 255) << 8) | (np.int32(map_x + half) & 255)
-            out[r, j] = code_base[r, j] + ((material[row, col] << 4) + noise[tex])
+            out[r, j] = base + ((material[row, col] << 4) + noise[tex])
 
 
 @kernel
