@@ -378,6 +378,13 @@ def test_the_compiled_cast_is_the_numpy_cast_bit_for_bit(town05):
             assert len(want[0]) > 1000
             for a, b in zip(got, want, strict=True):
                 np.testing.assert_array_equal(a, b)
+            # Unordered (the histogram's): the same hits in another order.
+            loose = lidar.cast(x, y, yaw, dynamic, full, ordered=False)
+            order = np.lexsort((loose.channel, loose.column))
+            ray_order = np.lexsort((hits.channel, hits.column))
+            for a, b in zip((loose.column, loose.channel, loose.distance, loose.semantic), got,
+                            strict=True):  # fmt: skip
+                np.testing.assert_array_equal(a[order], b[ray_order])
         # The ground-only histogram corrected by the hits = every point binned afresh.
         points = lidar.sweep(x, y, yaw, dynamic, full=True, labels=False)
         reference = _numpy_bev_histogram(points)

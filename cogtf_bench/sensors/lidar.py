@@ -155,6 +155,7 @@ class Lidar:
         n = c.rays_per_sweep  # at most one box hit per ray: the kernel's output buffers
         self._hits = (np.empty(n, np.int64), np.empty(n, np.int64), np.empty(n, np.float32),
                       np.empty(n, np.int64))  # fmt: skip
+        self._touched = np.empty(n, np.int64)
 
         # Ground hits (s = h / tan(-elevation) for downward beams) are constant in the ego frame.
         ids, points = self._ground_table()
@@ -163,9 +164,11 @@ class Lidar:
         self._ground_ids_bev, self._ground_points_bev = ids[inside], points[inside]
         # ... and so is their histogram: a step only moves the rays that boxes block.
         cells = _bev_cells(points[:, 0], points[:, 1], points[:, 2], c)
-        self._ground_cell_of_ray = np.full(c.rays_per_sweep, -1, dtype=np.int64)
+        # int32 tables: the recount reads them at random, half the bytes stay cached.
+        self._ground_cell_of_ray = np.full(c.rays_per_sweep, -1, dtype=np.int32)
         self._ground_cell_of_ray[ids] = cells
-        self._ground_counts = np.bincount(cells[cells >= 0], minlength=math.prod(c.bev_shape))
+        counts = np.bincount(cells[cells >= 0], minlength=math.prod(c.bev_shape))
+        self._ground_counts = counts.astype(np.int32)
         self._scratch_counts = self._ground_counts.copy()
         self._count_scale = (np.arange(c.bev_max_count + 1) / c.bev_max_count).astype(np.float32)
         self._ground_hist = self._count_scale[np.minimum(self._ground_counts, c.bev_max_count)]
@@ -222,7 +225,7 @@ class Lidar:
         c = self.config
         if c.noise_std_m > 0:  # noise moves the ground points too: bin every point
             return bev_histogram(self.sweep(ego_x, ego_y, ego_yaw, dynamic, labels=False), c)
-        return self.histogram_of(self.cast(ego_x, ego_y, ego_yaw, dynamic, full=False))
+        return self.histogram_of(self.cast(ego_x, ego_y, ego_yaw, dynamic, False, ordered=False))
 
     def histogram_of(self, hits: LidarHits) -> np.ndarray:
         """The BEV histogram given a sweep's box hits (``cast``; noise-free configs only)."""
@@ -231,7 +234,8 @@ class Lidar:
         # boxes leave or land in (a few thousand), in a scratch copy of the ground counts.
         hist = self._ground_hist.copy()
         _, rows, cols = c.bev_shape
-        _recount(hits.column * c.channels + hits.channel, *self._hit_xyz(hits),
+        _recount(hits.column, hits.channel, hits.distance, self._cos_az32, self._sin_az32,
+                 self._tan, np.float32(c.mount_x), np.float32(c.mount_z),
                  self._ground_cell_of_ray, np.float32(c.bev_pixels_per_m),
                  np.float32(c.bev_half_width_m), np.float32(c.bev_split_m), rows, cols,
                  self._scratch_counts, self._ground_counts, self._count_scale, c.bev_max_count,
@@ -239,15 +243,25 @@ class Lidar:
         return hist.reshape(c.bev_shape)
 
     def cast(
-        self, ego_x: float, ego_y: float, ego_yaw: float, dynamic: SceneBoxes | None, full: bool
+        self,
+        ego_x: float,
+        ego_y: float,
+        ego_yaw: float,
+        dynamic: SceneBoxes | None,
+        full: bool,
+        ordered: bool = True,
     ) -> LidarHits:
-        """The rays whose first hit is a box (the others hit the ground or nothing)."""
+        """The rays whose first hit is a box (the others hit the ground or nothing): ordered by
+        box, then azimuth column, then channel, or (``ordered=False``, a little faster, what
+        the histogram needs) in no particular order."""
         boxes, semantic = self._candidates(ego_x, ego_y, ego_yaw, dynamic, full)
         if len(boxes) > _BOX_MASK:
             raise ValueError(f"{len(boxes)} boxes in range: the LiDAR packs at most {_BOX_MASK}")
         column, channel, distance, box = self._hits
-        n = _cast(boxes, self._cos_az, self._sin_az, self._inv_tan, self._n_up, self._bev_exit,
-                  self._s_range, full, self._first_key, column, channel, distance, box)  # fmt: skip
+        n = _cast(boxes, self._cos_az, self._sin_az, self._inv_tan, self._n_up,
+                  self.elevations[0], self.elevations[0] - self.elevations[1], self._bev_exit,
+                  self._s_range, full, ordered, self._first_key, self._touched, column, channel,
+                  distance, box)  # fmt: skip
         return LidarHits(column[:n].copy(), channel[:n].copy(), distance[:n].copy(),
                          semantic[box[:n]])  # fmt: skip
 
@@ -326,13 +340,13 @@ class Lidar:
 
     # ----------------------------------------------------------------------------- points
     def _hit_xyz(self, hits: LidarHits) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Ego-frame x, y, z (float32) of box hits (one formula for points and histogram)."""
-        c = self.config
-        s = hits.distance
-        x = np.float32(c.mount_x) + s * self._cos_az32[hits.column]
-        y = s * self._sin_az32[hits.column]
-        z = np.float32(c.mount_z) + s * self._tan[hits.channel]
-        return x, y, z
+        """Ego-frame x, y, z (float32) of box hits (``_point``: one formula for points and
+        histogram)."""
+        xyz = np.empty((3, len(hits.distance)), np.float32)
+        _points(hits.column, hits.channel, hits.distance, self._cos_az32, self._sin_az32,
+                self._tan, np.float32(self.config.mount_x), np.float32(self.config.mount_z),
+                xyz)  # fmt: skip
+        return xyz[0], xyz[1], xyz[2]
 
     def _ground_labels(
         self, xyz: np.ndarray, ego_x: float, ego_y: float, ego_yaw: float
@@ -407,21 +421,40 @@ def _horizontal_slab(u, v, cb, sb, hl, hw, cos_az, sin_az):
 
 
 @kernel
-def _cast(boxes, cos_az, sin_az, inv_tan, n_up, bev_exit, s_range, full, table, out_column,
-          out_channel, out_distance, out_box):  # fmt: skip
+def _beam_range(z0, z1, s_in, s_out, top, spacing, channels):
+    """The channels that can hit a box of heights [z0, z1] (relative to the sensor) between
+    horizontal distances [s_in, s_out]: a beam of slope t is at height t·s, so it hits when
+    t ∈ [t_a, t_b] (max over s of t·s ≥ z0, min ≤ z1: both monotone in t), one run of channels
+    (elevations evenly ``spacing`` rad apart from ``top`` down). A superset by one channel each
+    side (the exact test decides), the first and last channel + 1."""
+    t_a = z0 / (s_out if z0 >= 0 else s_in)  # z / 0 is ±inf (error_model="numpy")
+    t_b = z1 / (s_in if z1 >= 0 else s_out)
+    if t_a != t_a or t_b != t_b:  # 0 / 0: every channel
+        return 0, channels
+    first = math.floor((top - math.atan(t_b)) / spacing) - 1
+    last = math.ceil((top - math.atan(t_a)) / spacing) + 1
+    return max(first, 0), min(last + 1, channels)
+
+
+@kernel
+def _cast(boxes, cos_az, sin_az, inv_tan, n_up, top, spacing, bev_exit, s_range, full, ordered,
+          table,
+          touched, out_column, out_channel, out_distance, out_box):  # fmt: skip
     """The first box hit of every ray: for each (azimuth column, box) pair whose horizontal ray
     crosses the footprint, the beams inside the box's height band ([s_in, s_out] × [z0, z1] in
     the ray's vertical plane: hit first at ``lo``, a side, the top or the bottom); the smallest
     (float32 distance bits, box) key per ray in ``table`` (all no-hit on entry and on return).
-    Writes the hits, in (box, column, channel) order, to ``out_*``; returns their number."""
+    Writes the hits, in (box, column, channel) order or (not ``ordered``) in the order their rays
+    were first met (``touched``: scratch), to ``out_*``; returns their number."""
     n_az, channels = cos_az.shape[0], inv_tan.shape[0]
     n = boxes.shape[0]
     ranges = np.empty((n, 2), np.int64)
     for b in range(n):
         u, v, cb, sb, hl, hw = boxes[b, :6]
         ranges[b, 0], ranges[b, 1] = _azimuth_range(u, v, cb, sb, hl, hw, n_az)
-    met = np.empty((max(ranges[:, 1].sum(), 1), 2), np.int64)  # (box, column) pairs that meet
-    n_met = 0
+    # (box, column, first and last + 1 channel) of the pairs that meet.
+    met = np.empty((max(ranges[:, 1].sum(), 1), 4), np.int64)
+    n_met = n_touched = 0
     for b in range(n):
         u, v, cb, sb, hl, hw = boxes[b, :6]
         z0, z1 = np.float32(boxes[b, 6]), np.float32(boxes[b, 7])
@@ -432,9 +465,11 @@ def _cast(boxes, cos_az, sin_az, inv_tan, n_up, bev_exit, s_range, full, table, 
                 s_out = nan_min(s_out, bev_exit[col])
             if not s_in <= s_out:
                 continue
-            met[n_met, 0], met[n_met, 1] = b, col
+            k0, k1 = _beam_range(float(z0), float(z1), float(s_in), float(s_out), top, spacing,
+                                 channels)  # fmt: skip
+            met[n_met, 0], met[n_met, 1], met[n_met, 2], met[n_met, 3] = b, col, k0, k1
             n_met += 1
-            for k in range(channels):
+            for k in range(k0, k1):
                 # z0 then z1 going up, z1 then z0 going down.
                 lo = (z0 if k < n_up else z1) * inv_tan[k]
                 hi = (z1 if k < n_up else z0) * inv_tan[k]
@@ -445,11 +480,22 @@ def _cast(boxes, cos_az, sin_az, inv_tan, n_up, bev_exit, s_range, full, table, 
                     ray = col * channels + k
                     key = (np.int64(np.float32(lo).view(np.int32)) << _BOX_BITS) | b
                     if key < table[ray]:
+                        if table[ray] == _NO_HIT_KEY:
+                            touched[n_touched] = ray
+                            n_touched += 1
                         table[ray] = key
+    if not ordered:
+        for t in range(n_touched):
+            ray, key = touched[t], table[touched[t]]
+            out_column[t], out_channel[t] = ray // channels, ray % channels
+            out_box[t] = key & _BOX_MASK
+            out_distance[t] = np.int32(key >> _BOX_BITS).view(np.float32)
+            table[ray] = _NO_HIT_KEY
+        return n_touched
     hits = 0
     for p in range(n_met):  # the pairs again, emitting each ray's owner (and resetting it)
         b, col = met[p, 0], met[p, 1]
-        for k in range(channels):
+        for k in range(met[p, 2], met[p, 3]):
             ray = col * channels + k
             key = table[ray]
             if key != _NO_HIT_KEY and (key & _BOX_MASK) == b:
@@ -494,21 +540,36 @@ def _cells(x, y, z, ppm, half, split, rows, cols, out):
 
 
 @kernel
-def _recount(rays, x, y, z, ground_cell_of_ray, ppm, half, split, rows, cols, counts,
-             ground_counts, count_scale, max_count, hist):  # fmt: skip
+def _point(column, channel, s, cos_az, sin_az, tan, mount_x, mount_z):
+    """The ego-frame point (float32 x, y, z) of a hit at horizontal distance ``s`` m."""
+    return mount_x + s * cos_az[column], s * sin_az[column], mount_z + s * tan[channel]
+
+
+@kernel
+def _points(column, channel, distance, cos_az, sin_az, tan, mount_x, mount_z, xyz):
+    for i in range(column.shape[0]):
+        xyz[0, i], xyz[1, i], xyz[2, i] = _point(column[i], channel[i], distance[i], cos_az,
+                                                 sin_az, tan, mount_x, mount_z)  # fmt: skip
+
+
+@kernel
+def _recount(column, channel, distance, cos_az, sin_az, tan, mount_x, mount_z,
+             ground_cell_of_ray, ppm, half, split, rows, cols, counts, ground_counts,
+             count_scale, max_count, hist):  # fmt: skip
     """Correct ``hist`` (the ground-only histogram, flat) for box hits: each hit ray leaves its
-    ground cell and lands in the cell of its hit point (x, y, z); ``counts`` is a scratch copy
-    of ``ground_counts``, restored on return."""
-    n = rays.shape[0]
+    ground cell and lands in the cell of its hit point; ``counts`` is a scratch copy of
+    ``ground_counts``, restored on return."""
+    n, channels = column.shape[0], tan.shape[0]
     moved = np.empty(2 * n, np.int64)
     m = 0
     for i in range(n):
-        cell = ground_cell_of_ray[rays[i]]
+        x, y, z = _point(column[i], channel[i], distance[i], cos_az, sin_az, tan, mount_x, mount_z)
+        cell = ground_cell_of_ray[column[i] * channels + channel[i]]
         if cell >= 0:
             counts[cell] -= 1
             moved[m] = cell
             m += 1
-        cell = _cell(x[i], y[i], z[i], ppm, half, split, rows, cols)
+        cell = _cell(x, y, z, ppm, half, split, rows, cols)
         if cell >= 0:
             counts[cell] += 1
             moved[m] = cell
