@@ -18,6 +18,7 @@ from cogtf_bench.sensors.scene import (
     BUS,
     CAR,
     LAMP_RED,
+    LAMP_YELLOW,
     PERSON,
     RIDER,
     SKY,
@@ -254,3 +255,20 @@ def test_a_tilted_camera_is_refused_with_the_key_named(scene):
         Camera(CameraConfig(pitch=5.0), scene)
     with pytest.raises(ConfigError, match=r"camera: pitch 5\.0 is not supported"):
         from_mapping(CameraConfig, {"pitch": 5.0}, where="camera")
+
+
+def test_head_lamps_follow_every_change_of_the_signals(scene):
+    """head_lamps repeats its last answer for unchanged signals, and only then."""
+    ids = sorted({head.tls_id for head in scene.heads})
+    red = {tls: "r" * 64 for tls in ids}
+    green = {tls: "G" * 64 for tls in ids}
+    one_yellow = {**red, ids[0]: "y" * 64}
+    first = scene.head_lamps(red)
+    assert (first == LAMP_RED).all()
+    first[:] = 0  # the caller's copy: changing it changes nothing inside
+    assert (scene.head_lamps(red) == LAMP_RED).all()
+    assert (scene.head_lamps(green) != LAMP_RED).all()
+    mixed = scene.head_lamps(one_yellow)
+    mine = np.array([head.tls_id == ids[0] for head in scene.heads])
+    assert (mixed[mine] == LAMP_YELLOW).all() and (mixed[~mine] == LAMP_RED).all()
+    assert (scene.head_lamps(red) == LAMP_RED).all()

@@ -180,6 +180,7 @@ class StaticScene:
         g = self.boxes.geometry
         # Bounding-circle radius of each box footprint, for culling by distance.
         self._radius = np.hypot(g[:, 3], g[:, 4]) if len(g) else np.zeros(0)
+        self._last_lamps: tuple[tuple, np.ndarray] | None = None  # head_lamps' last answer
 
     @classmethod
     def for_town(cls, net_path: str | Path, layout_path: str | Path) -> StaticScene:
@@ -198,6 +199,16 @@ class StaticScene:
         A head shows red when all its links are red, yellow when any is yellow, green otherwise;
         off when its light is not in ``tls_states``.
         """
+        # Signals change every few seconds, a step is 0.05 s: repeat the last answer when the
+        # states are the same (the loop over heads cost ≈ 0.2 ms a step).
+        key = tuple(tls_states.items())
+        if self._last_lamps is not None and self._last_lamps[0] == key:
+            return self._last_lamps[1].copy()
+        lamps = self._head_lamps(tls_states)
+        self._last_lamps = (key, lamps.copy())
+        return lamps
+
+    def _head_lamps(self, tls_states: dict[str, str]) -> np.ndarray:
         lamps = np.full(len(self.heads), LAMP_OFF, dtype=np.uint8)
         for head in self.heads:
             state = tls_states.get(head.tls_id)
