@@ -11,7 +11,7 @@ import pytest
 from cogtf_bench.benchmarks.sensor_bench import bench_camera, run_sensor_bench
 from cogtf_bench.configuration import ConfigError, from_mapping
 from cogtf_bench.geometry import boxes_overlap
-from cogtf_bench.sensors.camera import Camera, CameraConfig
+from cogtf_bench.sensors.camera import MIXED, Camera, CameraConfig, material_tiles
 from cogtf_bench.sensors.scene import (
     BICYCLE,
     BUILDING,
@@ -272,3 +272,17 @@ def test_head_lamps_follow_every_change_of_the_signals(scene):
     mine = np.array([head.tls_id == ids[0] for head in scene.heads])
     assert (mixed[mine] == LAMP_YELLOW).all() and (mixed[~mine] == LAMP_RED).all()
     assert (scene.head_lamps(red) == LAMP_RED).all()
+
+
+def test_material_tiles_name_a_material_only_where_every_cell_has_it():
+    rng = np.random.default_rng(0)
+    material = np.repeat(np.repeat(rng.integers(0, 7, (5, 6)), 8, 0), 8, 1).astype(np.uint8)
+    material = np.pad(material, ((0, 3), (0, 5)), mode="edge")  # partial tiles at the edges
+    material[9, 17] = (material[9, 17] + 1) % 7  # tile (1, 2) becomes mixed
+    tiles = material_tiles(material)
+    assert tiles.shape == (6, 7)
+    assert tiles[1, 2] == MIXED and (tiles[5] == MIXED).all() and (tiles[:, 6] == MIXED).all()
+    rows, cols = np.indices(material.shape)
+    named = tiles[rows >> 3, cols >> 3]
+    assert ((named == MIXED) | (named == material)).all()
+    assert (named != MIXED).sum() == 5 * 6 * 64 - 64

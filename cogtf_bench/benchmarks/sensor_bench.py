@@ -84,7 +84,10 @@ def run_sensor_bench(
     try:
         route_ids = env.route_ids[:routes]
         suite = env.sensors  # built before timing: the scene and face tables are per-town setup
-        suite.camera, suite.lidar  # noqa: B018  (build now)
+        env.reset(seed=seed, options={"route": route_ids[0]})
+        # One untimed frame of each: loads (or, on a first run, compiles) the sensors' kernels.
+        suite.camera.render(env.ego.x, env.ego.y, env.ego.yaw, dynamic_boxes(env._actors))
+        suite.lidar.histogram(env.ego.x, env.ego.y, env.ego.yaw, dynamic_boxes(env._actors))
         for route in route_ids:
             env.reset(seed=seed, options={"route": route})
             start = time.perf_counter()

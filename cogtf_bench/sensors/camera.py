@@ -217,6 +217,39 @@ def _static_table(scene_id: int, scene: StaticScene) -> _BoxTable:
     return _BoxTable.of(scene.boxes)
 
 
+TILE_SHIFT = 3  # material tiles of 8 × 8 cells
+MIXED = 255  # a tile whose cells differ
+
+
+@lru_cache(maxsize=4)
+def _ground_tiles(scene_id: int, scene: StaticScene) -> np.ndarray:
+    return material_tiles(scene.ground.material)
+
+
+def material_tiles(material: np.ndarray) -> np.ndarray:
+    """(ceil(rows / 8), ceil(cols / 8)) uint8: the material of each 8 × 8 tile of cells where
+    all its cells have it, else ``MIXED`` (also the partial tiles at the map's edges). The
+    ground kernel reads this small table first: most of a town is uniform at 0.8 m, and the
+    full raster (≈ 86 MB for Town05) misses the cache at almost every far ground pixel."""
+    t = 1 << TILE_SHIFT
+    rows, cols = material.shape
+    out = np.full((-(-rows // t), -(-cols // t)), MIXED, np.uint8)
+    _tile_kernel(material, rows // t, cols // t, t, out)
+    return out
+
+
+@kernel
+def _tile_kernel(material, full_rows, full_cols, t, out):
+    for tr in range(full_rows):
+        for tc in range(full_cols):
+            m = material[tr * t, tc * t]
+            for r in range(tr * t, tr * t + t):
+                for c in range(tc * t, tc * t + t):
+                    if material[r, c] != m:
+                        m = 255
+            out[tr, tc] = m
+
+
 # ------------------------------------------------------------------------------ the camera
 class Camera:
     """Renders the front camera of one town (see the module docstring for the method)."""
@@ -250,6 +283,7 @@ class Camera:
         gx = cfg.mount_x + t * ray[hz:, :, 0]  # ego frame ground hit
         gy = cfg.mount_y + t * ray[hz:, :, 1]
         res = scene.ground.resolution
+        self._tiles = _ground_tiles(id(scene), scene)
         self._gx = (gx / res).astype(np.float32)  # in ground cells, for one affine per frame
         self._gy = (gy / res).astype(np.float32)
         self.ground_depth = t[:, 0].astype(np.float32)  # per ground row (constant along a row)
@@ -456,7 +490,8 @@ class Camera:
         oy = np.float32((ego_y - ground.y0) * inv - 0.5)
         code = self._ground_out
         _ground_kernel(self._gx, self._gy, np.float32(c), np.float32(s), ox, oy, ground.material,
-                       self._noise_flat, self._band_base, self.horizon_row, code)  # fmt: skip
+                       self._tiles, self._noise_flat, self._band_base, self.horizon_row,
+                       code)  # fmt: skip
         return code
 
     def _in_view(self, cam_x: float, cam_y: float, ego_yaw: float, dynamic) -> _View:
@@ -680,12 +715,13 @@ def _cone_cull(geometry, radius, cam_x, cam_y, c, s, max_distance, cone, cone_pa
 
 
 @kernel
-def _ground_kernel(gx, gy, c, s, ox, oy, material, noise, band_base, horizon_row, out):
+def _ground_kernel(gx, gy, c, s, ox, oy, material, tiles, noise, band_base, horizon_row, out):
     """Below the horizon, ``out`` = the row's ``band_base`` + material × 16 + noise of the world
     cell under each pixel's ground point (``gx``, ``gy``: ego frame, in cells; ``c``, ``s``: the
     ego's yaw; ``ox``, ``oy``: its cell minus ½), all float32 as the NumPy + cv2.remap code was:
     the cell is the rounded coordinate (half to even) clamped to the map, the texture cell the
-    truncated coordinate + ½ modulo 256. The sky rows are left as they are."""
+    truncated coordinate + ½ modulo 256 (``tiles``: :func:`material_tiles`, read first). The
+    sky rows are left as they are."""
     rows, cols = material.shape
     height, width = out.shape
     half = np.float32(0.5)
@@ -701,7 +737,10 @@ def _ground_kernel(gx, gy, c, s, ox, oy, material, noise, band_base, horizon_row
             col = min(max(np.int32((map_x + magic) - magic), 0), cols - 1)
             row = min(max(np.int32((map_y + magic) - magic), 0), rows - 1)
             tex = ((np.int32(map_y + half) & 255) << 8) | (np.int32(map_x + half) & 255)
-            out[r, j] = base + ((material[row, col] << 4) + noise[tex])
+            m = tiles[row >> 3, col >> 3]
+            if m == 255:
+                m = material[row, col]
+            out[r, j] = base + ((m << 4) + noise[tex])
 
 
 @kernel
