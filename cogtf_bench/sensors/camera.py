@@ -322,6 +322,7 @@ class Camera:
         self._ground_out = self._code_base.copy()  # the sky rows stay; the ground is per frame
         self._band_base = self._code_base[hz:, 0].copy()  # the ground code base of each row
         self._no_sem = np.empty((0, 0), np.uint8)
+        self._cell_scratch, self._tex_scratch = np.empty((2, w), np.int32), np.empty(w, np.int32)
         self._init_lamps()
 
     def _init_lamps(self) -> None:
@@ -491,7 +492,7 @@ class Camera:
         code = self._ground_out
         _ground_kernel(self._gx, self._gy, np.float32(c), np.float32(s), ox, oy, ground.material,
                        self._tiles, self._noise_flat, self._band_base, self.horizon_row,
-                       code)  # fmt: skip
+                       code, self._cell_scratch, self._tex_scratch)  # fmt: skip
         return code
 
     def _in_view(self, cam_x: float, cam_y: float, ego_yaw: float, dynamic) -> _View:
@@ -715,32 +716,38 @@ def _cone_cull(geometry, radius, cam_x, cam_y, c, s, max_distance, cone, cone_pa
 
 
 @kernel
-def _ground_kernel(gx, gy, c, s, ox, oy, material, tiles, noise, band_base, horizon_row, out):
+def _ground_kernel(gx, gy, c, s, ox, oy, material, tiles, noise, band_base, horizon_row, out,
+                   cell, tex):  # fmt: skip
     """Below the horizon, ``out`` = the row's ``band_base`` + material × 16 + noise of the world
     cell under each pixel's ground point (``gx``, ``gy``: ego frame, in cells; ``c``, ``s``: the
     ego's yaw; ``ox``, ``oy``: its cell minus ½), all float32 as the NumPy + cv2.remap code was:
     the cell is the rounded coordinate (half to even) clamped to the map, the texture cell the
     truncated coordinate + ½ modulo 256 (``tiles``: :func:`material_tiles`, read first). The
-    sky rows are left as they are."""
+    sky rows are left as they are. ``cell`` (2, W) and ``tex`` (W,) int32 are scratch: a row's
+    arithmetic first (a loop the compiler vectorises), then its table reads."""
     rows, cols = material.shape
     height, width = out.shape
     half = np.float32(0.5)
     # Adding and subtracting 1.5 · 2^23 rounds a float32 to an integer, half to even (as
     # cv2.remap and np.rint do), exactly for |x| < 2^22 cells: far faster than a rint call.
     magic = np.float32(12582912.0)
+    zero, last_col, last_row = np.int32(0), np.int32(cols - 1), np.int32(rows - 1)
     for r in range(horizon_row, height):
-        base = band_base[r - horizon_row]
+        gx_row, gy_row = gx[r - horizon_row], gy[r - horizon_row]
         for j in range(width):
-            x, y = gx[r - horizon_row, j], gy[r - horizon_row, j]
+            x, y = gx_row[j], gy_row[j]
             map_x = c * x - s * y + ox
             map_y = s * x + c * y + oy
-            col = min(max(np.int32((map_x + magic) - magic), 0), cols - 1)
-            row = min(max(np.int32((map_y + magic) - magic), 0), rows - 1)
-            tex = ((np.int32(map_y + half) & 255) << 8) | (np.int32(map_x + half) & 255)
+            cell[0, j] = min(max(np.int32((map_y + magic) - magic), zero), last_row)
+            cell[1, j] = min(max(np.int32((map_x + magic) - magic), zero), last_col)
+            tex[j] = ((np.int32(map_y + half) & 255) << 8) | (np.int32(map_x + half) & 255)
+        base, out_row = band_base[r - horizon_row], out[r]
+        for j in range(width):
+            row, col = cell[0, j], cell[1, j]
             m = tiles[row >> 3, col >> 3]
             if m == 255:
                 m = material[row, col]
-            out[r, j] = base + ((m << 4) + noise[tex])
+            out_row[j] = base + ((np.int32(m) << 4) + np.int32(noise[tex[j]]))
 
 
 @kernel
