@@ -12,15 +12,16 @@ y left, z = height above the flat ground) as float32 ``(N, 4)``: x, y, z, Citysc
 what was hit (ground points take the id of the ground material under them: road, sidewalk or
 terrain).
 
-How it is fast (≈2 ms per BEV step on one loaded core, see
+How it is fast (≈0.7 ms per BEV step on one loaded core, see
 ``cogtf_bench.benchmarks.sensor_bench.bench_lidar``): the ground is flat
 and the sensor fixed on the ego, so ground hits and their histogram are constant tables in the ego
 frame. Only rays that meet a box need work, found by structure rather than brute force: each box
 covers an azimuth interval seen from the sensor; for each (azimuth column, box) pair a 2-D
-ray/rectangle slab test gives the horizontal entry/exit distances [s_in, s_out]; for all beams at
-once the ray's height z(s) = h + s·tan(elevation) is clipped to the box's [z0, z1] (side faces,
-tops and bottoms alike); the first hit per ray is one integer minimum over packed
-(distance, box) keys; the histogram is the ground's, recounted only in the cells that change.
+ray/rectangle slab test gives the horizontal entry/exit distances [s_in, s_out]; for the beams
+whose slope can reach the box (one run of channels) the ray's height z(s) = h + s·tan(elevation)
+is clipped to the box's [z0, z1] (side faces, tops and bottoms alike); the first hit per ray is
+the smallest packed (distance, box) key; the histogram is the ground's, recounted only in the
+cells that change. The loops are compiled kernels (cogtf_bench/sensors/compiled.py).
 """
 
 from __future__ import annotations
