@@ -286,3 +286,56 @@ def test_material_tiles_name_a_material_only_where_every_cell_has_it():
     named = tiles[rows >> 3, cols >> 3]
     assert ((named == MIXED) | (named == material)).all()
     assert (named != MIXED).sum() == 5 * 6 * 64 - 64
+
+
+def _brute_force_depth(boxes, width, height, f, near):
+    """Per pixel, the nearest box (index, −1: none) and its depth along the optical axis: every
+    pixel-centre ray against every box in 3-D (slab tests), no spans, no culls."""
+    cx, cy = (width - 1) / 2, (height - 1) / 2
+    k = -(np.arange(width) - cx) / f  # Y / X per column
+    m = ((cy - np.arange(height)) / f)[:, None]  # Z / X per row
+    best = np.full((height, width), np.inf)
+    which = np.full((height, width), -1)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        for b, (x, y, c, s, hl, hw, z0, z1) in enumerate(boxes):
+            ox, oy = -(c * x + s * y), s * x - c * y
+            dx, dy = c + s * k, c * k - s
+            ax, bx = (-hl - ox) / dx, (hl - ox) / dx
+            ay, by = (-hw - oy) / dy, (hw - oy) / dy
+            x_in = np.maximum(np.minimum(ax, bx), np.minimum(ay, by))[None, :]
+            x_out = np.minimum(np.maximum(ax, bx), np.maximum(ay, by))[None, :]
+            lo = np.where(m > 0, z0 / m, np.where(m < 0, z1 / m, -np.inf))
+            hi = np.where(m > 0, z1 / m, np.where(m < 0, z0 / m, np.inf))
+            lo = np.where((m == 0) & ((z0 > 0) | (z1 < 0)), np.inf, lo)
+            entry = np.maximum(np.maximum(x_in, lo), near)
+            hit = (entry <= np.minimum(x_out, hi)) & (entry < best)
+            best[hit], which[hit] = entry[hit], b
+    return which, best
+
+
+def test_the_z_buffer_equals_a_brute_force_ray_cast():
+    """Random upright boxes around a level camera, some crossing the near plane, some lifted,
+    some taller than the camera: the rasteriser's nearest box and depth per pixel are those of
+    casting every pixel's ray against every box."""
+    from cogtf_bench.sensors.raster import FACE_CODES, ColumnRaster, key_depths
+
+    rng = np.random.default_rng(5)
+    width, height, f, near, mount = 96, 72, 40.0, 0.15, 2.3
+    raster = ColumnRaster(width, height, f, f, (width - 1) / 2, (height - 1) / 2, near, mount)
+    for _ in range(6):
+        n = 25
+        yaw = rng.uniform(-np.pi, np.pi, n)
+        z0 = np.where(rng.random(n) < 0.3, rng.uniform(0.3, 3.0, n), 0.0) - mount
+        boxes = np.stack([rng.uniform(-2, 30, n), rng.uniform(-15, 15, n), np.cos(yaw),
+                          np.sin(yaw), rng.uniform(0.2, 6, n), rng.uniform(0.2, 2, n), z0,
+                          z0 + rng.uniform(0.3, 5, n)], 1)  # fmt: skip
+        background = np.zeros((height, width), np.int32)
+        keys = raster.render(boxes, None, background)
+        codes = raster.codes
+        got = np.where(codes > 0, (codes - 1) // FACE_CODES, -1)
+        want, depth = _brute_force_depth(boxes, width, height, f, near)
+        assert (want >= 0).mean() > 0.3  # the boxes fill a good part of the view
+        agree = got == want
+        assert agree.mean() > 0.995  # only pixels a rounding away from an edge may differ
+        hit = agree & (want >= 0)
+        np.testing.assert_allclose(key_depths(keys)[hit], depth[hit], rtol=1e-6)
