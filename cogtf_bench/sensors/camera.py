@@ -18,7 +18,7 @@ How a frame is made (docs/sensors.md "How it is rendered"):
   image and one take of a label table the semantic image.
 * Ground and sky: the world is flat and the camera rigid, so each pixel below the horizon always
   sees the ground at the same ego-frame point and depth (precomputed). A frame moves those points
-  into the world (the affine map of one ``cv2.remap``) and reads the town's material raster and a
+  into the world (one affine map, in a compiled kernel) and reads the town's material raster and a
   tiling asphalt-noise texture; code = row band × material × noise, so lighting, wetness and fog
   by depth live in the colour table (cached per weather). Sky pixels have fixed codes.
 * Boxes: per-pixel depth, a z-buffer (cogtf_bench/sensors/raster.py): every box in view is
@@ -41,7 +41,8 @@ import cv2
 import numpy as np
 
 from cogtf_bench.configuration import ConfigError
-from cogtf_bench.sensors.raster import FACE_CODES, GLASS, ColumnRaster, key_codes, key_depths
+from cogtf_bench.sensors.compiled import kernel
+from cogtf_bench.sensors.raster import FACE_CODES, GLASS, ColumnRaster, key_depths
 from cogtf_bench.sensors.scene import (
     BUS,
     CAR,
@@ -216,6 +217,39 @@ def _static_table(scene_id: int, scene: StaticScene) -> _BoxTable:
     return _BoxTable.of(scene.boxes)
 
 
+TILE_SHIFT = 3  # material tiles of 8 × 8 cells
+MIXED = 255  # a tile whose cells differ
+
+
+@lru_cache(maxsize=4)
+def _ground_tiles(scene_id: int, scene: StaticScene) -> np.ndarray:
+    return material_tiles(scene.ground.material)
+
+
+def material_tiles(material: np.ndarray) -> np.ndarray:
+    """(ceil(rows / 8), ceil(cols / 8)) uint8: the material of each 8 × 8 tile of cells where
+    all its cells have it, else ``MIXED`` (also the partial tiles at the map's edges). The
+    ground kernel reads this small table first: most of a town is uniform at 0.8 m, and the
+    full raster (≈ 86 MB for Town05) misses the cache at almost every far ground pixel."""
+    t = 1 << TILE_SHIFT
+    rows, cols = material.shape
+    out = np.full((-(-rows // t), -(-cols // t)), MIXED, np.uint8)
+    _tile_kernel(material, rows // t, cols // t, t, out)
+    return out
+
+
+@kernel
+def _tile_kernel(material, full_rows, full_cols, t, out):
+    for tr in range(full_rows):
+        for tc in range(full_cols):
+            m = material[tr * t, tc * t]
+            for r in range(tr * t, tr * t + t):
+                for c in range(tc * t, tc * t + t):
+                    if material[r, c] != m:
+                        m = 255
+            out[tr, tc] = m
+
+
 # ------------------------------------------------------------------------------ the camera
 class Camera:
     """Renders the front camera of one town (see the module docstring for the method)."""
@@ -249,11 +283,7 @@ class Camera:
         gx = cfg.mount_x + t * ray[hz:, :, 0]  # ego frame ground hit
         gy = cfg.mount_y + t * ray[hz:, :, 1]
         res = scene.ground.resolution
-        if max(scene.ground.material.shape) >= 32767:  # cv2.remap's limit on its source
-            raise ValueError(
-                f"the ground map is {scene.ground.material.shape} cells, more than the camera's "
-                "32766 per side; build the town's scene at a coarser ground resolution"
-            )
+        self._tiles = _ground_tiles(id(scene), scene)
         self._gx = (gx / res).astype(np.float32)  # in ground cells, for one affine per frame
         self._gy = (gy / res).astype(np.float32)
         self.ground_depth = t[:, 0].astype(np.float32)  # per ground row (constant along a row)
@@ -269,9 +299,8 @@ class Camera:
         self._code_base[:hz] = (self._sky_base + np.arange(hz * w)).reshape(hz, w)
         band = np.arange(self._ground_rows, dtype=np.int32)[:, None] * GROUND_CODES
         self._code_base[hz:] = self._ground_base + band
-        self._lut4 = np.zeros((n_codes, 4), np.uint8)  # RGBA rows; taken as packed uint32
+        self._lut4 = np.zeros((n_codes, 4), np.uint8)  # RGBA rows (A unused)
         self._lut = self._lut4[:, :3]
-        self._lut32 = self._lut4.view(np.uint32).reshape(n_codes)
         self._sem_lut = np.zeros(n_codes, np.uint8)
         self._sem_lut[self._lamp_base : self._sky_base] = TRAFFIC_LIGHT
         self._sem_lut[self._sky_base : self._ground_base] = SKY
@@ -290,6 +319,10 @@ class Camera:
         tex = 0.55 * fine + 0.45 * np.clip(0.5 + 0.18 * coarse, 0, 1)
         self._noise_flat = np.clip(tex * NOISE_LEVELS, 0, NOISE_LEVELS - 1).astype(np.uint8).ravel()
         self._frame = 0
+        self._ground_out = self._code_base.copy()  # the sky rows stay; the ground is per frame
+        self._band_base = self._code_base[hz:, 0].copy()  # the ground code base of each row
+        self._no_sem = np.empty((0, 0), np.uint8)
+        self._cell_scratch, self._tex_scratch = np.empty((2, w), np.int32), np.empty(w, np.int32)
         self._init_lamps()
 
     def _init_lamps(self) -> None:
@@ -404,14 +437,14 @@ class Camera:
         view = self._in_view(cam_x, cam_y, ego_yaw, dynamic)
         t2 = time.perf_counter()
         keys = self.raster.render(view.boxes, view.glass, code)
-        code = key_codes(keys)
+        code = self.raster.codes
         self._box_colours(view, c, s)
         self._draw_lamps(code, view, cam_x, cam_y, c, s, lamps)
         t3 = time.perf_counter()
 
-        rgba = self._lut32.take(code).view(np.uint8).reshape(h, w, 4)
-        rgb = cv2.cvtColor(rgba, cv2.COLOR_RGBA2RGB)
-        sem = self._sem_lut.take(code) if semantic else None
+        rgb = np.empty((h, w, 3), np.uint8)
+        sem = np.empty((h, w), np.uint8) if semantic else None
+        _colour_kernel(code, self._lut, self._sem_lut, rgb, self._no_sem if sem is None else sem)
         t4 = time.perf_counter()
         box_depth = key_depths(keys) if depth or self._per_pixel else None
         if self._per_pixel:
@@ -450,27 +483,16 @@ class Camera:
     # --------------------------------------------------------------------------- parts
     def _ground_codes(self, ego_x: float, ego_y: float, c: float, s: float) -> np.ndarray:
         """The code image of ground and sky alone: ego-frame ground points → world cells
-        (one affine map, read by ``cv2.remap``) → material and noise codes per pixel."""
+        (one affine map) → material and noise codes per pixel (compiled: ``_ground_kernel``)."""
         ground = self.scene.ground
         inv = 1.0 / ground.resolution
-        # remap's nearest neighbour rounds; half a cell less makes it the floor (cell lookup).
+        # Nearest-cell lookup as cv2.remap did it (it rounds: half a cell less makes it the floor).
         ox = np.float32((ego_x - ground.x0) * inv - 0.5)
         oy = np.float32((ego_y - ground.y0) * inv - 0.5)
-        map_x = c * self._gx - s * self._gy + ox
-        map_y = s * self._gx + c * self._gy + oy
-        material = cv2.remap(ground.material, map_x, map_y, cv2.INTER_NEAREST,
-                             borderMode=cv2.BORDER_REPLICATE)  # fmt: skip
-        # The texture tiles every 256 cells (a wrap that remap does slower than a take).
-        col = (map_x + 0.5).astype(np.int32)
-        row = (map_y + 0.5).astype(np.int32)
-        np.bitwise_and(col, 255, out=col)
-        np.bitwise_and(row, 255, out=row)
-        np.left_shift(row, 8, out=row)
-        np.bitwise_or(row, col, out=row)
-        np.left_shift(material, 4, out=material)  # × NOISE_LEVELS (≤ 6 · 16 + 15 fits uint8)
-        material += self._noise_flat.take(row)
-        code = self._code_base.copy()
-        code[self.horizon_row :] += material
+        code = self._ground_out
+        _ground_kernel(self._gx, self._gy, np.float32(c), np.float32(s), ox, oy, ground.material,
+                       self._tiles, self._noise_flat, self._band_base, self.horizon_row,
+                       code, self._cell_scratch, self._tex_scratch)  # fmt: skip
         return code
 
     def _in_view(self, cam_x: float, cam_y: float, ego_yaw: float, dynamic) -> _View:
@@ -483,13 +505,10 @@ class Camera:
             tables.append(_BoxTable.of(dynamic))
         picks = []
         for t in tables:
-            dx, dy = t.geometry[:, 0] - cam_x, t.geometry[:, 1] - cam_y
-            x, y = c * dx + s * dy, c * dy - s * dx
-            r = t.radius
-            keep = (x > -r) & (x < cfg.max_distance + r)
-            keep &= np.abs(y) - self._cone * x <= r * self._cone_pad
-            idx = np.flatnonzero(keep)
-            picks.append((t, idx, x[idx], y[idx]))
+            idx, xy = np.empty(len(t.geometry), np.int64), np.empty((len(t.geometry), 2))
+            n = _cone_cull(t.geometry, t.radius, cam_x, cam_y, c, s, cfg.max_distance,
+                           self._cone, self._cone_pad, idx, xy)  # fmt: skip
+            picks.append((t, idx[:n], xy[:n, 0], xy[:n, 1]))
         x = np.concatenate([p[2] for p in picks])
         order = np.argsort(x)[:MAX_BOXES] if len(x) > MAX_BOXES else slice(None)
 
@@ -679,6 +698,70 @@ class _View:
 
     def __len__(self) -> int:
         return len(self.boxes)
+
+
+@kernel
+def _cone_cull(geometry, radius, cam_x, cam_y, c, s, max_distance, cone, cone_pad, idx, xy):
+    """The boxes (rows of ``geometry``) whose bounding circle (``radius`` m) meets the view cone
+    |Y| <= ``cone`` · X within ``max_distance``: their indices and camera-frame centres (X, Y) m
+    in ``idx`` and ``xy``; returns how many."""
+    n = 0
+    for i in range(geometry.shape[0]):
+        dx, dy = geometry[i, 0] - cam_x, geometry[i, 1] - cam_y
+        x, y, r = c * dx + s * dy, c * dy - s * dx, radius[i]
+        if x > -r and x < max_distance + r and abs(y) - cone * x <= r * cone_pad:
+            idx[n], xy[n, 0], xy[n, 1] = i, x, y
+            n += 1
+    return n
+
+
+@kernel
+def _ground_kernel(gx, gy, c, s, ox, oy, material, tiles, noise, band_base, horizon_row, out,
+                   cell, tex):  # fmt: skip
+    """Below the horizon, ``out`` = the row's ``band_base`` + material × 16 + noise of the world
+    cell under each pixel's ground point (``gx``, ``gy``: ego frame, in cells; ``c``, ``s``: the
+    ego's yaw; ``ox``, ``oy``: its cell minus ½), all float32 as the NumPy + cv2.remap code was:
+    the cell is the rounded coordinate (half to even) clamped to the map, the texture cell the
+    truncated coordinate + ½ modulo 256 (``tiles``: :func:`material_tiles`, read first). The
+    sky rows are left as they are. ``cell`` (2, W) and ``tex`` (W,) int32 are scratch: a row's
+    arithmetic first (a loop the compiler vectorises), then its table reads."""
+    rows, cols = material.shape
+    height, width = out.shape
+    half = np.float32(0.5)
+    # Adding and subtracting 1.5 · 2^23 rounds a float32 to an integer, half to even (as
+    # cv2.remap and np.rint do), exactly for |x| < 2^22 cells: far faster than a rint call.
+    magic = np.float32(12582912.0)
+    zero, last_col, last_row = np.int32(0), np.int32(cols - 1), np.int32(rows - 1)
+    for r in range(horizon_row, height):
+        gx_row, gy_row = gx[r - horizon_row], gy[r - horizon_row]
+        for j in range(width):
+            x, y = gx_row[j], gy_row[j]
+            map_x = c * x - s * y + ox
+            map_y = s * x + c * y + oy
+            cell[0, j] = min(max(np.int32((map_y + magic) - magic), zero), last_row)
+            cell[1, j] = min(max(np.int32((map_x + magic) - magic), zero), last_col)
+            tex[j] = ((np.int32(map_y + half) & 255) << 8) | (np.int32(map_x + half) & 255)
+        base, out_row = band_base[r - horizon_row], out[r]
+        for j in range(width):
+            row, col = cell[0, j], cell[1, j]
+            m = tiles[row >> 3, col >> 3]
+            if m == 255:
+                m = material[row, col]
+            out_row[j] = base + ((np.int32(m) << 4) + np.int32(noise[tex[j]]))
+
+
+@kernel
+def _colour_kernel(code, lut, sem_lut, rgb, sem):
+    """``rgb`` (H, W, 3) = ``lut[code]``; ``sem`` (H, W) = ``sem_lut[code]`` (a 0 × 0 ``sem``:
+    no semantic image)."""
+    height, width = code.shape
+    labels = sem.size > 0
+    for r in range(height):
+        for j in range(width):
+            k = code[r, j]
+            rgb[r, j, 0], rgb[r, j, 1], rgb[r, j, 2] = lut[k, 0], lut[k, 1], lut[k, 2]
+            if labels:
+                sem[r, j] = sem_lut[k]
 
 
 def semantic_palette() -> np.ndarray:
