@@ -370,3 +370,26 @@ def test_decoded_dataset_is_kept_and_reused_until_the_collection_changes(data_ro
     messages = []
     repaired = decoded_dataset(disk, log=messages.append)
     assert messages and torch.equal(repaired[0]["rgb"], first[0]["rgb"])
+
+
+def test_idle_frames_are_thinned_and_moving_ones_all_kept(data_root):
+    from cogtf_bench.data.dataset import HORIZON, _kept_frames
+
+    # 3 moving frames, 12 standing (at a light), then moving again: the frames whose own speed
+    # and every horizon frame's are below 0.1 m/s are idle (indices 3..10 here).
+    speeds = [5.0, 4.0, 2.0] + [0.0] * 12 + [1.0, 3.0, 5.0, 6.0, 6.0]
+    records = [{"speed": v} for v in speeds]
+    every = list(range(len(records) - HORIZON))
+    assert _kept_frames(records, 1) == every
+    idle = [i for i in every if all(v < 0.1 for v in speeds[i : i + HORIZON + 1])]
+    assert idle == list(range(3, 11))
+    kept = _kept_frames(records, 4)
+    assert [i for i in kept if i in idle] == [3, 7]  # one in four idle frames
+    assert [i for i in kept if i not in idle] == [i for i in every if i not in idle]
+    # The frames about to start moving again (11..14: the horizon sees the start) all stay.
+    assert {11, 12, 13, 14} <= set(kept)
+    full = DrivingDataset(data_root, "train", 64, 64, with_semantic=False)
+    thinned = DrivingDataset(data_root, "train", 64, 64, with_semantic=False, idle_keep_every=3)
+    assert len(thinned) <= len(full) and thinned.decode_key() != full.decode_key()
+    with pytest.raises(DatasetError, match="idle_keep_every"):
+        DrivingDataset(data_root, "train", idle_keep_every=0)

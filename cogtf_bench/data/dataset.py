@@ -47,6 +47,21 @@ class _Sample:
     frame: int
 
 
+IDLE_SPEED = 0.1  # m/s: below it at a frame and over its horizon, the frame is idle
+
+
+def _kept_frames(records: list[dict[str, Any]], keep_every: int) -> list[int]:
+    """Indices of the frames with a full horizon, keeping one in ``keep_every`` idle ones."""
+    kept, idle = [], 0
+    for i in range(len(records) - HORIZON):
+        if all(r["speed"] < IDLE_SPEED for r in records[i : i + HORIZON + 1]):
+            idle += 1
+            if (idle - 1) % keep_every:
+                continue
+        kept.append(i)
+    return kept
+
+
 class DrivingDataset(Dataset):
     """Frames of a collected dataset.
 
@@ -59,6 +74,9 @@ class DrivingDataset(Dataset):
         with_lidar: load the BEV (image-only networks skip it: it is a third of the load time).
         with_tl_boxes: add ``tl_boxes`` / ``tl_labels`` (the TL detector's targets).
         tl_classes: detector class names, matched against the recorded light states.
+        idle_keep_every: of the idle frames (speed below ``IDLE_SPEED`` at the frame and at its
+            ``HORIZON`` future frames: all-zero waypoints), keep one in this many per run
+            (1: every frame).
     """
 
     def __init__(
@@ -71,7 +89,10 @@ class DrivingDataset(Dataset):
         with_lidar: bool = True,
         with_tl_boxes: bool = False,
         tl_classes: tuple[str, ...] = ("red", "yellow", "green"),
+        idle_keep_every: int = 1,
     ) -> None:
+        if idle_keep_every < 1:
+            raise DatasetError(f"idle_keep_every must be >= 1, got {idle_keep_every}")
         self.root = Path(root)
         manifest = read_manifest(self.root)
         self.manifest_sha256 = hashlib.sha256((self.root / MANIFEST).read_bytes()).hexdigest()
@@ -82,6 +103,7 @@ class DrivingDataset(Dataset):
         self.with_lidar = with_lidar
         self.with_tl_boxes = with_tl_boxes
         self.tl_classes = tuple(tl_classes)
+        self.idle_keep_every = idle_keep_every
         self.runs: list[Path] = []
         self.measurements: list[list[dict[str, Any]]] = []
         self.samples: list[_Sample] = []
@@ -94,7 +116,7 @@ class DrivingDataset(Dataset):
             index = len(self.runs)
             self.runs.append(run_dir)
             self.measurements.append(records)
-            self.samples.extend(_Sample(index, i) for i in range(len(records) - HORIZON))
+            self.samples.extend(_Sample(index, i) for i in _kept_frames(records, idle_keep_every))
         if not self.samples:
             raise DatasetError(
                 f"{self.root} has no {split} frames with {HORIZON} future frames; collect more data"
@@ -107,8 +129,8 @@ class DrivingDataset(Dataset):
         """A name for this split as decoded: the manifest's sha256 (as read when the dataset
         was built) and every decoding option."""
         digest = hashlib.sha256(self.manifest_sha256.encode())
-        options = (DECODED_VERSION, self.split, self.image_size, self.lidar_size,
-                   self.with_semantic, self.with_lidar, self.with_tl_boxes, self.tl_classes)  # fmt: skip
+        options = (DECODED_VERSION, self.split, self.image_size, self.lidar_size, self.with_semantic,
+                   self.with_lidar, self.with_tl_boxes, self.tl_classes, self.idle_keep_every)  # fmt: skip
         digest.update(repr(options).encode())
         return f"{self.split}-{digest.hexdigest()[:20]}"
 

@@ -45,6 +45,11 @@ class TrainingConfig:
     in_memory: decode the dataset once into memory (data.dataset.InMemoryDataset) instead of
         reading PNGs every step; driving models only.
     channels_last: model and image/LiDAR batches in NHWC memory order; driving models only.
+    idle_keep_every: driving models only: of the frames where the ego stands still now and over
+        the whole 2 s waypoint horizon (a red light, a queue), keep one in this many, in both
+        splits (1: all). Small collections are ≈ 40 % such frames, and a speed-conditioned model
+        trained on them learns that a car at rest stays at rest (docs/benchmarks.md, "The quick
+        profile").
     max_steps_per_epoch, max_val_batches: caps for smoke tests (0: the whole split).
     log_every: a progress line every this many optimiser steps.
     image_size: auxiliary networks only: input side, px (None: the recorded 256). Train it at
@@ -67,6 +72,7 @@ class TrainingConfig:
     bf16: bool = False
     in_memory: bool = False
     channels_last: bool = False
+    idle_keep_every: int = 1
     max_steps_per_epoch: int = 0
     max_val_batches: int = 0
     log_every: int = 20

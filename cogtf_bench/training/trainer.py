@@ -264,6 +264,7 @@ def _dataset(
         lidar_size=getattr(model_config, "lidar_size", None),
         with_semantic="ss" in _heads(model_config),
         with_lidar=arch == "transfuser",
+        idle_keep_every=config.idle_keep_every,
     )
     return decoded_dataset(data) if config.in_memory else data
 
