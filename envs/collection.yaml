@@ -2,26 +2,27 @@
 # cogtf_bench/data/collection.py (CollectionProfile). Training never sees Town05: it is only the
 # validation split, as in the paper.
 
-quick:  # ≈8k frames in a few minutes on a laptop CPU (docs/benchmarks.md, "The quick profile")
-  # The first 8 short routes of every training town (ids cycle straight / left / right, so every
-  # junction turn is there) with recovery bursts of steer noise: against 10 tiny 50 m straights
-  # per town it lowered the quick TransFuser's Town05 validation L1 from 0.42 to 0.38 at the same
-  # 5.9k training samples, and turning is where the quick rows failed.
+quick:  # a few thousand frames: minutes on a laptop CPU
+  # Tried and not kept (docs/benchmarks.md, "The quick profile"): the first 8 short routes of
+  # every training town with recovery steer noise instead of the tiny straights (≈8k frames):
+  # the quick TransFuser scored DS ≈35 instead of 54 on the study's 8 Town05 Short routes at the
+  # same 5.9k training samples (one run each).
   route_sets:
-    - {town: Town01, route_set: town01_short, routes: 8}
-    - {town: Town02, route_set: town02_short, routes: 8}
-    - {town: Town03, route_set: town03_short, routes: 8}
-    - {town: Town04, route_set: town04_short, routes: 8}
-    - {town: Town06, route_set: town06_short, routes: 8}
-    - {town: Town07, route_set: town07_short, routes: 8}
-    - {town: Town10, route_set: town10_short, routes: 8}
+    - {town: Town01, route_set: town01_tiny, routes: 10}
+    - {town: Town02, route_set: town02_tiny, routes: 10}
+    - {town: Town03, route_set: town03_tiny, routes: 10}
+    - {town: Town04, route_set: town04_tiny, routes: 10}
+    - {town: Town06, route_set: town06_tiny, routes: 10}
+    - {town: Town07, route_set: town07_tiny, routes: 10}
+    - {town: Town10, route_set: town10_tiny, routes: 10}
+    - {town: Town01, route_set: town01_short, routes: 3}
+    - {town: Town03, route_set: town03_short, routes: 3}
+    - {town: Town10, route_set: town10_short, routes: 3}
     - {town: Town05, route_set: town05_short, routes: 8, split: val}
   weathers: [ClearNoon, CloudySunset, WetNoon, HardRainNoon]
   weathers_per_route: 1
   seeds: [0]
-  steer_noise_std: 0.1   # as the paper profile: 1 s bursts every 12 s (recovery data)
-  noise_period: 12.0
-  noise_duration: 1.0
+  steer_noise_std: 0.0
 
 paper:  # ≈150k frames over 7 training towns x 14 weathers (TransFuser's dataset size)
   route_sets:
