@@ -266,3 +266,44 @@ def test_never_plans_a_stop_just_past_a_signalised_stop_line():
     assert agent._behind_stop_line(5.0, 3.5, 7.0) == 5.0  # too fast to stop before the line
     assert agent._behind_stop_line(5.0, -1.0, 1.0) == 5.0  # the front is already over it
     assert agent._behind_stop_line(5.0, math.inf, 3.0) == 5.0  # no light ahead
+
+
+def test_leaves_a_vehicle_closing_from_behind_to_brake_for_it(straight_env):
+    """Town05 Long 9, seed 1: veh303, closing from behind at 2.3 m/s and accelerating, was
+    extrapolated through the ego into its path and braked it on its yellow passage (a red by
+    the tail). A follower is SUMO's to brake; the same car ahead, or oncoming, still stops it."""
+    from cogtf_bench.world.simulation import KIND_VEHICLE, ActorSnapshot
+
+    env = straight_env
+    agent, _, _ = start(env)
+    x, y = env.ego.x, env.ego.y
+
+    def hazard(dx, yaw, speed, accel):
+        box = np.array([[x + dx, y, yaw, 2.35, 0.9]])
+        actors = ActorSnapshot(["car"], ["car_sedan"], np.array([KIND_VEHICLE], np.int8), box,
+                               np.array([speed]), np.array([1.5]))  # fmt: skip
+        motion = {"car": (speed * math.cos(yaw), speed * math.sin(yaw), accel)}
+        return agent._actor_hazard(actors, motion, (x, y, 0.0), 20.0, pedestrians=False)
+
+    assert hazard(-8.8, 0.0, 2.3, 3.0) is None  # following the ego, closing
+    assert hazard(12.0, 0.0, 0.0, 0.0) is not None  # standing ahead in its lane
+    assert hazard(14.0, math.pi, 2.3, 3.0) is not None  # oncoming in its lane
+
+
+def test_no_background_vehicle_starts_on_the_ego():
+    """Town05 Short 25, seed 1: the ego's start edge (98 m, straight) has its two vertices 38 and
+    59 m away, so the spawn clearance passed it and a truck was inserted overlapping the ego's
+    tail (a vehicle collision at t = 0.05 s, DS 60)."""
+    from cogtf_bench.geometry import boxes_overlap
+
+    env = CogTFEnv("Town05Short", config={"sensors": {"observations": []}})
+    try:
+        _, info = env.reset(seed=1, options={"route": "25"})
+        ego = env.ego
+        ego_box = (ego.x, ego.y, ego.yaw, 0.5 * env.config.ego.length, 0.5 * env.config.ego.width)
+        actors = info["privileged"]["actors"]
+        near = np.hypot(actors.boxes[:, 0] - ego.x, actors.boxes[:, 1] - ego.y)
+        assert near.min() > 10.0, (actors.ids[int(near.argmin())], near.min())
+        assert not any(boxes_overlap(ego_box, tuple(b)) for b in actors.boxes)
+    finally:
+        env.close()

@@ -168,6 +168,17 @@ def _unsignalised_junctions(route: DenseRoute) -> list[tuple[int, int]]:
     return [(a, b) for a, b in _internal_runs(route) if not any(abs(a - k) <= 3 for k in lit)]
 
 
+def _followers(boxes: np.ndarray, x: float, y: float, yaw: float, half_length: float) -> np.ndarray:
+    """(M,) bool: the boxes (world frame: cx, cy, yaw, half length, half width) of vehicles that
+    follow the ego: centre behind its rear bumper, heading within 45° of its own. SUMO's traffic
+    sees the ego and brakes for it; extrapolated through the ego, a closing follower would look
+    like a hazard ahead (Town05 Long 9, seed 1: veh303 closing from behind braked the ego on
+    its yellow passage, and it stood with its tail on the line at red)."""
+    dx, dy = boxes[:, 0] - x, boxes[:, 1] - y
+    behind = dx * math.cos(yaw) + dy * math.sin(yaw) < -half_length
+    return behind & (np.cos(boxes[:, 2] - yaw) > math.cos(math.pi / 4))
+
+
 def _crossing_zones(route: DenseRoute, depth: float) -> np.ndarray:
     """(N,) bool: the route points within ``depth`` m of the start or end of a junction (a run
     of SUMO-internal lanes, ids starting with ':'), where SUMO puts its pedestrian crossings."""
@@ -254,10 +265,10 @@ class ExpertAgent(Agent):
         creeping = station < self._creep_until
         vehicle_range = self._junction_reach(self._lane_change_reach(hazard_range, station),
                                              station)  # fmt: skip
-        vehicle = self._actor_hazard(actors, velocities, x, y, vehicle_range,
+        vehicle = self._actor_hazard(actors, velocities, (x, y, yaw), vehicle_range,
                                      pedestrians=False,
                                      relaxed=creeping)  # fmt: skip
-        pedestrian = self._actor_hazard(actors, velocities, x, y,
+        pedestrian = self._actor_hazard(actors, velocities, (x, y, yaw),
                                         hazard_range + cfg.pedestrian_extra_range,
                                         pedestrians=True)  # fmt: skip
         if creeping and vehicle is None:
@@ -562,18 +573,22 @@ class ExpertAgent(Agent):
         self,
         actors: ActorSnapshot,
         velocities: dict[str, tuple[float, float, float]],
-        x: float,
-        y: float,
+        pose: tuple[float, float, float],
         hazard_range: float,
         pedestrians: bool,
         relaxed: bool = False,
     ) -> _Hazard | None:
-        """The nearest actor of the kind whose box (now or predicted) enters the path corridor."""
+        """The nearest actor of the kind whose box (now or predicted) enters the path corridor;
+        ``pose`` the ego's (x, y, yaw) in the world frame (m, rad). Vehicles following the ego
+        are left to brake for it (:func:`_followers`)."""
         cfg = self.config
         if not len(actors):
             return None
+        x, y, yaw = pose
         is_pedestrian = actors.kinds == KIND_PEDESTRIAN
         mask = is_pedestrian if pedestrians else ~is_pedestrian
+        if not pedestrians:
+            mask &= ~_followers(actors.boxes, x, y, yaw, 0.5 * self.ego.length)
         centres = actors.boxes[:, :2]
         mask &= np.hypot(centres[:, 0] - x, centres[:, 1] - y) < hazard_range + 25.0
         candidates = np.flatnonzero(mask)

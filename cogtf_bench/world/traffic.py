@@ -14,6 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from cogtf_bench.configuration import ConfigError
+from cogtf_bench.geometry import polyline_resample
 from cogtf_bench.world.road_network import RoadNetwork
 from cogtf_bench.world.simulation import VEHICLE_TYPES, SumoSimulation
 
@@ -101,7 +102,11 @@ class BackgroundTraffic:
         return True
 
     def _edge_near(self, edge_id: str, xy: tuple[float, float]) -> bool:
-        shape = np.asarray(self.network.sumo_net.getEdge(edge_id).getShape())
+        # Every metre of the edge, not only its vertices: a straight 98 m edge has two, 38 and 59 m
+        # from an ego standing between them (Town05 Short 25, seed 1: a truck spawned on its tail).
+        shape = polyline_resample(
+            np.asarray(self.network.sumo_net.getEdge(edge_id).getShape()), 1.0
+        )
         distances = np.hypot(shape[:, 0] - xy[0], shape[:, 1] - xy[1])
         return bool(distances.min() < self.config.spawn_clearance)
 
