@@ -307,3 +307,20 @@ def test_no_background_vehicle_starts_on_the_ego():
         assert not any(boxes_overlap(ego_box, tuple(b)) for b in actors.boxes)
     finally:
         env.close()
+
+
+def test_a_red_light_runner_turning_into_the_ego_exit_does_not_wait_for_it():
+    """Town05 Short 24, seed 1: the S7 runner turns left across the junction into the ego's exit
+    lane; stopped behind it inside the junction, the ego was the runner's foe there and each
+    waited for the other until the route timed out. Now the runner drives off and so does the
+    ego, past the junction (its exit starts at y ≈ 338) well within the 85 s timeout."""
+    env = CogTFEnv("Town05Short", config={"sensors": {"observations": []}})
+    try:
+        observation, info = env.reset(seed=1, options={"route": "24"})
+        agent = ExpertAgent(ego=env.config.ego)
+        agent.setup(env.route)
+        drive(env, agent, observation, info, 800, None)  # 40 s
+        assert env.ego.y > 345.0, (env.ego.x, env.ego.y)
+        assert env.current_record()["infractions"]["collisions_vehicle"] == []
+    finally:
+        env.close()

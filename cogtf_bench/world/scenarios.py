@@ -24,8 +24,10 @@ import numpy as np
 from cogtf_bench.world.road_network import RoadNetwork
 from cogtf_bench.world.simulation import HIDDEN_PREFIX, KIND_VEHICLE, ActorSnapshot, SumoSimulation
 
-# SUMO speed mode 7: keep safe gaps and physical limits but ignore right of way and red lights.
-SPEED_MODE_IGNORE_SIGNALS = 7
+# SUMO speed mode 7 + 32: keep safe gaps and physical limits but ignore right of way and red
+# lights, also inside the junction (without bit 32 an S7 runner turning into the ego's exit
+# yielded there to the ego behind it, which waited for it: Town05 Short 24 timed out).
+SPEED_MODE_IGNORE_SIGNALS = 39
 
 
 class ScenarioFileError(ValueError):
