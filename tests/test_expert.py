@@ -324,3 +324,32 @@ def test_a_red_light_runner_turning_into_the_ego_exit_does_not_wait_for_it():
         assert env.current_record()["infractions"]["collisions_vehicle"] == []
     finally:
         env.close()
+
+
+def test_a_pedestrian_seen_while_deadlocked_does_not_restart_the_deadlock_count(straight_env):
+    """Town05 Long 7: stopped in a junction before a car that waited for it, the ego saw people
+    squeezing past it every few seconds; each sighting reset the deadlock count, so it never
+    crept and the route ended blocked. Here a walker steps onto the lane beyond a stationary
+    car for 0.5 s every 3 s: the ego still starts to creep after deadlock_time (20 s)."""
+    env = straight_env
+    agent, observation, info = start(env)
+    api = env.sim.api
+    api.route.add("blocker_route", ["g1_2_g2_2"])
+    api.vehicle.add("blocker", "blocker_route", typeID="car_sedan", departLane="1",
+                    departPos=str(190.0 + 2.35 - 131.0), departSpeed="0")  # fmt: skip
+    api.vehicle.setSpeed("blocker", 0.0)
+    api.person.add("walker", "g1_2_g2_2", 20.0)
+    api.person.appendWaitingStage("walker", 1000.0)
+    clock, seen, creeping = [0], [], []
+
+    def blink_walker():  # beyond the car (in range) for 10 of every 60 steps, else far ahead
+        on = clock[0] % 60 < 10
+        env.sim.place_person("walker", 194.0 if on else 280.0, LANE_Y, math.pi / 2)
+        clock[0] += 1
+        seen.append(agent.last_decision.get("is_pedestrian_present", False))
+        creeping.append(agent.last_decision.get("creeping", False))
+
+    drive(env, agent, observation, info, 700, blink_walker)  # 35 s
+    assert any(seen[300:]), "the walker was never a hazard: the test does not test anything"
+    assert any(creeping), "the deadlock count never reached deadlock_time"
+    assert env.current_record()["infractions"]["collisions_vehicle"] == []

@@ -289,7 +289,7 @@ class ExpertAgent(Agent):
             if desired < 0.5:
                 desired = 0.0
 
-        self._count_deadlock(light, vehicle, pedestrian, speed, creeping)
+        self._count_deadlock(light, vehicle, speed, creeping)
         steer, aim = self._steer(x, y, yaw)
         throttle, brake = self._speed_control(speed, desired, free)
         self.last_decision = {
@@ -323,11 +323,12 @@ class ExpertAgent(Agent):
             light_info["distance"] = stop_station - self._station(x, y)
         return light_info
 
-    def _count_deadlock(self, light, vehicle, pedestrian, speed: float, creeping: bool) -> None:
-        """Deadlock bookkeeping: time standing still because of a stationary vehicle only."""
-        blocked_by_vehicle = (
-            vehicle is not None and light is None and pedestrian is None and speed < 0.1
-        )
+    def _count_deadlock(self, light, vehicle, speed: float, creeping: bool) -> None:
+        """Deadlock bookkeeping: time standing still for a stationary vehicle on a green (or no)
+        light. A pedestrian seen meanwhile does not restart the count (Town05 Long 7: people
+        squeezing past the ego, stopped in a junction before a car waiting for it, reset it every
+        few seconds for 200 s); the pedestrian hazard still stops the ego when it creeps."""
+        blocked_by_vehicle = vehicle is not None and light is None and speed < 0.1
         if blocked_by_vehicle and vehicle.actor_speed < 0.1 and not creeping:
             self._stopped_for_vehicle += DT
         elif not blocked_by_vehicle:
