@@ -286,6 +286,13 @@ def test_leaves_a_vehicle_closing_from_behind_to_brake_for_it(straight_env):
         return agent._actor_hazard(actors, motion, (x, y, 0.0), 20.0, pedestrians=False)
 
     assert hazard(-8.8, 0.0, 2.3, 3.0) is None  # following the ego, closing
+    # Behind in the next lane (Long 6, seed 1: veh8 overtaking as the ego changed lanes) it
+    # still counts: a car 3.5 m to the side is no follower.
+    from cogtf_bench.expert.agent import _followers
+
+    boxes = np.array([[x - 11.0, y, 0.0, 2.35, 0.9], [x - 11.0, y - 3.5, 0.0, 2.35, 0.9]])
+    half = (0.5 * env.config.ego.length, 0.5 * env.config.ego.width)
+    assert _followers(boxes, x, y, 0.0, half).tolist() == [True, False]
     assert hazard(12.0, 0.0, 0.0, 0.0) is not None  # standing ahead in its lane
     assert hazard(14.0, math.pi, 2.3, 3.0) is not None  # oncoming in its lane
 

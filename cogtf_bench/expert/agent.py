@@ -168,15 +168,19 @@ def _unsignalised_junctions(route: DenseRoute) -> list[tuple[int, int]]:
     return [(a, b) for a, b in _internal_runs(route) if not any(abs(a - k) <= 3 for k in lit)]
 
 
-def _followers(boxes: np.ndarray, x: float, y: float, yaw: float, half_length: float) -> np.ndarray:
+def _followers(boxes: np.ndarray, x: float, y: float, yaw: float, half_size) -> np.ndarray:
     """(M,) bool: the boxes (world frame: cx, cy, yaw, half length, half width) of vehicles that
-    follow the ego: centre behind its rear bumper, heading within 45° of its own. SUMO's traffic
-    sees the ego and brakes for it; extrapolated through the ego, a closing follower would look
-    like a hazard ahead (Town05 Long 9, seed 1: veh303 closing from behind braked the ego on
-    its yellow passage, and it stood with its tail on the line at red)."""
+    follow the ego in its lane: centre behind its rear bumper, less than its half width to the
+    side, heading within 45° of its own; ``half_size`` the ego's (half length, half width), m.
+    SUMO's traffic sees the ego and brakes for it; extrapolated through the ego, a closing
+    follower looked like a hazard ahead (Town05 Long 9, seed 1: veh303 braked the ego on its
+    yellow passage, and it stood with its tail on the line at red). A car behind in the next
+    lane is not one: it matters for a lane change (Long 6, seed 1: veh8 overtaking)."""
     dx, dy = boxes[:, 0] - x, boxes[:, 1] - y
-    behind = dx * math.cos(yaw) + dy * math.sin(yaw) < -half_length
-    return behind & (np.cos(boxes[:, 2] - yaw) > math.cos(math.pi / 4))
+    c, s = math.cos(yaw), math.sin(yaw)
+    behind = dx * c + dy * s < -half_size[0]
+    beside = np.abs(-dx * s + dy * c) < half_size[1]
+    return behind & beside & (np.cos(boxes[:, 2] - yaw) > math.cos(math.pi / 4))
 
 
 def _crossing_zones(route: DenseRoute, depth: float) -> np.ndarray:
@@ -589,7 +593,8 @@ class ExpertAgent(Agent):
         is_pedestrian = actors.kinds == KIND_PEDESTRIAN
         mask = is_pedestrian if pedestrians else ~is_pedestrian
         if not pedestrians:
-            mask &= ~_followers(actors.boxes, x, y, yaw, 0.5 * self.ego.length)
+            half_size = (0.5 * self.ego.length, 0.5 * self.ego.width)
+            mask &= ~_followers(actors.boxes, x, y, yaw, half_size)
         centres = actors.boxes[:, :2]
         mask &= np.hypot(centres[:, 0] - x, centres[:, 1] - y) < hazard_range + 25.0
         candidates = np.flatnonzero(mask)
