@@ -266,3 +266,97 @@ def test_never_plans_a_stop_just_past_a_signalised_stop_line():
     assert agent._behind_stop_line(5.0, 3.5, 7.0) == 5.0  # too fast to stop before the line
     assert agent._behind_stop_line(5.0, -1.0, 1.0) == 5.0  # the front is already over it
     assert agent._behind_stop_line(5.0, math.inf, 3.0) == 5.0  # no light ahead
+
+
+def test_leaves_a_vehicle_closing_from_behind_to_brake_for_it(straight_env):
+    """Town05 Long 9, seed 1: veh303, closing from behind at 2.3 m/s and accelerating, was
+    extrapolated through the ego into its path and braked it on its yellow passage (a red by
+    the tail). A follower is SUMO's to brake; the same car ahead, or oncoming, still stops it."""
+    from cogtf_bench.world.simulation import KIND_VEHICLE, ActorSnapshot
+
+    env = straight_env
+    agent, _, _ = start(env)
+    x, y = env.ego.x, env.ego.y
+
+    def hazard(dx, yaw, speed, accel):
+        box = np.array([[x + dx, y, yaw, 2.35, 0.9]])
+        actors = ActorSnapshot(["car"], ["car_sedan"], np.array([KIND_VEHICLE], np.int8), box,
+                               np.array([speed]), np.array([1.5]))  # fmt: skip
+        motion = {"car": (speed * math.cos(yaw), speed * math.sin(yaw), accel)}
+        return agent._actor_hazard(actors, motion, (x, y, 0.0), 20.0, pedestrians=False)
+
+    assert hazard(-8.8, 0.0, 2.3, 3.0) is None  # following the ego, closing
+    # Behind in the next lane (Long 6, seed 1: veh8 overtaking as the ego changed lanes) it
+    # still counts: a car 3.5 m to the side is no follower.
+    from cogtf_bench.expert.agent import _followers
+
+    boxes = np.array([[x - 11.0, y, 0.0, 2.35, 0.9], [x - 11.0, y - 3.5, 0.0, 2.35, 0.9]])
+    half = (0.5 * env.config.ego.length, 0.5 * env.config.ego.width)
+    assert _followers(boxes, x, y, 0.0, half).tolist() == [True, False]
+    assert hazard(12.0, 0.0, 0.0, 0.0) is not None  # standing ahead in its lane
+    assert hazard(14.0, math.pi, 2.3, 3.0) is not None  # oncoming in its lane
+
+
+def test_no_background_vehicle_starts_on_the_ego():
+    """Town05 Short 25, seed 1: the ego's start edge (98 m, straight) has its two vertices 38 and
+    59 m away, so the spawn clearance passed it and a truck was inserted overlapping the ego's
+    tail (a vehicle collision at t = 0.05 s, DS 60)."""
+    from cogtf_bench.geometry import boxes_overlap
+
+    env = CogTFEnv("Town05Short", config={"sensors": {"observations": []}})
+    try:
+        _, info = env.reset(seed=1, options={"route": "25"})
+        ego = env.ego
+        ego_box = (ego.x, ego.y, ego.yaw, 0.5 * env.config.ego.length, 0.5 * env.config.ego.width)
+        actors = info["privileged"]["actors"]
+        near = np.hypot(actors.boxes[:, 0] - ego.x, actors.boxes[:, 1] - ego.y)
+        assert near.min() > 10.0, (actors.ids[int(near.argmin())], near.min())
+        assert not any(boxes_overlap(ego_box, tuple(b)) for b in actors.boxes)
+    finally:
+        env.close()
+
+
+def test_a_red_light_runner_turning_into_the_ego_exit_does_not_wait_for_it():
+    """Town05 Short 24, seed 1: the S7 runner turns left across the junction into the ego's exit
+    lane; stopped behind it inside the junction, the ego was the runner's foe there and each
+    waited for the other until the route timed out. Now the runner drives off and so does the
+    ego, past the junction (its exit starts at y ≈ 338) well within the 85 s timeout."""
+    env = CogTFEnv("Town05Short", config={"sensors": {"observations": []}})
+    try:
+        observation, info = env.reset(seed=1, options={"route": "24"})
+        agent = ExpertAgent(ego=env.config.ego)
+        agent.setup(env.route)
+        drive(env, agent, observation, info, 800, None)  # 40 s
+        assert env.ego.y > 345.0, (env.ego.x, env.ego.y)
+        assert env.current_record()["infractions"]["collisions_vehicle"] == []
+    finally:
+        env.close()
+
+
+def test_a_pedestrian_seen_while_deadlocked_does_not_restart_the_deadlock_count(straight_env):
+    """Town05 Long 7: stopped in a junction before a car that waited for it, the ego saw people
+    squeezing past it every few seconds; each sighting reset the deadlock count, so it never
+    crept and the route ended blocked. Here a walker steps onto the lane beyond a stationary
+    car for 0.5 s every 3 s: the ego still starts to creep after deadlock_time (20 s)."""
+    env = straight_env
+    agent, observation, info = start(env)
+    api = env.sim.api
+    api.route.add("blocker_route", ["g1_2_g2_2"])
+    api.vehicle.add("blocker", "blocker_route", typeID="car_sedan", departLane="1",
+                    departPos=str(190.0 + 2.35 - 131.0), departSpeed="0")  # fmt: skip
+    api.vehicle.setSpeed("blocker", 0.0)
+    api.person.add("walker", "g1_2_g2_2", 20.0)
+    api.person.appendWaitingStage("walker", 1000.0)
+    clock, seen, creeping = [0], [], []
+
+    def blink_walker():  # beyond the car (in range) for 10 of every 60 steps, else far ahead
+        on = clock[0] % 60 < 10
+        env.sim.place_person("walker", 194.0 if on else 280.0, LANE_Y, math.pi / 2)
+        clock[0] += 1
+        seen.append(agent.last_decision.get("is_pedestrian_present", False))
+        creeping.append(agent.last_decision.get("creeping", False))
+
+    drive(env, agent, observation, info, 700, blink_walker)  # 35 s
+    assert any(seen[300:]), "the walker was never a hazard: the test does not test anything"
+    assert any(creeping), "the deadlock count never reached deadlock_time"
+    assert env.current_record()["infractions"]["collisions_vehicle"] == []

@@ -168,6 +168,21 @@ def _unsignalised_junctions(route: DenseRoute) -> list[tuple[int, int]]:
     return [(a, b) for a, b in _internal_runs(route) if not any(abs(a - k) <= 3 for k in lit)]
 
 
+def _followers(boxes: np.ndarray, x: float, y: float, yaw: float, half_size) -> np.ndarray:
+    """(M,) bool: the boxes (world frame: cx, cy, yaw, half length, half width) of vehicles that
+    follow the ego in its lane: centre behind its rear bumper, less than its half width to the
+    side, heading within 45° of its own; ``half_size`` the ego's (half length, half width), m.
+    SUMO's traffic sees the ego and brakes for it; extrapolated through the ego, a closing
+    follower looked like a hazard ahead (Town05 Long 9, seed 1: veh303 braked the ego on its
+    yellow passage, and it stood with its tail on the line at red). A car behind in the next
+    lane is not one: it matters for a lane change (Long 6, seed 1: veh8 overtaking)."""
+    dx, dy = boxes[:, 0] - x, boxes[:, 1] - y
+    c, s = math.cos(yaw), math.sin(yaw)
+    behind = dx * c + dy * s < -half_size[0]
+    beside = np.abs(-dx * s + dy * c) < half_size[1]
+    return behind & beside & (np.cos(boxes[:, 2] - yaw) > math.cos(math.pi / 4))
+
+
 def _crossing_zones(route: DenseRoute, depth: float) -> np.ndarray:
     """(N,) bool: the route points within ``depth`` m of the start or end of a junction (a run
     of SUMO-internal lanes, ids starting with ':'), where SUMO puts its pedestrian crossings."""
@@ -254,10 +269,10 @@ class ExpertAgent(Agent):
         creeping = station < self._creep_until
         vehicle_range = self._junction_reach(self._lane_change_reach(hazard_range, station),
                                              station)  # fmt: skip
-        vehicle = self._actor_hazard(actors, velocities, x, y, vehicle_range,
+        vehicle = self._actor_hazard(actors, velocities, (x, y, yaw), vehicle_range,
                                      pedestrians=False,
                                      relaxed=creeping)  # fmt: skip
-        pedestrian = self._actor_hazard(actors, velocities, x, y,
+        pedestrian = self._actor_hazard(actors, velocities, (x, y, yaw),
                                         hazard_range + cfg.pedestrian_extra_range,
                                         pedestrians=True)  # fmt: skip
         if creeping and vehicle is None:
@@ -278,7 +293,7 @@ class ExpertAgent(Agent):
             if desired < 0.5:
                 desired = 0.0
 
-        self._count_deadlock(light, vehicle, pedestrian, speed, creeping)
+        self._count_deadlock(light, vehicle, speed, creeping)
         steer, aim = self._steer(x, y, yaw)
         throttle, brake = self._speed_control(speed, desired, free)
         self.last_decision = {
@@ -312,11 +327,12 @@ class ExpertAgent(Agent):
             light_info["distance"] = stop_station - self._station(x, y)
         return light_info
 
-    def _count_deadlock(self, light, vehicle, pedestrian, speed: float, creeping: bool) -> None:
-        """Deadlock bookkeeping: time standing still because of a stationary vehicle only."""
-        blocked_by_vehicle = (
-            vehicle is not None and light is None and pedestrian is None and speed < 0.1
-        )
+    def _count_deadlock(self, light, vehicle, speed: float, creeping: bool) -> None:
+        """Deadlock bookkeeping: time standing still for a stationary vehicle on a green (or no)
+        light. A pedestrian seen meanwhile does not restart the count (Town05 Long 7: people
+        squeezing past the ego, stopped in a junction before a car waiting for it, reset it every
+        few seconds for 200 s); the pedestrian hazard still stops the ego when it creeps."""
+        blocked_by_vehicle = vehicle is not None and light is None and speed < 0.1
         if blocked_by_vehicle and vehicle.actor_speed < 0.1 and not creeping:
             self._stopped_for_vehicle += DT
         elif not blocked_by_vehicle:
@@ -562,18 +578,23 @@ class ExpertAgent(Agent):
         self,
         actors: ActorSnapshot,
         velocities: dict[str, tuple[float, float, float]],
-        x: float,
-        y: float,
+        pose: tuple[float, float, float],
         hazard_range: float,
         pedestrians: bool,
         relaxed: bool = False,
     ) -> _Hazard | None:
-        """The nearest actor of the kind whose box (now or predicted) enters the path corridor."""
+        """The nearest actor of the kind whose box (now or predicted) enters the path corridor;
+        ``pose`` the ego's (x, y, yaw) in the world frame (m, rad). Vehicles following the ego
+        are left to brake for it (:func:`_followers`)."""
         cfg = self.config
         if not len(actors):
             return None
+        x, y, yaw = pose
         is_pedestrian = actors.kinds == KIND_PEDESTRIAN
         mask = is_pedestrian if pedestrians else ~is_pedestrian
+        if not pedestrians:
+            half_size = (0.5 * self.ego.length, 0.5 * self.ego.width)
+            mask &= ~_followers(actors.boxes, x, y, yaw, half_size)
         centres = actors.boxes[:, :2]
         mask &= np.hypot(centres[:, 0] - x, centres[:, 1] - y) < hazard_range + 25.0
         candidates = np.flatnonzero(mask)
