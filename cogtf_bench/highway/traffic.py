@@ -20,6 +20,7 @@ from highway_env.envs.roundabout_env import RoundaboutEnv
 from highway_env.vehicle.kinematics import Vehicle
 
 from cogtf_bench.highway.frames import heading_to_yaw, to_highway, to_world, yaw_to_heading
+from cogtf_bench.highway.roundabout import RoundaboutRules
 from cogtf_bench.highway.routes import ROUNDABOUT_ARMS
 from cogtf_bench.world.contact import EgoContact
 from cogtf_bench.world.ego import EgoState
@@ -120,6 +121,8 @@ class HighwayWorld:
         # The road network does not depend on the seed: build it once for the scene and routes.
         self.env._make_road()
         self.network = self.env.road.network
+        # Entering vehicles yield to the ring (highway-env's roundabout has no such rule).
+        self.rules = RoundaboutRules(self.network) if scenario == "roundabout" else None
 
     # ------------------------------------------------------------------------- episode
     def start(self, seed: int, x: float, y: float, yaw: float) -> None:
@@ -131,6 +134,8 @@ class HighwayWorld:
             self.env.road.REGULATION_FREQUENCY = REGULATION_FREQUENCY
         road = self.env.road
         self.network = road.network
+        if self.rules is not None:
+            self.rules = RoundaboutRules(self.network)
         # highway-env placed its own controlled vehicle: ours replaces it.
         for vehicle in self.env.controlled_vehicles:
             if vehicle in road.vehicles:
@@ -156,6 +161,8 @@ class HighwayWorld:
         substeps = max(1, int(math.ceil(dt * float(self.config["simulation_frequency"]) - 1e-9)))
         for _ in range(substeps):
             road.act()
+            if self.rules is not None:
+                self.rules.regulate(road.vehicles, dt / substeps)
             road.step(dt / substeps)
         self.time += dt
         if self.time + 1e-9 >= self._next_spawn:
