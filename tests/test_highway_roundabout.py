@@ -156,3 +156,46 @@ def test_the_ring_does_not_lock_at_the_preset_spawn_rate():
     assert not crashed
     assert len(left) >= 20
     assert standing <= max(3, len(others) // 3), (standing, len(others))
+
+
+def test_the_ego_is_told_to_yield_at_its_entry():
+    """The environment's right-of-way duty for the ego (privileged ``right_of_way``): wait at
+    the yield line while a ring car comes, go when the ring is clear."""
+    world = _world()
+    world.ego.set_pose(*_ring_pose(world, ("eer", "ees", 0), 115.0), 0.0)
+    assert world.rules.ego_yield(world.ego, world.env.road.vehicles) is None  # ring clear
+    ring_car = _car(world, ("se", "ex", 1), 5.0, 8.0, "wxr")
+    world.step(0.05, 0.0)
+    duty = world.rules.ego_yield(world.ego, world.env.road.vehicles)
+    assert duty is not None and duty[1] is ring_car
+    lane_left = world.network.get_lane(("eer", "ees", 0)).length - 115.0
+    assert duty[0] == pytest.approx(lane_left + YIELD_STATION - EGO_LENGTH / 2, abs=0.5)
+
+
+@pytest.mark.slow
+def test_the_expert_waits_for_the_ring_at_its_entry():
+    """south_first_exit, seed 2 (traced): a ring car at 15.7 m/s; without the right-of-way duty
+    the expert entered in front of it and was hit."""
+    import gymnasium as gym
+
+    from cogtf_bench.episode import EpisodeHook, run_episode
+    from cogtf_bench.expert.agent import ExpertAgent
+
+    class DropDuty(EpisodeHook):
+        def before_step(self, step, observation, info):
+            info["privileged"].pop("right_of_way", None)
+
+    records = {}
+    for duty in (True, False):
+        env = gym.make(
+            "CogTF-HighwayRoundabout-v0", config={"sensors": {"observations": []}}
+        ).unwrapped
+        agent = ExpertAgent(None, env.config.ego)
+        hooks = [] if duty else [DropDuty()]
+        records[duty] = run_episode(
+            env, agent, "south_first_exit", 2, hooks=hooks, max_seconds=None if duty else 30.0
+        ).record
+        env.close()
+    assert records[True]["infractions"]["collisions_vehicle"] == []
+    assert records[True]["status"] == "Completed"
+    assert records[False]["infractions"]["collisions_vehicle"]  # the control is hit

@@ -180,6 +180,16 @@ def _crossing_zones(route: DenseRoute, depth: float) -> np.ndarray:
     return zone
 
 
+def _right_of_way_hazard(privileged: dict[str, Any]) -> _Hazard | None:
+    """A stop at a yield line where the environment says the ego must give way (highway-env's
+    roundabout entries: ``privileged["right_of_way"]``, the rule its traffic follows, see
+    cogtf_bench/highway/roundabout.py); None where the key is absent (the SUMO towns)."""
+    duty = privileged.get("right_of_way")
+    if not duty or not duty["yield"]:
+        return None
+    return _Hazard(float(duty["distance"]), duty["actor_id"], 0.0)
+
+
 class ExpertAgent(Agent):
     """The privileged autopilot (see the module docstring); ``config`` an :class:`ExpertConfig`
     (or a mapping of its fields), ``ego`` the ego's dimensions (defaults: the env's)."""
@@ -262,8 +272,9 @@ class ExpertAgent(Agent):
                                         pedestrians=True)  # fmt: skip
         if creeping and vehicle is None:
             cruise = min(cruise, cfg.creep_speed)
+        entry = _right_of_way_hazard(privileged)
 
-        stops = [h.distance for h in (light, vehicle, pedestrian) if h is not None]
+        stops = [h.distance for h in (light, vehicle, pedestrian, entry) if h is not None]
         free = min(stops) if stops else math.inf
         if stops:
             free = self._whole_lane_change(free, station, speed)

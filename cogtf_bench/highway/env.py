@@ -23,6 +23,7 @@ same rate (sub-stepped if its ``simulation_frequency`` is higher).
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
@@ -116,6 +117,20 @@ class HighwayCogTFEnv(RouteDrivingEnv):
         self.world.step(cfg.step_length, self._spawn_probability)
         self._time += cfg.step_length
         return self.world.actors(ego.x, ego.y, cfg.context_radius), None  # no traffic lights
+
+    def _info(self, events: list[crit.CriteriaEvent], status: str) -> dict[str, Any]:
+        info = super()._info(events, status)
+        rules = self.world.rules
+        if rules is not None and self.world.ego is not None:
+            # The right of way at the roundabout's entry, as the traffic yields (privileged: the
+            # expert waits at its yield line by the same rule, cogtf_bench/highway/roundabout.py).
+            duty = rules.ego_yield(self.world.ego, self.world.env.road.vehicles)
+            info["privileged"]["right_of_way"] = (
+                {"yield": True, "distance": duty[0], "actor_id": self.world.actor_id(duty[1])}
+                if duty
+                else {"yield": False, "distance": math.inf, "actor_id": ""}
+            )
+        return info
 
     def _world_time(self) -> float:
         return self._time

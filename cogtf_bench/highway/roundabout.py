@@ -43,6 +43,7 @@ YIELD_STATION = 12.0  # m along the sine entry lane: the yield line (the front b
 OVERRUN = 2.5  # m past the line a yielding vehicle may still stand, clear of the ring
 ZONE_UPSTREAM = 3.0  # m of ring before the end of the entry lane where the merge zone begins
 ZONE_DOWNSTREAM = 8.0  # m of ring after the ring node of the entry where it ends
+EGO_DECELERATION = 4.0  # m/s²: firm braking the ego can still yield with
 PATH_LOOKAHEAD = 40.0  # m of path searched for a leader
 PATH_HALF_WIDTH = 2.0  # m: a vehicle whose centre is this close to the path is in it
 SAMPLE = 1.0  # m between path samples
@@ -111,6 +112,37 @@ class RoundaboutRules:
                 bounds.append(_hold(vehicle, to_line))
             # No reversing: highway-env lets IDM drive a car close to its leader backwards.
             action["acceleration"] = max(min(bounds), -max(float(vehicle.speed), 0.0) / dt)
+
+    def ego_yield(self, ego: Any, vehicles: list[Any]) -> tuple[float, Any] | None:
+        """The ego's own duty at its entry, by the rule the traffic follows: (metres from its
+        front bumper to the yield line, the blocking ring vehicle) while it must wait, None
+        when it may go (no entry ahead, a clear gap, past the line or too late to stop; once it
+        has gone it is not held again)."""
+        if getattr(ego, "_cogtf_committed", False) or not ego.lane_index:
+            return None
+        lane = self.network.get_lane(ego.lane_index)
+        s0 = float(lane.local_coordinates(ego.position)[0])
+        if ego.lane_index[:2] in self._by_sine:
+            lanes = [(ego.lane_index, -s0)]
+        else:
+            entry = next((e for e in self.entries.values() if e.approach == ego.lane_index[:2]),
+                         None)  # fmt: skip
+            if entry is None:
+                return None
+            lanes = [((*entry.sine, 0), float(lane.length) - s0)]
+        to_line = self._yield_distance(ego, lanes)
+        if to_line is None:
+            return None
+        for other in vehicles:
+            priority = _on_ring(other) or self._merging(other)
+            if other is ego or not priority or not _blocks(ego._cogtf_entry, other):
+                continue
+            speed = max(float(ego.speed), 0.0)
+            if to_line + OVERRUN < speed * speed / (2.0 * EGO_DECELERATION):
+                ego._cogtf_committed = True  # too late to stop: finish the entry
+                return None
+            return to_line, other
+        return None
 
     def path(self, vehicle: Any) -> tuple[np.ndarray, np.ndarray, list[tuple[Any, float]]]:
         """The vehicle's path ahead: points (N, 2), their stations (m from its centre, along the
