@@ -42,7 +42,9 @@ def test_check_env_passes(env_id):
     check_env(env, skip_render_check=True)
     observation, info = env.reset(seed=0)
     assert observation["rgb"].shape == (256, 256, 3) and observation["lidar"].shape == (2, 256, 256)
-    assert set(info["privileged"]) == {"ego", "traffic_light", "actors", "route"}
+    # The roundabout adds the ego's right of way at its entry (cogtf_bench/highway/roundabout.py).
+    extra = {"right_of_way"} if env_id == ROUNDABOUT else set()
+    assert set(info["privileged"]) == {"ego", "traffic_light", "actors", "route"} | extra
     assert info["privileged"]["traffic_light"]["state"] == "proceed"
     env.close()
 
