@@ -199,3 +199,14 @@ def test_the_expert_waits_for_the_ring_at_its_entry():
     assert records[True]["infractions"]["collisions_vehicle"] == []
     assert records[True]["status"] == "Completed"
     assert records[False]["infractions"]["collisions_vehicle"]  # the control is hit
+
+
+def test_roundabout_traffic_does_not_inherit_the_intersections_idm_parameters():
+    """highway-env's intersection sets IDM parameters on the vehicle class for the whole process
+    at each reset; a roundabout started after it drives with highway-env's own values again."""
+    intersection = traffic.HighwayWorld("intersection", {}, EGO_LENGTH, EGO_WIDTH)
+    intersection.start(0, *FAR)
+    assert IDMVehicle.DISTANCE_WANTED == 7  # what highway-env did
+    _world()
+    assert IDMVehicle.DISTANCE_WANTED == 5.0 + IDMVehicle.LENGTH
+    assert (IDMVehicle.COMFORT_ACC_MAX, IDMVehicle.COMFORT_ACC_MIN) == (3.0, -5.0)

@@ -17,6 +17,7 @@ import numpy as np
 from highway_env import utils as he_utils
 from highway_env.envs.intersection_env import ContinuousIntersectionEnv
 from highway_env.envs.roundabout_env import RoundaboutEnv
+from highway_env.vehicle.behavior import IDMVehicle
 from highway_env.vehicle.kinematics import Vehicle
 
 from cogtf_bench.highway.frames import heading_to_yaw, to_highway, to_world, yaw_to_heading
@@ -34,11 +35,31 @@ ACTOR_HEIGHT = VEHICLE_TYPE_BY_NAME[ACTOR_TYPE].height
 CLEAR_DISTANCE = 15.0  # m: background vehicles this close to the ego's start are removed
 ROUNDABOUT_CLEAR_RADIUS = 200.0  # m from the centre: vehicles beyond have left the map
 REGULATION_FREQUENCY = 5  # Hz: right-of-way checks at the intersection
+# highway-env's intersection sets these IDM parameters on the vehicle CLASS at every reset
+# (jam distance 7 m, accelerations 6 / -3 m/s²), for the whole process: a roundabout episode
+# after an intersection one drove with them. Its own values, taken before any reset, are
+# restored at each roundabout start.
+_IDM_NAMES = ("DISTANCE_WANTED", "COMFORT_ACC_MAX", "COMFORT_ACC_MIN")
+_IDM_DEFAULTS: dict[type, dict[str, float]] = {}
 
 
 def highway_keys(scenario: str) -> set[str]:
     """The config keys of highway-env's scenario class (its ``default_config()``)."""
     return set(SCENARIO_CLASSES[scenario].default_config())
+
+
+def _idm_defaults(vehicle_type: type) -> dict[str, float]:
+    if vehicle_type not in _IDM_DEFAULTS:
+        _IDM_DEFAULTS[vehicle_type] = {n: getattr(vehicle_type, n) for n in _IDM_NAMES}
+    return _IDM_DEFAULTS[vehicle_type]
+
+
+def _restore_idm_defaults(vehicle_type: type) -> None:
+    for name, value in _idm_defaults(vehicle_type).items():
+        setattr(vehicle_type, name, value)
+
+
+_idm_defaults(IDMVehicle)  # before any intersection reset changes them
 
 
 class MirroredEgo(Vehicle):
@@ -136,6 +157,7 @@ class HighwayWorld:
         self.network = road.network
         if self.rules is not None:
             self.rules = RoundaboutRules(self.network)
+            _restore_idm_defaults(he_utils.class_from_path(self.config["other_vehicles_type"]))
         # highway-env placed its own controlled vehicle: ours replaces it.
         for vehicle in self.env.controlled_vehicles:
             if vehicle in road.vehicles:
