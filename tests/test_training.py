@@ -347,7 +347,8 @@ def test_decoded_dataset_is_kept_and_reused_until_the_collection_changes(data_ro
     from cogtf_bench.data.dataset import DECODED_DIR, decoded_dataset
 
     root = tmp_path / "data"
-    shutil.copytree(data_root, root)
+    # Without the cache other tests' in-memory trainings may have left in the shared data.
+    shutil.copytree(data_root, root, ignore=shutil.ignore_patterns(DECODED_DIR))
     disk = DrivingDataset(root, "train", 128, 128, with_semantic=True, with_tl_boxes=True)
     first = decoded_dataset(disk, log=lambda *a: None)
     files = list((root / DECODED_DIR).glob("*.pt"))
