@@ -339,3 +339,26 @@ def test_the_z_buffer_equals_a_brute_force_ray_cast():
         assert agree.mean() > 0.995  # only pixels a rounding away from an edge may differ
         hit = agree & (want >= 0)
         np.testing.assert_allclose(key_depths(keys)[hit], depth[hit], rtol=1e-6)
+
+
+def test_an_episode_renders_the_same_rain_whatever_the_process_rendered_before(scene):
+    # A pool worker drives runs in a different order each time: an episode's frames must not
+    # depend on how many frames its camera rendered in earlier episodes (the rain's layer cycle).
+    from cogtf_bench.sensors.suite import SensorsConfig, SensorSuite
+    from cogtf_bench.world.ego import EgoState
+
+    suite = SensorSuite(SensorsConfig(observations=["rgb"]), scene)
+    x, y, yaw = open_pose(scene)
+    ego = EgoState(x, y, yaw + math.pi)  # towards the town
+
+    def episode(frames: int) -> list[np.ndarray]:
+        suite.start_episode("HardRainNoon")
+        return [suite.render(("rgb",), k, ego, ActorSnapshot.empty(), lambda tls: "")["rgb"].copy()
+                for k in range(frames)]  # fmt: skip
+
+    first = episode(3)
+    episode(2)  # another run in between
+    again = episode(3)
+    assert not np.array_equal(first[0], first[1])  # the rain moves frame by frame
+    for a, b in zip(first, again, strict=True):
+        np.testing.assert_array_equal(a, b)

@@ -407,6 +407,10 @@ class Camera:
         self._per_pixel = weather.is_night or weather.fog_density > 0
 
     # --------------------------------------------------------------------------- render
+    def start_episode(self) -> None:
+        """Start the rain's layer cycle afresh (frame 0), as a new camera would."""
+        self._frame = 0
+
     def render(
         self,
         ego_x: float,

@@ -137,6 +137,7 @@ class Lidar:
             semantic = MATERIAL_SEMANTIC[self._ground.material.reshape(-1)]
             self._ground_semantic = np.append(semantic, MATERIAL_SEMANTIC[TERRAIN_MATERIAL])
         self._rng = np.random.default_rng(c.seed)
+        self._seed = c.seed
 
         # Ray tables. Ray (column j, channel k) has id j · channels + k everywhere below.
         self.elevations = np.radians(np.linspace(c.upper_fov_deg, c.lower_fov_deg, c.channels))
@@ -175,6 +176,11 @@ class Lidar:
         self._ground_hist = self._count_scale[np.minimum(self._ground_counts, c.bev_max_count)]
 
     # ----------------------------------------------------------------------------- public
+
+    def start_episode(self) -> None:
+        """Restart the raw points' range noise from the seed, as a new LiDAR would."""
+        self._rng = np.random.default_rng(self._seed)
+
     def sweep(
         self,
         ego_x: float,

@@ -106,6 +106,12 @@ class SensorSuite:
         self.weather_name = weather_name
         self._cache = {}
         self._cache_step = -1
+        # An episode's frames must not depend on what this process rendered before (the
+        # workers of a pool drive different runs in a different order each time).
+        if self._camera is not None:
+            self._camera.start_episode()
+        if self._lidar is not None:
+            self._lidar.start_episode()
 
     def render(
         self, which: tuple[str, ...], step: int, ego: EgoState, actors: ActorSnapshot, tls_state
