@@ -55,16 +55,17 @@ def _random_checkpoint(name: str, profile: str, folder: Path) -> Path:
     return path
 
 
-def _drive(
-    agent_name: str, checkpoint: Path | None, seconds: float, route: str
+def drive_timed(
+    agent_name: str, checkpoint: Path | None, seconds: float, route: str, **options
 ) -> tuple[float, float]:
-    """(simulated s, wall s) of ``seconds`` of one Town05 Long route, reset not timed."""
+    """(simulated s, wall s) of ``seconds`` of one Town05 Long route, reset not timed;
+    ``options``: the agent's keyword arguments (e.g. ModelAgent's ``inference_every``)."""
     from cogtf_bench.env import CogTFEnv
     from cogtf_bench.world.ego import EgoVehicleConfig
 
     spec = load_agent_spec(agent_name)
     agent = build_agent(
-        spec, checkpoint=str(checkpoint) if checkpoint else None, ego=EgoVehicleConfig()
+        spec, checkpoint=str(checkpoint) if checkpoint else None, ego=EgoVehicleConfig(), **options
     )
     observations = [k for k in agent.sensors if k in ("rgb", "lidar")]
     env = CogTFEnv("Town05Long", config={"sensors": {"observations": observations}})
@@ -92,7 +93,7 @@ def run_evaluate_bench(
             checkpoint = (
                 None if agent == "expert" else _random_checkpoint(agent, profile, Path(folder))
             )
-            simulated, wall = _drive(agent, checkpoint, seconds, route)
+            simulated, wall = drive_timed(agent, checkpoint, seconds, route)
             rows.append(
                 EvaluateBenchRow(
                     agent, profile, simulated, wall, full_simulated / (simulated / wall) / 60.0

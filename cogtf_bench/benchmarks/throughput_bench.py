@@ -191,26 +191,6 @@ class ClosedLoopRow:
         return self.simulated_s / self.wall_s
 
 
-def _drive(
-    checkpoint: Path, options: dict[str, Any], seconds: float, route: str
-) -> tuple[float, float]:
-    """(simulated s, wall s) of ``seconds`` of one Town05 Long route; the reset is not timed."""
-    from cogtf_bench.agent_config import build_agent, load_agent_spec
-    from cogtf_bench.env import CogTFEnv
-    from cogtf_bench.episode import StartClock, run_episode
-    from cogtf_bench.world.ego import EgoVehicleConfig
-
-    agent = build_agent(load_agent_spec("transfuser"), checkpoint=str(checkpoint),
-                        ego=EgoVehicleConfig(), **options)  # fmt: skip
-    env = CogTFEnv("Town05Long", config={"sensors": {"observations": ["rgb", "lidar"]}})
-    clock = StartClock()
-    try:
-        result = run_episode(env, agent, route, seed=0, max_seconds=seconds, hooks=(clock,))
-        return result.last_info["time"], time.perf_counter() - clock.started
-    finally:
-        env.close()
-
-
 def run_closed_loop_throughput(
     profile: str = "quick",
     seconds: float = 20.0,
@@ -223,6 +203,7 @@ def run_closed_loop_throughput(
     Town05 Long route for each :data:`CLOSED_LOOP` option, rounds interleaved, summed."""
     import tempfile
 
+    from cogtf_bench.benchmarks.evaluate_bench import drive_timed
     from cogtf_bench.configuration import to_mapping
 
     torch.set_num_threads(threads)
@@ -235,7 +216,7 @@ def run_closed_loop_throughput(
                    path)  # fmt: skip
         for round_ in range(rounds):
             for row, (_, options) in zip(rows, CLOSED_LOOP, strict=True):
-                simulated, wall = _drive(path, options, seconds, route)
+                simulated, wall = drive_timed("transfuser", path, seconds, route, **options)
                 row.simulated_s += simulated
                 row.wall_s += wall
                 log(
