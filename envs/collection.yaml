@@ -24,6 +24,30 @@ quick:  # a few thousand frames: minutes on a laptop CPU
   seeds: [0]
   steer_noise_std: 0.0
 
+curve:  # the learning curve's fixed collection (`cogtf-bench bench learning`, docs/benchmarks.md):
+  # quick's tiny straights plus the first 16 short routes of every training town, ≈ 20k frames,
+  # a few minutes on 2 cores; no steer noise, like quick.
+  route_sets:
+    - {town: Town01, route_set: town01_tiny, routes: 10}
+    - {town: Town02, route_set: town02_tiny, routes: 10}
+    - {town: Town03, route_set: town03_tiny, routes: 10}
+    - {town: Town04, route_set: town04_tiny, routes: 10}
+    - {town: Town06, route_set: town06_tiny, routes: 10}
+    - {town: Town07, route_set: town07_tiny, routes: 10}
+    - {town: Town10, route_set: town10_tiny, routes: 10}
+    - {town: Town01, route_set: town01_short, routes: 16}
+    - {town: Town02, route_set: town02_short, routes: 16}
+    - {town: Town03, route_set: town03_short, routes: 16}
+    - {town: Town04, route_set: town04_short, routes: 16}
+    - {town: Town06, route_set: town06_short, routes: 16}
+    - {town: Town07, route_set: town07_short, routes: 16}
+    - {town: Town10, route_set: town10_short, routes: 16}
+    - {town: Town05, route_set: town05_short, routes: 8, split: val}
+  weathers: [ClearNoon, CloudySunset, WetNoon, HardRainNoon]
+  weathers_per_route: 1
+  seeds: [0]
+  steer_noise_std: 0.0
+
 paper:  # ≈150k frames over 7 training towns x 14 weathers (TransFuser's dataset size)
   route_sets:
     - {town: Town01, route_set: town01_tiny}

@@ -40,8 +40,12 @@ def train_to_checkpoints(
     profile: str,
     overrides: dict[str, Any],
     log: Callable[..., None],
+    image_init: str | Path | None = None,
 ) -> list[dict[str, Any]]:
-    """Train until every sample count in ``samples`` is reached; one row per checkpoint."""
+    """Train until every sample count in ``samples`` is reached; one row per checkpoint.
+
+    image_init: the pre-trained image-encoder file the image branch starts from (as the study's
+    rows do, training/pretrain.py); None trains it from scratch."""
     base = load_training_config(profile, "model", **overrides)
     steps = max(1, chunk_samples // base.batch_size)
     if any(s % (steps * base.batch_size) for s in samples):
@@ -54,7 +58,8 @@ def train_to_checkpoints(
         config = replace(base, epochs=epochs, max_steps_per_epoch=steps, scheduler="none")
         path = out / "checkpoints" / f"{target}.pt"
         if not path.is_file():
-            result = train(agent, data_root, run, profile=profile, training_config=config, log=log)
+            result = train(agent, data_root, run, profile=profile, training_config=config,
+                           image_init=image_init, log=log)  # fmt: skip
             shutil.copyfile(result.last, path.with_suffix(".tmp"))
             path.with_suffix(".tmp").replace(path)
         history = load_training_checkpoint(path)["history"]
@@ -144,18 +149,20 @@ def run_learning_curve(
     env_overrides: dict[str, Any] | None = None,
     plot: str | Path | None = None,
     log: Callable[..., None] = print,
+    image_init: str | Path | None = None,
 ) -> list[dict[str, Any]]:
     """Train, checkpoint, evaluate, write the CSV (and the plot); returns the curve's rows.
 
     routes: per set (``town05_short``, ``town05_long``) the route ids (None: all; an empty list
         skips the set, its columns left empty — for a machine that cannot afford it).
     overrides: TrainingConfig fields over the profile's. env_overrides: EnvConfig overrides
-    for the evaluation (tests shorten the episodes with them).
+    for the evaluation (tests shorten the episodes with them). image_init: the image encoder's
+    pre-trained file (``train_to_checkpoints``).
     """
     out = Path(out)
     (out / "checkpoints").mkdir(parents=True, exist_ok=True)
     rows = train_to_checkpoints(agent, Path(data_root), out, samples, chunk_samples, profile,
-                                dict(overrides or {}), log)  # fmt: skip
+                                dict(overrides or {}), log, image_init)  # fmt: skip
     evaluate_checkpoints(agent, rows, out, profile, workers, routes or {}, env_overrides, log)
     write_curve_csv(out / "learning_curve.csv", rows)
     if plot is not None:
