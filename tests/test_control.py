@@ -4,7 +4,9 @@ from __future__ import annotations
 
 import numpy as np
 
+from cogtf_bench.control.creep import CreepConfig, CreepRule, obstacle_ahead
 from cogtf_bench.control.waypoint_pid import WaypointController, WaypointControllerConfig
+from cogtf_bench.sensors.lidar import bev_histogram
 
 # Four waypoints 0.5 s apart, curving right (ego frame: y left, so right is y < 0), ≈ 4 m/s.
 RIGHT = np.array([[2.0, -0.4], [4.0, -1.2], [6.0, -2.4], [8.0, -4.0]])
@@ -46,3 +48,44 @@ def test_rule_applies_only_below_the_threshold():
     controller = WaypointController()
     assert controller.step(RIGHT, speed=0.009)[0] == 0.0
     assert controller.step(RIGHT, speed=0.011)[0] > 0.0
+
+
+# The creep rule (cogtf_bench/control/creep.py): the released TransFuser agent's unblocking.
+
+
+def _histogram(*points):
+    """The BEV histogram of a few ego-frame points (x ahead, y left, z up; metres)."""
+    return bev_histogram(np.array(points, dtype=np.float32).reshape(-1, 3))
+
+
+def test_obstacle_ahead_sees_only_raised_points_in_the_box_before_the_bumper():
+    box, half = CreepConfig().box_ahead_m, CreepConfig().box_half_width_m
+    assert obstacle_ahead(_histogram((3.5, 0.0, 1.0)), box, half)  # 1 m past the bumper
+    assert obstacle_ahead(_histogram((4.9, -0.8, 0.7)), box, half)  # the box's far right corner
+    assert not obstacle_ahead(_histogram((3.5, 0.0, 0.2)), box, half)  # ground
+    assert not obstacle_ahead(_histogram((3.5, 2.0, 1.0)), box, half)  # beside the lane
+    assert not obstacle_ahead(_histogram((6.0, 0.0, 1.0)), box, half)  # beyond the box
+    assert not obstacle_ahead(_histogram((1.0, 0.0, 1.0)), box, half)  # inside the ego's length
+
+
+def test_a_car_stuck_for_55_s_creeps_for_1_s_then_drives_on_its_own():
+    rule, stop = CreepRule(), np.array([0.2, 0.0, 1.0])
+    clear = _histogram((20.0, 0.0, 1.0))  # something far ahead only
+    for _ in range(1100):  # 55 s at 20 Hz standing still: the model's braking is kept
+        assert np.array_equal(rule.apply(stop, 0.0, clear), stop)
+    creeping = rule.apply(stop, 0.0, clear)
+    assert creeping.tolist() == [0.2, 0.4, 0.0] and rule.creeps == 1  # steer kept, throttle 0.4
+    for _ in range(19):  # moving now: the creep runs out its 20 steps
+        assert rule.apply(stop, 1.0, clear)[1] == 0.4
+    assert np.array_equal(rule.apply(stop, 1.0, clear), stop)  # then the model's control again
+    assert rule.creeps == 1
+
+
+def test_a_creep_waits_while_something_is_just_ahead():
+    rule, stop = CreepRule(CreepConfig(stuck_steps=10)), np.array([0.0, 0.0, 1.0])
+    blocked = _histogram((3.5, 0.0, 1.0))
+    for _ in range(30):
+        assert rule.apply(stop, 0.0, blocked).tolist() == [0.0, 0.0, 1.0]
+    assert rule.apply(stop, 0.0, _histogram((20.0, 0.0, 1.0)))[1] == 0.4  # cleared: it creeps
+    rule.reset()
+    assert rule.apply(stop, 0.0, None)[1] == 0.0  # a new route starts the count again

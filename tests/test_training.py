@@ -295,6 +295,27 @@ def test_model_agent_repeats_its_control_between_network_steps(runs, transfuser_
     assert action.shape == (3,) and np.all(np.isfinite(action))
 
 
+def test_model_agent_creeps_after_standing_still_and_not_with_the_rule_off(transfuser_run):
+    from cogtf_bench.control.creep import CreepConfig, CreepRule
+
+    observation = {"rgb": np.zeros((256, 256, 3), dtype=np.uint8),
+                   "lidar": np.zeros((2, 256, 256), dtype=np.float32),  # nothing ahead
+                   "speed": np.array([0.0], dtype=np.float32),
+                   "target_point": np.array([12.0, 0.0], dtype=np.float32), "command": 3}  # fmt: skip
+    on, off = (
+        ModelAgent(checkpoint=transfuser_run.last, optimize=False, creep=c) for c in (True, False)
+    )
+    on.creep = CreepRule(CreepConfig(stuck_steps=6))  # the released 1100 steps, shortened
+    for agent in (on, off):
+        agent.setup(None)
+        agent._act = lambda obs: np.array([0.0, 0.0, 1.0])  # a model that never starts
+    actions = [on.run_step(observation) for _ in range(8)]
+    assert [a[1] for a in actions] == [0.0] * 6 + [0.4, 0.4] and on.creeps == 1
+    assert all(off.run_step(observation)[1] == 0.0 for _ in range(8)) and off.creeps == 0
+    on.setup(None)
+    assert on.creeps == 0
+
+
 @pytest.mark.slow
 def test_learning_curve_checkpoints_evaluates_and_plots(data_root, tmp_path):
     from cogtf_bench.benchmarks.learning_curve import run_learning_curve

@@ -19,6 +19,7 @@ import torch
 
 from cogtf_bench.agent_api import Agent
 from cogtf_bench.configuration import ConfigError
+from cogtf_bench.control.creep import CreepRule
 from cogtf_bench.control.waypoint_pid import WaypointController
 from cogtf_bench.planning.dense_route import DenseRoute
 
@@ -115,6 +116,9 @@ class ModelAgent(Agent):
         bf16: inference in bfloat16 (the model's weights cast; CPU AMX-BF16 or a GPU).
         skip_sensors: between network steps, tell the episode runner the camera and LiDAR will
             not be read, so the environment does not render them (``reads_next_observation``).
+        creep: the released TransFuser agent's unblocking rule on every step's control
+            (cogtf_bench/control/creep.py; a departure from the 2021 agent, on by default for
+            every learned row); ``creeps`` counts the creeps of the current route.
     """
 
     privileged = False
@@ -128,6 +132,7 @@ class ModelAgent(Agent):
         inference_every: int = 2,
         bf16: bool = False,
         skip_sensors: bool = True,
+        creep: bool = True,
         **_: Any,
     ) -> None:
         from cogtf_bench.models.registry import build_model, model_config_from_mapping
@@ -167,6 +172,7 @@ class ModelAgent(Agent):
             if name in parameters
         }
         self.controller = WaypointController()
+        self.creep = CreepRule() if creep else None
         self.last_waypoints: np.ndarray | None = None
         # Inference-only graph (traced, frozen, fused) on the first step: about 1.7× faster at
         # batch 1 on a CPU; the eager model is kept if tracing fails.
@@ -175,6 +181,8 @@ class ModelAgent(Agent):
 
     def setup(self, route: DenseRoute) -> None:
         self.controller.reset()
+        if self.creep is not None:
+            self.creep.reset()
         self._step = 0
         self._last_action = None
 
@@ -200,10 +208,17 @@ class ModelAgent(Agent):
     ) -> np.ndarray:
         step, self._step = self._step, self._step + 1
         self.last_step_inferred = self._last_action is None or not step % self.inference_every
-        if not self.last_step_inferred:
-            return self._last_action.copy()  # between network steps: the last control again
-        self._last_action = self._act(observation)
-        return self._last_action.copy()
+        if self.last_step_inferred:  # else the last control again, between network steps
+            self._last_action = self._act(observation)
+        if self.creep is None:
+            return self._last_action.copy()
+        lidar = observation.get("lidar") if "lidar" in self.sensors else None
+        return self.creep.apply(self._last_action, float(observation["speed"][0]), lidar)
+
+    @property
+    def creeps(self) -> int:
+        """Creeps started on the current route (0 with the rule off)."""
+        return 0 if self.creep is None else self.creep.creeps
 
     def reads_next_observation(self) -> bool:
         """False for the steps between network steps (they repeat the last control)."""

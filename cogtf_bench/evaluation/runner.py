@@ -18,7 +18,8 @@ repetition.
 Records carry extra fields beside the leaderboard's: ``repetition``, ``seed``, ``weather``,
 ``agent``, ``inference_ms`` (mean wall time of the agent's ``run_step`` over the steps that ran
 its network: ModelAgent runs it every ``inference_every``-th step and repeats its control in
-between, so this is the time of one network step; cogtf_bench/episode.py), ``red_lights_per_km``.
+between, so this is the time of one network step; cogtf_bench/episode.py), ``red_lights_per_km``,
+and for a learned row ``creeps`` (how often the creep rule pushed the stuck car on).
 """
 
 from __future__ import annotations
@@ -112,6 +113,8 @@ def evaluate_route(job: EvaluationJob) -> dict[str, Any]:
     record.update(_extras(job, spec.name if spec else job.agent))
     record["index"] = job.index
     record["inference_ms"] = result.inference_ms
+    if hasattr(agent, "creeps"):  # ModelAgent's creep rule (cogtf_bench/control/creep.py)
+        record["creeps"] = agent.creeps
     record["meta"]["duration_system"] = time.perf_counter() - wall
     km = scoring.record_distance_km(record)
     record["red_lights_per_km"] = len(record["infractions"]["red_light"]) / km if km > 0 else 0.0
