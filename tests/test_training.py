@@ -335,6 +335,7 @@ def test_learning_curve_checkpoints_evaluates_and_plots(data_root, tmp_path):
         assert _state(row["checkpoint"])["global_step"] == row["samples"] // 4
         assert all(0 <= row[k] <= 100 for k in ("short_ds", "short_rc", "long_ds", "long_rc"))
         assert row["val_wp"] > 0 and row["short_red_per_km"] >= 0
+        assert row["short_completed"] in (0, 1) and row["long_creeps"] >= 0
     table = list(csv.DictReader((tmp_path / "curve" / "learning_curve.csv").open()))
     assert [int(r["samples"]) for r in table] == [8, 16]
     assert (tmp_path / "c.png").read_bytes()[:4] == b"\x89PNG"

@@ -23,12 +23,17 @@ from typing import Any
 
 from cogtf_bench.atomic_files import write_bytes_atomic, write_text_atomic
 from cogtf_bench.configuration import ConfigError
+from cogtf_bench.scoring import STATUS_COMPLETED
 from cogtf_bench.training import load_training_config, train
 from cogtf_bench.training.checkpoint import load_training_checkpoint
 
 SETS = (("town05_short", "CogTF-Town05Short-v0"), ("town05_long", "CogTF-Town05Long-v0"))
-COLUMNS = ("samples", "train_minutes", "val_wp", "short_ds", "short_rc", "short_red_per_km",
-           "long_ds", "long_rc", "long_red_per_km")  # fmt: skip
+# Per set: DS, RC, red lights per km, routes completed, and creeps per route (how often the
+# creep rule, cogtf_bench/control/creep.py, pushed the stuck car on).
+COLUMNS = ("samples", "train_minutes", "val_wp",
+           "short_ds", "short_rc", "short_red_per_km", "short_completed", "short_creeps",
+           "long_ds", "long_rc", "long_red_per_km", "long_completed", "long_creeps")  # fmt: skip
+SCORE_KEYS = ("ds", "rc", "red_per_km", "completed", "creeps")
 
 
 def train_to_checkpoints(
@@ -93,11 +98,17 @@ def evaluate_checkpoints(
         for name, _ in SETS:
             prefix = name.removeprefix("town05_")
             if (name, dict(SETS)[name]) not in sets:
-                row[f"{prefix}_ds"] = row[f"{prefix}_rc"] = row[f"{prefix}_red_per_km"] = None
+                row.update({f"{prefix}_{key}": None for key in SCORE_KEYS})
                 continue
             summary = summarise(out / "results" / f"{row['samples']}__{name}.json", agent, name)
             row[f"{prefix}_ds"], row[f"{prefix}_rc"] = summary.ds[0], summary.rc[0]
             row[f"{prefix}_red_per_km"] = summary.per_km("red_light")
+            row[f"{prefix}_completed"] = sum(
+                r["status"] == STATUS_COMPLETED for r in summary.records
+            )
+            row[f"{prefix}_creeps"] = (
+                sum(r.get("creeps", 0) for r in summary.records) / summary.runs
+            )
 
 
 def write_curve_csv(path: Path, rows: list[dict[str, Any]]) -> Path:
