@@ -30,10 +30,10 @@ from cogtf_bench.training.checkpoint import load_training_checkpoint
 SETS = (("town05_short", "CogTF-Town05Short-v0"), ("town05_long", "CogTF-Town05Long-v0"))
 # Per set: DS, RC, red lights per km, routes completed, and creeps per route (how often the
 # creep rule, cogtf_bench/control/creep.py, pushed the stuck car on).
-COLUMNS = ("samples", "train_minutes", "val_wp",
-           "short_ds", "short_rc", "short_red_per_km", "short_completed", "short_creeps",
-           "long_ds", "long_rc", "long_red_per_km", "long_completed", "long_creeps")  # fmt: skip
 SCORE_KEYS = ("ds", "rc", "red_per_km", "completed", "creeps")
+COLUMNS = ("samples", "train_minutes", "val_wp") + tuple(
+    f"{name.removeprefix('town05_')}_{key}" for name, _ in SETS for key in SCORE_KEYS
+)
 
 
 def train_to_checkpoints(

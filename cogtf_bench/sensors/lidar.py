@@ -136,8 +136,7 @@ class Lidar:
         if self._ground is not None:  # material → Cityscapes id per ground cell, terrain last
             semantic = MATERIAL_SEMANTIC[self._ground.material.reshape(-1)]
             self._ground_semantic = np.append(semantic, MATERIAL_SEMANTIC[TERRAIN_MATERIAL])
-        self._rng = np.random.default_rng(c.seed)
-        self._seed = c.seed
+        self.start_episode()  # the raw points' noise generator
 
         # Ray tables. Ray (column j, channel k) has id j · channels + k everywhere below.
         self.elevations = np.radians(np.linspace(c.upper_fov_deg, c.lower_fov_deg, c.channels))
@@ -179,7 +178,7 @@ class Lidar:
 
     def start_episode(self) -> None:
         """Restart the raw points' range noise from the seed, as a new LiDAR would."""
-        self._rng = np.random.default_rng(self._seed)
+        self._rng = np.random.default_rng(self.config.seed)
 
     def sweep(
         self,
