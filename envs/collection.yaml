@@ -2,31 +2,15 @@
 # cogtf_bench/data/collection.py (CollectionProfile). Training never sees Town05: it is only the
 # validation split, as in the paper.
 
-quick:  # a few thousand frames: minutes on a laptop CPU
+quick:  # ≈ 17k frames in a few minutes on 2 cores: the tiny straights plus the first 16 short
+  # routes of every training town, one weather each, no steer noise. The learning curve was
+  # measured on this collection (docs/benchmarks.md, "Learning curve": then named `curve`).
+  # Before the fourth session quick held the tiny straights and 9 short routes (4.7k frames): the
+  # quick TransFuser scored DS 41 on the study's 8 Town05 Short routes at 5.9k samples, 56-59 on
+  # this collection at 6.4k-25.6k (docs/benchmarks.md, "The quick profile, fourth session").
   # Tried and not kept (docs/benchmarks.md, "The quick profile"): the first 8 short routes of
-  # every training town with recovery steer noise instead of the tiny straights (≈8k frames):
-  # the quick TransFuser scored DS ≈35 instead of 54 on the study's 8 Town05 Short routes at the
-  # same 5.9k training samples (one run each).
-  route_sets:
-    - {town: Town01, route_set: town01_tiny, routes: 10}
-    - {town: Town02, route_set: town02_tiny, routes: 10}
-    - {town: Town03, route_set: town03_tiny, routes: 10}
-    - {town: Town04, route_set: town04_tiny, routes: 10}
-    - {town: Town06, route_set: town06_tiny, routes: 10}
-    - {town: Town07, route_set: town07_tiny, routes: 10}
-    - {town: Town10, route_set: town10_tiny, routes: 10}
-    - {town: Town01, route_set: town01_short, routes: 3}
-    - {town: Town03, route_set: town03_short, routes: 3}
-    - {town: Town10, route_set: town10_short, routes: 3}
-    - {town: Town05, route_set: town05_short, routes: 8, split: val}
-  weathers: [ClearNoon, CloudySunset, WetNoon, HardRainNoon]
-  weathers_per_route: 1
-  seeds: [0]
-  steer_noise_std: 0.0
-
-curve:  # the learning curve's fixed collection (`cogtf-bench bench learning`, docs/benchmarks.md):
-  # quick's tiny straights plus the first 16 short routes of every training town, ≈ 20k frames,
-  # a few minutes on 2 cores; no steer noise, like quick.
+  # every training town with recovery steer noise (≈8k frames): DS ≈35 instead of 54 on the
+  # study's 8 Town05 Short routes at the same 5.9k training samples (one run each).
   route_sets:
     - {town: Town01, route_set: town01_tiny, routes: 10}
     - {town: Town02, route_set: town02_tiny, routes: 10}

@@ -416,3 +416,15 @@ def test_idle_frames_are_thinned_and_moving_ones_all_kept(data_root):
     assert len(thinned) <= len(full) and thinned.decode_key() != full.decode_key()
     with pytest.raises(DatasetError, match="idle_keep_every"):
         DrivingDataset(data_root, "train", idle_keep_every=0)
+
+
+def test_a_bf16_run_says_so_and_a_float32_one_does_not(data_root, tmp_path):
+    # The precision changes the numbers a run gives, so the log names it; quick trains float32.
+    assert load_training_config("quick").bf16 is False
+    for bf16 in (True, False):
+        lines = []
+        result = train("transfuser", data_root, tmp_path / str(bf16), device="cpu",
+                       training_config=replace(TINY, bf16=bf16, channels_last=bf16),
+                       log=lines.append)  # fmt: skip
+        assert ("[transfuser] bfloat16 autocast on cpu" in lines) is bf16
+        assert np.isfinite(result.best_val_loss)

@@ -4,17 +4,18 @@
 # cogtf_bench/training/config.py. The profile names match the model rows' `profiles`.
 # Not a model row: it has no `model` key, so list_model_configs() skips it.
 
-quick:  # minutes on a 2-core laptop CPU: ~3k frames, 128 px inputs, width x0.25
+quick:  # minutes on a 2-core laptop CPU: ~17k frames, 128 px inputs, width x0.25
   model:
-    # Batch 64 trains ≈2.6x the samples/s of batch 16 on this CPU (`cogtf-bench bench throughput`,
-    # docs/benchmarks.md): 2 x 46 steps x 64 ≈ 5.9k samples (≈1.5 passes over ≈3.8k frames) in
-    # about the wall time 160 x 16 took (2.3x the data, some margin), within the hour budget.
+    # 2 x 100 steps of batch 64 = 12.8k samples (≈0.8 of a pass over ≈15.8k training frames),
+    # best.pt by the waypoint L1 of the two. Float32: bf16 autocast trains ≈1.5x the samples/s
+    # here but its validation L1 ended higher at equal samples, and a CPU without native bfloat16
+    # would run it slower; measured in docs/benchmarks.md, "The quick profile, fourth session".
     epochs: 2
-    max_steps_per_epoch: 46
+    max_steps_per_epoch: 100
     batch_size: 64
-    in_memory: true      # decode once: with more than one pass over the frames it costs less than PNGs per step
+    in_memory: true      # decode once: every row reads the same frames, the decoded copy is kept
     optimizer: adam
-    lr: 5.0e-4           # one epoch of a small model from scratch: 5x the paper's 1e-4 (quick only)
+    lr: 5.0e-4           # 200 steps of a small model from scratch: 5x the paper's 1e-4 (quick only)
     workers: 0           # loading is ~10% of a step; on 2 cores a loader process only competes (measured 40 → 25 samples/s)
     threads: 2
     log_every: 20

@@ -373,6 +373,9 @@ class _Run:
 
 def _fit(task, config, out_dir, device, resume, seed, log) -> TrainResult:
     run = _prepare(task, config, Path(out_dir), device, seed, log)
+    if run.use_amp:  # say it: the precision changes the numbers a run gives
+        run.say(f"[{task.name}] {str(run.amp_dtype).removeprefix('torch.')} autocast on "
+                f"{run.device.type}")  # fmt: skip
     if resume and run.last_path.is_file():
         _resume(run)
     epochs = config.epochs
