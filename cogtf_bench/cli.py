@@ -242,7 +242,7 @@ def _cmd_train(args: argparse.Namespace) -> int:
     result = train(args.agent, Path(args.data), out, profile=args.profile, device=args.device,
                    resume=not args.no_resume, epochs=args.epochs, seed=args.seed, workers=args.workers,
                    batch_size=args.batch_size, aux_dir=args.aux_dir, training_config=args.training_config,
-                   log=say)  # fmt: skip
+                   image_init=args.image_init, log=say)  # fmt: skip
     say(f"best checkpoint: {result.best} (val {result.selection} {result.best_val_loss:.4f})")
     return 0
 
@@ -392,6 +392,9 @@ def _args_train(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--aux-dir", help="folder with ss/ss_net.pt and tl/tl_net.pt (default: <out>/../aux)"
     )
+    p.add_argument("--image-init",
+                   help="pre-trained image encoder the image branch starts from, as the study's rows "
+                        "do (runs/<profile>/aux/image_encoder/image_encoder.pt; default: from scratch)")  # fmt: skip
     _add_training_arguments(p)
     p.add_argument("--nproc", type=int, default=1,
                    help="DistributedDataParallel processes (torchrun; gloo on CPU, nccl on GPUs)")  # fmt: skip

@@ -361,6 +361,19 @@ def test_pretrained_encoder_initialises_a_trained_row(data_root, tmp_path):
     assert (
         described.startswith("pre-trained on collected semantic labels") and str(path) in described
     )
+    # The command line passes it on, and a missing file is one line and exit 2 before training.
+    from cogtf_bench import cli
+
+    config = tmp_path / "tiny.yaml"
+    config.write_text("quick:\n  model: {epochs: 1, batch_size: 4, max_steps_per_epoch: 2, "
+                      "max_val_batches: 2}\n")  # fmt: skip
+    argv = ["train", "aim", "--data", str(data_root), "--device", "cpu", "--training-config",
+            str(config)]  # fmt: skip
+    assert cli.main([*argv, "--out", str(tmp_path / "cli"), "--image-init", str(path)]) == 0
+    assert str(path) in _state(tmp_path / "cli" / "last.pt")["metadata"]["weights"]["image_encoder"]
+    missing = tmp_path / "no_encoder.pt"
+    assert cli.main([*argv, "--out", str(tmp_path / "bad"), "--image-init", str(missing)]) == 2
+    assert not (tmp_path / "bad" / "last.pt").exists()
 
 
 def test_decoded_dataset_is_kept_and_reused_until_the_collection_changes(data_root, tmp_path):
