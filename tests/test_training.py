@@ -347,7 +347,7 @@ def test_learning_curve_checkpoints_evaluates_and_plots(data_root, tmp_path):
         run_learning_curve(data_root, tmp_path / "bad", [10], **kwargs)
 
 
-def test_pretrained_encoder_initialises_a_trained_row(data_root, tmp_path):
+def test_pretrained_encoder_initialises_a_trained_row(data_root, tmp_path, capsys):
     from cogtf_bench.training.pretrain import pretrain_image_encoder
 
     path, result = pretrain_image_encoder(data_root, tmp_path / "enc", training_config=replace(
@@ -372,7 +372,11 @@ def test_pretrained_encoder_initialises_a_trained_row(data_root, tmp_path):
     assert cli.main([*argv, "--out", str(tmp_path / "cli"), "--image-init", str(path)]) == 0
     assert str(path) in _state(tmp_path / "cli" / "last.pt")["metadata"]["weights"]["image_encoder"]
     missing = tmp_path / "no_encoder.pt"
+    capsys.readouterr()
     assert cli.main([*argv, "--out", str(tmp_path / "bad"), "--image-init", str(missing)]) == 2
+    error = capsys.readouterr().err
+    assert f"pre-trained image encoder file {missing} does not exist" in error, error
+    assert "ImageNet" not in error, error
     assert not (tmp_path / "bad" / "last.pt").exists()
 
 

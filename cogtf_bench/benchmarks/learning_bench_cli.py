@@ -28,7 +28,8 @@ def add_learning_bench_arguments(p: argparse.ArgumentParser) -> None:
         "--long-routes", default=None, help="learning: ids (default: all 10; none: skip)"
     )
     p.add_argument("--workers", type=int, default=2, help="learning: evaluation workers")
-    p.add_argument("--plot", default="docs/images/learning_curve.png", help="learning: plot")
+    p.add_argument("--plot", default=None,
+                   help="learning: plot (default: <out>/learning_curve.png)")  # fmt: skip
     p.add_argument("--image-init", default=None,
                    help="learning: the pre-trained image encoder every checkpoint starts from "
                         "(runs/<profile>/aux/image_encoder/image_encoder.pt; default: from scratch)")  # fmt: skip
@@ -71,7 +72,7 @@ def run_learning_bench(args: argparse.Namespace) -> int:
         args.data, args.out, [int(s) for s in args.checkpoints.split(",")], args.chunk,
         profile=args.profile, workers=args.workers,
         routes={"town05_short": ids(args.short_routes), "town05_long": ids(args.long_routes)},
-        overrides=json.loads(args.train_overrides), plot=args.plot, image_init=args.image_init,
+        overrides=json.loads(args.train_overrides), plot=args.plot or f"{args.out}/learning_curve.png", image_init=args.image_init,
     )  # fmt: skip
     for row in rows:
         print(", ".join(f"{k} {v:.2f}" if isinstance(v, float) else f"{k} {v}"

@@ -138,7 +138,9 @@ def resnet34(in_channels: int = 3, width_mult: float = 1.0, num_classes: int = 1
     return ResNet("resnet34", in_channels, width_mult, num_classes)
 
 
-def load_imagenet_weights(model: ResNet, path: str | Path) -> str:
+def load_imagenet_weights(
+    model: ResNet, path: str | Path, what: str = "ImageNet weights file"
+) -> str:
     """Load a local torchvision-format ResNet state dict into ``model``; return a description.
 
     The file is a ``torch.save``-d state dict (e.g. torchvision's ``resnet34-b627a593.pth``) or a
@@ -146,22 +148,21 @@ def load_imagenet_weights(model: ResNet, path: str | Path) -> str:
     ``fc.*`` is skipped when ``model`` has no classifier (TransFuser drops it). Any other missing
     or unexpected key or shape mismatch raises :class:`ConfigError` naming the file and the first
     offending keys: a partly loaded backbone would silently train from a different start.
-    The description (file, size, keys loaded) goes into run metadata.
+    The description (file, size, keys loaded) goes into run metadata; ``what`` names the file in
+    error messages (the study's own pre-trained encoder is not ImageNet's).
     """
     path = Path(path)
     if not path.is_file():
-        raise ConfigError(f"ImageNet weights file {path} does not exist (no downloads are made)")
+        raise ConfigError(f"{what} {path} does not exist (no downloads are made)")
     try:
         state = torch.load(path, map_location="cpu", weights_only=True)
     except Exception as error:  # noqa: BLE001 - any unreadable file gets the same clear message
-        raise ConfigError(
-            f"ImageNet weights file {path} is not a torch state dict: {error}"
-        ) from None
+        raise ConfigError(f"{what} {path} is not a torch state dict: {error}") from None
     for key in ("state_dict", "model"):
         if isinstance(state, dict) and isinstance(state.get(key), dict):
             state = state[key]
     if not isinstance(state, dict) or not all(isinstance(v, torch.Tensor) for v in state.values()):
-        raise ConfigError(f"ImageNet weights file {path} does not hold a state dict of tensors")
+        raise ConfigError(f"{what} {path} does not hold a state dict of tensors")
     expected = model.state_dict()
     if isinstance(model.fc, nn.Identity):
         state = {k: v for k, v in state.items() if not k.startswith("fc.")}
@@ -183,7 +184,7 @@ def load_imagenet_weights(model: ResNet, path: str | Path) -> str:
                 more = f" (+{len(keys) - 5} more)" if len(keys) > 5 else ""
                 parts.append(f"{label} {len(keys)}: {', '.join(keys[:5])}{more}")
         raise ConfigError(
-            f"ImageNet weights file {path} does not match {model.depth} "
+            f"{what} {path} does not match {model.depth} "
             f"(in_channels={model.in_channels}, width_mult={model.width_mult}): " + "; ".join(parts)
         )
     model.load_state_dict(state, strict=True)

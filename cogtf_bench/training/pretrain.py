@@ -114,7 +114,7 @@ def load_image_init(model: nn.Module, path: str | Path) -> str:
     if not isinstance(encoder, ResNet):
         raise ConfigError(f"{type(model).__name__} has no ResNet image_encoder to initialise")
     try:
-        load_imagenet_weights(encoder, path)
+        load_imagenet_weights(encoder, path, what="pre-trained image encoder file")
     except ConfigError as error:
         raise ConfigError(
             f"{error}; pre-train a matching one with the study's stage 3 "
