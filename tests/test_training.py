@@ -260,7 +260,11 @@ def test_training_from_memory_matches_training_from_disk(data_root, tmp_path):
 
 
 def test_throughput_bench_runs_every_candidate(data_root):
-    from cogtf_bench.benchmarks.throughput_bench import report_lines, run_train_throughput
+    from cogtf_bench.benchmarks.throughput_bench import (
+        candidates,
+        report_lines,
+        run_train_throughput,
+    )
 
     rows, cache_s = run_train_throughput(data_root, samples=8, rounds=1, threads=1,
                                          log=lambda *_: None)  # fmt: skip
@@ -269,6 +273,9 @@ def test_throughput_bench_runs_every_candidate(data_root):
     assert all(r.rate > 0 and len(r.rates) == 1 for r in rows) and cache_s > 0
     lines = report_lines(rows)
     assert lines[0].split()[0] == "baseline" and "×" in lines[1]
+    # torch.compile is measured on the float32 step the profiles train, not on bf16's.
+    compiled = candidates(with_compile=True)[-1]
+    assert (compiled.name, compiled.channels_last, compiled.bf16) == ("compile", True, False)
 
 
 def test_model_agent_repeats_its_control_between_network_steps(runs, transfuser_run):

@@ -4,8 +4,8 @@ run.
 
 Training (:func:`run_train_throughput`).
 
-Candidates are cumulative (each adds one change to the one before), so every ratio shows what
-that change brings on top:
+Candidates are cumulative (each adds one change to the one before, ``compile`` to
+``channels_last``), so every ratio shows what that change brings on top:
 
 - ``baseline``: the dataset decoded from PNG/NPZ per sample, batch 16, float32 (quick profile
   before the bench);
@@ -13,7 +13,9 @@ that change brings on top:
 - ``batch64``: batch 64;
 - ``channels_last``: model and image/LiDAR batches in NHWC;
 - ``bf16``: bfloat16 autocast on the CPU (AMX-BF16 where the CPU has it);
-- ``compile`` (with ``--compile``): ``torch.compile`` of the model.
+- ``compile`` (with ``--compile``): ``torch.compile`` of the model, on top of ``channels_last``
+  in float32, not of ``bf16``: the profiles train float32, and bf16 autocast is a property of
+  the CPU (10× slower than float32 on one without native bfloat16, docs/benchmarks.md).
 
 A step is what :func:`cogtf_bench.training.loop.fit` times: the batch from the loader, forward,
 loss, backward and an Adam step. Steps interleave the candidates (A B C … A B C …) so a load
@@ -50,7 +52,7 @@ class Candidate:
 
 
 def candidates(with_compile: bool = False) -> list[Candidate]:
-    """The cumulative chain of the module docstring."""
+    """The chain of the module docstring (cumulative but for ``compile``)."""
     chain = [
         Candidate("baseline", False, 16, False, False, False),
         Candidate("memory", True, 16, False, False, False),
@@ -59,7 +61,7 @@ def candidates(with_compile: bool = False) -> list[Candidate]:
         Candidate("bf16", True, 64, True, True, False),
     ]
     if with_compile:
-        chain.append(Candidate("compile", True, 64, True, True, True))
+        chain.append(Candidate("compile", True, 64, True, False, True))
     return chain
 
 
