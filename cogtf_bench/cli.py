@@ -213,7 +213,7 @@ def _cmd_video(args: argparse.Namespace) -> int:
 def _cmd_evaluate(args: argparse.Namespace) -> int:
     """`cogtf-bench evaluate`: leaderboard evaluation of an agent into --out (resumes)."""
     from cogtf_bench.evaluation.runner import evaluate
-    from cogtf_bench.scoring import STATUS_COMPLETED
+    from cogtf_bench.scoring import completed_routes
 
     overrides = json.loads(args.config) if args.config else None
     routes = args.routes.split(",") if args.routes else None
@@ -225,7 +225,7 @@ def _cmd_evaluate(args: argparse.Namespace) -> int:
         s, sd = g["scores"], g["scores_std_dev"]
         print(f"DS {s['score_composed']:.2f} ± {sd['score_composed']:.2f}  RC {s['score_route']:.2f} ± "
               f"{sd['score_route']:.2f}  IP {s['score_penalty']:.3f}  over {g['meta']['num_records']} runs; "
-              f"{sum(r['status'] == STATUS_COMPLETED for r in results['_checkpoint']['records'])} completed")  # fmt: skip
+              f"{completed_routes(results['_checkpoint']['records'])} completed")  # fmt: skip
     print(f"results: {args.out}")
     return 0
 

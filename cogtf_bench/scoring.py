@@ -246,6 +246,11 @@ def record_distance_km(record: Mapping[str, Any]) -> float:
     return float(meta.get("route_length", 0.0)) * float(record["scores"]["score_route"]) / 1e5
 
 
+def completed_routes(records: Sequence[Mapping[str, Any]]) -> int:
+    """How many route records ended with the leaderboard status ``Completed``."""
+    return sum(r["status"] == STATUS_COMPLETED for r in records)
+
+
 # --------------------------------------------------------------------------------------------
 # Global aggregation
 # --------------------------------------------------------------------------------------------

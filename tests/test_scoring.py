@@ -159,6 +159,13 @@ def test_exceptions_are_listed_only_when_a_route_failed():
     assert g["meta"]["exceptions"] == [["RouteScenario_1", 1, "Failed"]]
 
 
+def test_completed_routes_counts_only_the_completed_status():
+    records = [record(0, 100.0, status="Completed"), record(1, 100.0, status="Failed - Agent timed out"),
+               record(2, 40.0), record(3, 100.0, status="Completed")]  # fmt: skip
+    assert S.completed_routes(records) == 2
+    assert S.completed_routes([]) == 0
+
+
 def test_keypoint_route_length():
     assert S.keypoint_route_length([(0, 0, 0.0), (3, 4, 1.0), (3, 10, 0.0)]) == pytest.approx(11)
 
