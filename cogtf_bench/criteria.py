@@ -69,6 +69,9 @@ COLLISION_KINDS = {
 # turn green": vehicles must still stop). 'y'/'Y' yellow is not an infraction (CARLA only
 # penalises TrafficLightState.Red); 'G'/'g' green, 's' green-with-stop, 'o'/'O' off are not red.
 RED_STATES = frozenset("ru")
+# A red-light *encounter* (not a leaderboard criterion, docs/conventions.md): the governing link
+# shows red, red-yellow or yellow ('y', 'Y') while the ego is near its stop line.
+ENCOUNTER_STATES = frozenset("ruyY")
 
 # The status strings live in scoring (the record format); re-exported for the environment.
 STATUS_COMPLETED = scoring.STATUS_COMPLETED
@@ -167,6 +170,9 @@ class CriteriaConfig:
     collision_max_id_time_s: float = 5.0  # the last actor id is ignored for this long
     # RunningRedLightTest: lights whose trigger (stop-line centre) is farther are not checked.
     red_light_distance_m: float = 15.0
+    # Red-light encounters (our count, not the leaderboard's): the ego within this route
+    # distance before the stop line of the light its route takes while that light is not green.
+    encounter_distance_m: float = 10.0
     # OutsideRouteLanesTest: allowance beyond half the lane width, and its route-point window.
     outside_allowed_m: float = 1.3
     outside_window: int = 3
@@ -197,6 +203,7 @@ class CriteriaConfig:
             "collision_min_area_m",
             "collision_max_id_time_s",
             "red_light_distance_m",
+            "encounter_distance_m",
             "outside_allowed_m",
             "deviation_max_percentage",
         ):
@@ -470,6 +477,42 @@ class RedLightMonitor:
                 )
             )
         return events
+
+
+class RedLightEncounterMonitor:
+    """Counts red-light encounters: approaches the ego reached while their light said stop.
+
+    Fed once per step with the light the route takes next (:meth:`step`): an approach is
+    encountered when, at least once while it is the next light on the route, the ego is within
+    ``distance_m`` of route length before its stop line and the route's link shows one of
+    :data:`ENCOUNTER_STATES` (red, red-yellow, yellow). Each approach counts once per passage:
+    a new passage starts whenever the next light's id changes (the ego passed a stop line, or a
+    route with no light ahead). Not a leaderboard criterion: the denominator of violations per
+    encounter (docs/conventions.md).
+    """
+
+    def __init__(self, distance_m: float = 10.0):
+        self.distance_m = distance_m
+        self.count = 0
+        self._current: str | None = None  # the approach ahead now
+        self._counted = False  # whether it has been counted in this passage
+
+    def step(self, approach_id: str, distance_m: float, signal: str) -> bool:
+        """Feed the next light on the route: its approach id (empty: none ahead), the route
+        distance from the ego to its stop line (m) and its link's SUMO signal char. True when
+        this step made a new encounter."""
+        if approach_id != self._current:
+            self._current, self._counted = approach_id, False
+        if (
+            not approach_id
+            or self._counted
+            or distance_m > self.distance_m
+            or signal not in ENCOUNTER_STATES
+        ):
+            return False
+        self._counted = True
+        self.count += 1
+        return True
 
 
 class StopSignMonitor:
@@ -812,6 +855,7 @@ class RouteCriteria:
             config.collision_min_area_m, config.collision_max_area_m, config.collision_max_id_time_s
         )
         self.red_lights = RedLightMonitor()
+        self.encounters = RedLightEncounterMonitor(config.encounter_distance_m)
         self.stop_signs = StopSignMonitor()
         self.outside_lanes = OutsideLanesMonitor(self.progress, config.outside_window)
         self.in_route = InRouteMonitor(
@@ -904,6 +948,11 @@ class RouteCriteria:
             self.events.extend(events)
         return events
 
+    def light_ahead(self, approach_id: str, distance_m: float, signal: str) -> None:
+        """Feed the next light on the route, once per step after :meth:`step`
+        (:class:`RedLightEncounterMonitor`; the env's ``info["privileged"]["traffic_light"]``)."""
+        self.encounters.step(approach_id, distance_m, signal)
+
     def _end(self, ends: list[tuple[str, str]], events: list[CriteriaEvent]) -> None:
         self.done = True
         self.reasons = [reason for reason, _ in ends]
@@ -995,4 +1044,5 @@ class RouteCriteria:
             duration_game=duration_game,
             duration_system=duration_system,
             distance_driven_m=self.distance_driven_m,
+            red_light_encounters=self.encounters.count,
         )

@@ -365,6 +365,9 @@ class RouteDrivingEnv(gym.Env):
             elif event.kind != crit.ROUTE_COMPLETED:
                 reward += INFRACTION_REWARD
         info = self._info(events, self.criteria.status)
+        light = info["privileged"]["traffic_light"]  # the next light on the route
+        approach = f"{light['tls_id']}:{light['lane_id']}" if light["tls_id"] else ""
+        self.criteria.light_ahead(approach, light["distance"], light["signal"])
         if terminated or truncated:
             self._episode_active = False
             info["route_record"] = self._record()

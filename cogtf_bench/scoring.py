@@ -145,6 +145,7 @@ def route_record(
     duration_system: float,
     outside_lanes_percentage: float = 0.0,
     distance_driven_m: float | None = None,
+    red_light_encounters: int | None = None,
 ) -> dict:
     """One route's record in the leaderboard 1.0 format, plus a few extra fields.
 
@@ -160,9 +161,13 @@ def route_record(
         duration_game, duration_system: seconds of simulated and wall-clock time.
         outside_lanes_percentage: percent of the completed route driven outside route lanes.
         distance_driven_m: odometer metres, kept in ``meta`` for the per-km rates.
+        red_light_encounters: approaches reached while their light said stop
+            (``criteria.RedLightEncounterMonitor``), kept in ``meta`` for violations per
+            encounter.
 
     Extra fields: ``num_infractions`` (all infraction messages), ``infraction_counts``,
-    ``meta.distance_driven_m`` and ``meta.outside_route_lanes_percentage``.
+    ``meta.distance_driven_m``, ``meta.red_light_encounters`` and
+    ``meta.outside_route_lanes_percentage``.
     """
     if status not in STATUSES:
         raise ValueError(f"unknown route status {status!r}; expected one of {list(STATUSES)}")
@@ -182,6 +187,8 @@ def route_record(
     }
     if distance_driven_m is not None:
         meta["distance_driven_m"] = float(distance_driven_m)
+    if red_light_encounters is not None:
+        meta["red_light_encounters"] = int(red_light_encounters)
     return {
         "index": int(index),
         "route_id": route_id,

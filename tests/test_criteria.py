@@ -508,3 +508,45 @@ def test_record_mid_route_is_a_snapshot():
     final = crit.finish()  # 5 m of 40 m: 12.5 %, issued once at the end
     assert [e.value for e in final] == [pytest.approx(12.5)]
     assert crit.record("r", 0, t, 0.2)["infractions"]["outside_route_lanes"] == [final[0].message]
+
+
+# -- red-light encounters (not a leaderboard criterion) ---------------------------------------
+
+
+def test_an_encounter_is_counted_once_per_approach_within_the_distance_on_red_or_yellow():
+    monitor = C.RedLightEncounterMonitor(distance_m=10.0)
+    assert not monitor.step("tls_1:e1_0", 10.5, "r")  # red, but still beyond 10 m
+    assert not monitor.step("tls_1:e1_0", 9.0, "G")  # near, but green
+    assert monitor.step("tls_1:e1_0", 8.0, "y")  # yellow near the line: an encounter
+    assert not monitor.step("tls_1:e1_0", 3.0, "r")  # the same approach: once
+    assert not monitor.step("", math.inf, "")  # passed: no light ahead
+    assert not monitor.step("tls_2:e2_0", 5.0, "s")  # green-with-stop is not red
+    assert monitor.step("tls_2:e2_0", 4.0, "u")  # red-yellow counts
+    assert monitor.step("tls_1:e1_0", 2.0, "r")  # a new passage of the first approach counts again
+    assert monitor.count == 3
+
+
+def test_the_route_record_carries_the_encounters_in_meta():
+    crit = straight(100)
+    t, _ = drive_to(crit, 5.5, 0.0)
+    crit.light_ahead("tls_1:e1_0", 4.5, "r")
+    crit.light_ahead("tls_1:e1_0", 4.0, "r")
+    record = crit.record("r", 0, t, 0.0)
+    assert record["meta"]["red_light_encounters"] == 1
+    assert record["infractions"]["red_light"] == []  # an encounter is no infraction
+    assert (
+        C.RouteCriteria(*_straight_points(10)).record("r", 0, 0.0, 0.0)["meta"][
+            "red_light_encounters"
+        ]
+        == 0
+    )
+
+
+def _straight_points(length: int) -> tuple[np.ndarray, np.ndarray]:
+    xs = np.arange(length + 1, dtype=float)
+    return np.stack([xs, np.zeros_like(xs)], axis=1), xs.copy()
+
+
+def test_encounter_distance_must_not_be_negative():
+    with pytest.raises(ConfigError, match="encounter_distance_m"):
+        C.CriteriaConfig(encounter_distance_m=-1.0).validate()

@@ -246,3 +246,27 @@ def test_report_command_exit_status(results_dir: Path, tmp_path: Path, capsys):
     (results_dir / "cogtf__town05_short.json").write_text("")
     assert report_command(results_dir, tmp_path / "out", log=lines.append) == 2
     assert "cogtf__town05_short.json" in capsys.readouterr().err
+
+
+def test_red_lights_per_encounter_beside_the_per_km_rate(tmp_path: Path):
+    folder = tmp_path / "results"
+    folder.mkdir()
+    # (red lights run, encounters) per route: 3 runs over 8 encounters.
+    runs = [(1, 3), (2, 4), (0, 1), (0, 0)]
+    records = []
+    for i, (red, met) in enumerate(runs):
+        record = make_record(str(i), i, 100.0, 500.0, red)
+        record["meta"]["red_light_encounters"] = met
+        records.append(record)
+    write(folder, "transfuser", "town05_short", records)
+    # Records written before encounters were counted: no per-encounter value.
+    write(folder, "cogtf", "town05_short", [make_record("0", 0, 100.0, 500.0, 1)])
+    paths = build_report(folder, tmp_path / "out", machine="test box", date="2026-01-01")
+    rows = read_csv(paths["csv"])
+    assert float(rows["transfuser"]["red_lights_per_encounter"]) == pytest.approx(3 / 8)
+    assert rows["cogtf"]["red_lights_per_encounter"] == ""
+    markdown = paths["md"].read_text(encoding="utf-8")
+    assert "0.75 (1.500) [0.38/enc]" in markdown
+    assert "/enc" not in markdown.split("Ours")[1].split("\n")[0]
+    summary = load_report_data(folder).get("transfuser", "town05_short")
+    assert summary.encounters_per_route() == pytest.approx(2.0)

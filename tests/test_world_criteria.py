@@ -55,6 +55,19 @@ def test_running_a_red_light_counts_once_and_green_not_at_all(env):
     assert record["infractions"]["red_light"] == []
 
 
+def test_reaching_the_stop_line_on_red_is_one_encounter_and_on_green_none(env):
+    env.reset(seed=0)
+    set_signals(env, "r")
+    record = drive_route_from_here(env)  # the follower runs the red light: one approach
+    assert record["meta"]["red_light_encounters"] == 1
+    assert len(record["infractions"]["red_light"]) == 1
+
+    env.reset(seed=0)
+    set_signals(env, "G")
+    record = drive_route_from_here(env)
+    assert record["meta"]["red_light_encounters"] == 0
+
+
 def drive_route_from_here(env):
     from cogtf_bench.control.pure_pursuit import PurePursuitFollower
 

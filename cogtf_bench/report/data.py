@@ -114,6 +114,24 @@ class Summary:
         """Mean count of an infraction key per route run (the paper's red-light column)."""
         return float(self.global_record["infractions_per_route"][key]) if self.records else None
 
+    def red_lights_per_encounter(self) -> float | None:
+        """Red lights run per red-light encounter (``meta.red_light_encounters``, summed over
+        the records that carry it); None without such records or without an encounter."""
+        counted = [r for r in self.records if "red_light_encounters" in r.get("meta", {})]
+        encounters = sum(int(r["meta"]["red_light_encounters"]) for r in counted)
+        if not encounters:
+            return None
+        return sum(len(r["infractions"]["red_light"]) for r in counted) / encounters
+
+    def encounters_per_route(self) -> float | None:
+        """Mean ``meta.red_light_encounters`` over the records that carry it."""
+        counts = [
+            int(r["meta"]["red_light_encounters"])
+            for r in self.records
+            if "red_light_encounters" in r.get("meta", {})
+        ]
+        return sum(counts) / len(counts) if counts else None
+
     @property
     def collisions_per_km(self) -> float | None:
         if not self.records:

@@ -83,6 +83,12 @@ def _inference_text(ms: float | None, baseline: float | None, is_baseline: bool)
     return text
 
 
+def _per_encounter_text(short: Summary) -> str:
+    """ " [v/enc]": red lights run per red-light encounter, when the records count encounters."""
+    rate = short.red_lights_per_encounter()
+    return "" if rate is None else f" [{rate:.2f}/enc]"
+
+
 def leaderboard_rows(data: ReportData) -> list[Row]:
     """One row per agent (paper order), cells marked best/second."""
     baseline_ms = data.inference_ms(BASELINE_KEY)
@@ -104,10 +110,13 @@ def leaderboard_rows(data: ReportData) -> list[Row]:
         red = short.per_route("red_light") if short else None
         red_km = short.per_km("red_light") if short else None
         cells["red_lights"] = (
-            Cell(f"{red:.2f} ({red_km:.3f})", round(red, 2)) if red is not None else Cell(DASH)
+            Cell(f"{red:.2f} ({red_km:.3f}){_per_encounter_text(short)}", round(red, 2))
+            if red is not None
+            else Cell(DASH)
         )
         numbers["red_lights_mean"] = red
         numbers["red_lights_per_km"] = red_km
+        numbers["red_lights_per_encounter"] = short.red_lights_per_encounter() if short else None
         ms = data.inference_ms(agent.key)
         is_baseline = agent.key == BASELINE_KEY
         cells["inference"] = Cell(
@@ -199,6 +208,7 @@ CSV_FIELDS = (
     "long_runs",
     "red_lights_mean",
     "red_lights_per_km",
+    "red_lights_per_encounter",
     "inference_ms",
     "inference_delta_ms",
     "fps",
