@@ -109,3 +109,58 @@ def test_plan_rotates_weathers_and_rejects_town05_training(tiny_profile):
         CollectionProfile(
             route_sets=[RouteSetSelection("Town05", "town05_short")], weathers=["ClearNoon"]
         ).validate()
+
+
+def test_the_tl_label_records_whether_the_governing_head_is_in_view(tmp_path):
+    # Eastbound through Town05's signalised junction g2_2 (stop line at x = 229): its head is in
+    # the camera ~20 m before the line and out of the crop a few metres before it.
+    from cogtf_bench.data.collection import governing_head_in_view
+    from cogtf_bench.env import CogTFEnv
+    from cogtf_bench.planning.route_files import RouteDefinition, write_routes
+
+    route_file = tmp_path / "straight.xml"
+    write_routes(route_file, [RouteDefinition("east", "Town05",
+                                              [(150.0, 214.75, 0.0), (300.0, 214.75, 0.0)])])  # fmt: skip
+    env = CogTFEnv("Town05Short", config={"traffic": {"vehicles": 0, "pedestrians": 0},
+                                          "scenarios": False, "warmup": 0.0,
+                                          "route_set": str(route_file)})  # fmt: skip
+    try:
+        _, info = env.reset(seed=0)
+        flags = {}
+        for x_at in (150.0, 209.0, 225.0):
+            while env.ego.x < x_at:
+                _, _, _, _, info = env.step(np.array([0.0, 0.5, 0.0], np.float32))
+            light = info["privileged"]["traffic_light"]
+            boxes = env.render_sensors(("traffic_light_boxes",))["traffic_light_boxes"]
+            flags[x_at] = governing_head_in_view(light, boxes, env.scene.heads)
+            if x_at == 209.0:
+                assert light["tls_id"] == "g2_2" and boxes  # the head at the junction's far side
+                # Another link of the same junction (not a link this head shows): not in view.
+                other = {**light, "link_index": 0}
+                assert not governing_head_in_view(other, boxes, env.scene.heads)
+    finally:
+        env.close()
+    assert flags == {150.0: None, 209.0: True, 225.0: False}
+
+
+def test_tl_visibility_mask_from_the_recorded_flag(dataset_root, tmp_path):
+    data = DrivingDataset(dataset_root, "val", with_semantic=False, with_lidar=False,
+                          with_tl_visibility=True)  # fmt: skip
+    records = [m for run in data.measurements for m in run]
+    assert all("traffic_light_in_view" in m for m in records)
+    for m in records:  # None exactly where no light governs the route within 30 m
+        assert (m["traffic_light_in_view"] is None) == (m["traffic_light_distance"] is None)
+    for i in range(len(data)):
+        sample = data.samples[i]
+        flag = data.measurements[sample.run][sample.frame]["traffic_light_in_view"]
+        assert data[i]["tl_in_view"].item() == (0.0 if flag is False else 1.0)
+    assert "tl_in_view" not in DrivingDataset(dataset_root, "val", with_semantic=False)[0]
+    # A collection from before the flag is refused, naming the fix.
+    root = tmp_path / "old"
+    shutil.copytree(dataset_root, root)
+    for path in root.glob("*/*/measurements.json"):
+        frames = json.loads(path.read_text())
+        path.write_text(json.dumps([{k: v for k, v in m.items() if k != "traffic_light_in_view"}
+                                    for m in frames]))  # fmt: skip
+    with pytest.raises(DatasetError, match="collect the data again"):
+        DrivingDataset(root, "val", with_tl_visibility=True)

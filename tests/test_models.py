@@ -329,3 +329,49 @@ def test_latency_rows_are_consistent():
     # The fused SS network is frozen: it adds parameters but no trainable ones.
     assert fused["params_m"] > base["params_m"]
     assert fused["trainable_params_m"] < fused["params_m"]
+
+
+def test_tl_max_pooling_keeps_the_grid_and_takes_each_cells_peak():
+    base = replace(quick("early_fusion_tl"), tl_net=TL_SIZES["quick"])
+    torch.manual_seed(0)
+    avg = TransFuser(base).eval()
+    torch.manual_seed(0)
+    peak = TransFuser(replace(base, tl_pooling="max")).eval()
+    inputs = example_inputs(base, batch=2)
+    features = avg.auxiliary_features(inputs["image"])
+    a = base.anchors
+    pooled = peak._pool_aux("tl", features["tl"])
+    assert pooled.shape == (2, features["tl"].shape[1], a, a)
+    assert torch.equal(pooled, torch.nn.functional.adaptive_max_pool2d(features["tl"], (a, a)))
+    assert torch.equal(avg._pool_aux("tl", features["tl"]),
+                       torch.nn.functional.adaptive_avg_pool2d(features["tl"], (a, a)))  # fmt: skip
+    # Only the TL map: any other auxiliary map keeps average pooling.
+    other = torch.randn(2, 8, 2 * a, 2 * a)
+    assert torch.equal(peak._pool_aux("ss", other),
+                       torch.nn.functional.adaptive_avg_pool2d(other, (a, a)))  # fmt: skip
+    with torch.no_grad():
+        out_avg = avg(**inputs, aux_features=features)["waypoints"]
+        out_max = peak(**inputs, aux_features=features)["waypoints"]
+    assert out_max.shape == out_avg.shape == (2, base.pred_len, 2)
+    assert not torch.allclose(out_avg, out_max)  # same weights: only the pooling differs
+
+
+def test_masked_frames_contribute_no_tl_loss():
+    config = replace(quick("aux_head_tl"))
+    torch.manual_seed(0)
+    model = TransFuser(config).train()
+    inputs = example_inputs(config, batch=4)
+    outputs = model(**inputs)
+    labels = torch.tensor([0, 1, 0, 1])
+    targets = {"waypoints": torch.randn(4, 4, 2), "tl_state": labels}
+    mask = torch.tensor([1.0, 0.0, 1.0, 0.0])
+    masked = model.loss(outputs, {**targets, "tl_in_view": mask})["tl"]
+    kept = torch.nn.functional.cross_entropy(outputs["tl_logits"][[0, 2]], labels[[0, 2]])
+    assert torch.allclose(masked, kept)
+    assert not torch.allclose(model.loss(outputs, targets)["tl"], masked)  # unmasked: all four
+    # Masked frames' logits get no gradient from the TL term.
+    logits = outputs["tl_logits"].detach().requires_grad_(True)
+    model.loss({**outputs, "tl_logits": logits}, {**targets, "tl_in_view": mask})["tl"].backward()
+    assert torch.all(logits.grad[[1, 3]] == 0) and torch.any(logits.grad[[0, 2]] != 0)
+    none = model.loss(outputs, {**targets, "tl_in_view": torch.zeros(4)})["tl"]
+    assert none.item() == 0.0

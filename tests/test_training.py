@@ -452,3 +452,33 @@ def test_a_bf16_run_says_so_and_a_float32_one_does_not(data_root, tmp_path):
                        log=lines.append)  # fmt: skip
         assert ("[transfuser] bfloat16 autocast on cpu" in lines) is bf16
         assert np.isfinite(result.best_val_loss)
+
+
+def test_tl_label_frames_head_in_view_masks_the_tl_loss_of_rows_with_a_tl_head(data_root, tmp_path):
+    from cogtf_bench.models.registry import load_model_config
+    from cogtf_bench.training.trainer import _dataset
+
+    masked = replace(TINY, tl_label_frames="head_in_view")
+    tl_row = load_model_config("aux_head_tl", "quick")
+    assert "tl_in_view" in _dataset(data_root, "val", tl_row, masked)[0]
+    assert "tl_in_view" not in _dataset(data_root, "val", tl_row, TINY)[0]  # the paper: all frames
+    no_tl = load_model_config("transfuser", "quick")  # no TL head: the option does not apply
+    assert "tl_in_view" not in _dataset(data_root, "val", no_tl, masked)[0]
+    # A masked row trains end to end (the loss's masking itself: tests/test_models.py).
+    history = train("aux_head_tl", data_root, tmp_path / "run", device="cpu",
+                    training_config=masked, **QUIET).history  # fmt: skip
+    assert np.isfinite(history[0]["val_tl"]) and history[0]["val_wp"] > 0
+    with pytest.raises(ConfigError, match="tl_label_frames"):
+        load_training_config("quick", "model", tl_label_frames="visible")
+
+
+def test_tl_pooling_at_its_default_keeps_the_run_identity_of_older_trainings():
+    from cogtf_bench.configuration import to_mapping
+    from cogtf_bench.models.registry import load_model_config
+    from cogtf_bench.training.trainer import config_identity
+
+    row = load_model_config("early_fusion_tl", "quick")
+    older = {k: v for k, v in to_mapping(row).items() if k != "tl_pooling"}
+    assert config_identity(row) == older  # an earlier checkpoint's model_config resumes
+    assert config_identity(replace(row, tl_pooling="max"))["tl_pooling"] == "max"
+    assert model_config_from_mapping(older).tl_pooling == "avg"

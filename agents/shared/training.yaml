@@ -19,6 +19,7 @@ quick:  # minutes on a 2-core laptop CPU: ~17k frames, 128 px inputs, width x0.2
     workers: 0           # loading is ~10% of a step; on 2 cores a loader process only competes (measured 40 → 25 samples/s)
     threads: 2
     log_every: 20
+    tl_label_frames: all # the paper; head_in_view masks the TL loss where the head is not in view (docs/conventions.md)
   ss:
     epochs: 2
     max_steps_per_epoch: 200   # ≈3.2k samples a pass: the hour's budget at ≈8k quick frames

@@ -18,6 +18,7 @@ from __future__ import annotations
 import json
 import math
 import time
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -213,6 +214,27 @@ def collect_route(job: CollectionJob) -> dict[str, Any]:
             "status": record["status"], "wall_seconds": run_info["wall_seconds"]}  # fmt: skip
 
 
+def governing_head_in_view(
+    light: Mapping[str, Any], boxes: Sequence[Mapping[str, Any]], heads: Sequence[Any]
+) -> bool | None:
+    """Whether the camera shows a head of the light that governs the ego's route.
+
+    ``light`` is ``info["privileged"]["traffic_light"]`` (the next stop line within 30 m:
+    ``tls_id``, ``link_index``; ``tls_id`` empty when there is none), ``boxes`` the camera's
+    ``traffic_light_boxes`` of the same frame (heads facing the camera with at least one visible
+    pixel, ``index`` into ``heads``), ``heads`` the scene's :class:`TrafficLightHead` list. True
+    when a box shows a head of that junction whose links include the route's link; False when
+    none does; None when no light governs the route within 30 m (the TL label is "proceed"
+    whatever the image shows)."""
+    if not light.get("tls_id"):
+        return None
+    link = light["link_index"]
+    return any(
+        box["tls_id"] == light["tls_id"] and link in heads[box["index"]].link_indices
+        for box in boxes
+    )
+
+
 def _record_frame(
     env, run_dir: Path, index: int, info, observation, action, expert, key: RunKey, profile
 ) -> dict:
@@ -256,6 +278,9 @@ def _record_frame(
         "traffic_light_state": light["state"],
         "traffic_light_distance": light["distance"] if math.isfinite(light["distance"]) else None,
         "traffic_light_boxes": sensors["traffic_light_boxes"],
+        "traffic_light_in_view": governing_head_in_view(
+            light, sensors["traffic_light_boxes"], env.scene.heads
+        ),
         "route_progress_m": privileged["route"]["progress_m"],
     }
 

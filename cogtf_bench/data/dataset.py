@@ -12,6 +12,10 @@ One sample per recorded frame that has four future frames in its run. A sample i
   light state at that frame);
 - ``semantics`` (H, W) int64 Cityscapes train ids (255 ignore), resized with nearest neighbour;
 - ``control`` (3,) float32 — the expert's steer, throttle, brake (for CILRS);
+- with ``with_tl_visibility``: ``tl_in_view`` () float32 — 1.0 where the image supports the
+  ``tl_state`` label (the governing head is in view, or no light governs the route within
+  30 m), 0.0 where a light governs it but none of its heads is in view (the measurement
+  ``traffic_light_in_view`` is false; the TL loss mask of ``tl_label_frames: head_in_view``);
 - with ``with_tl_boxes``: ``tl_boxes`` (N, 4) float32 x1, y1, x2, y2 in the (resized) image's
   pixels and ``tl_labels`` (N,) int64 indices into ``tl_classes`` — the recorded traffic-light
   boxes whose state is one of the classes (``off`` lights are dropped). N varies per frame, so
@@ -74,6 +78,8 @@ class DrivingDataset(Dataset):
         with_lidar: load the BEV (image-only networks skip it: it is a third of the load time).
         with_tl_boxes: add ``tl_boxes`` / ``tl_labels`` (the TL detector's targets).
         tl_classes: detector class names, matched against the recorded light states.
+        with_tl_visibility: add ``tl_in_view`` (needs data collected with the measurement
+            ``traffic_light_in_view``; older collections are refused with how to fix it).
         idle_keep_every: of the idle frames (speed below ``IDLE_SPEED`` at the frame and at its
             ``HORIZON`` future frames: all-zero waypoints), keep one in this many per run
             (1: every frame).
@@ -90,6 +96,7 @@ class DrivingDataset(Dataset):
         with_tl_boxes: bool = False,
         tl_classes: tuple[str, ...] = ("red", "yellow", "green"),
         idle_keep_every: int = 1,
+        with_tl_visibility: bool = False,
     ) -> None:
         if idle_keep_every < 1:
             raise DatasetError(f"idle_keep_every must be >= 1, got {idle_keep_every}")
@@ -104,6 +111,7 @@ class DrivingDataset(Dataset):
         self.with_tl_boxes = with_tl_boxes
         self.tl_classes = tuple(tl_classes)
         self.idle_keep_every = idle_keep_every
+        self.with_tl_visibility = with_tl_visibility
         self.runs: list[Path] = []
         self.measurements: list[list[dict[str, Any]]] = []
         self.samples: list[_Sample] = []
@@ -113,6 +121,11 @@ class DrivingDataset(Dataset):
             if run_split != split:
                 continue
             records = read_measurements(run_dir)
+            if with_tl_visibility and records and "traffic_light_in_view" not in records[0]:
+                raise DatasetError(
+                    f"{run_dir} was collected without traffic_light_in_view (needed by "
+                    "tl_label_frames: head_in_view); collect the data again with this version"
+                )
             index = len(self.runs)
             self.runs.append(run_dir)
             self.measurements.append(records)
@@ -131,6 +144,8 @@ class DrivingDataset(Dataset):
         digest = hashlib.sha256(self.manifest_sha256.encode())
         options = (DECODED_VERSION, self.split, self.image_size, self.lidar_size, self.with_semantic,
                    self.with_lidar, self.with_tl_boxes, self.tl_classes, self.idle_keep_every)  # fmt: skip
+        if self.with_tl_visibility:  # appended only when on: existing decoded files stay valid
+            options += ("tl_visibility",)
         digest.update(repr(options).encode())
         return f"{self.split}-{digest.hexdigest()[:20]}"
 
@@ -186,6 +201,9 @@ class DrivingDataset(Dataset):
         }
         if self.with_lidar:
             out["lidar"] = torch.from_numpy(np.ascontiguousarray(lidar))
+        if self.with_tl_visibility:
+            supported = frame["traffic_light_in_view"] is not False
+            out["tl_in_view"] = torch.tensor(float(supported), dtype=torch.float32)
         if self.with_tl_boxes:
             scale = rgb.shape[0] / recorded_size
             boxes, labels = [], []

@@ -92,6 +92,9 @@ class TransFuserConfig:
     ss_head_channels: width of the SS auxiliary-head decoder.
     imagenet_weights: optional local torchvision ResNet34 state dict for the image branch.
     ss_net_weights, tl_net_weights: optional state dicts of the pre-trained auxiliary networks.
+    tl_pooling: how the TL detector's feature map is pooled to the ``anchors`` grid before it
+        joins the transformers: ``avg`` (the paper, as every other map) or ``max`` (a head of
+        1–4 px is one cell's peak; averaging dilutes it over the cell).
     """
 
     architecture: Literal["transfuser"] = "transfuser"
@@ -120,6 +123,7 @@ class TransFuserConfig:
     imagenet_weights: str | None = None
     ss_net_weights: str | None = None
     tl_net_weights: str | None = None
+    tl_pooling: Literal["avg", "max"] = "avg"
 
     def validate(self) -> None:
         for name in ("image_size", "lidar_size"):
@@ -507,7 +511,7 @@ class TransFuser(nn.Module):
         if aux_features is None:
             aux_features = self.auxiliary_features(image)
         pool = (cfg.anchors, cfg.anchors)
-        aux_pooled = {k: F.adaptive_avg_pool2d(v, pool) for k, v in aux_features.items()}
+        aux_pooled = {k: self._pool_aux(k, v) for k, v in aux_features.items()}
         ss_blocks = FUSION_BLOCKS[cfg.ss_fusion]
         tl_blocks = FUSION_BLOCKS[cfg.tl_fusion]
 
@@ -542,11 +546,20 @@ class TransFuser(nn.Module):
                 out["ss_logits"] = self.ss_head(image_stages)
         return out
 
+    def _pool_aux(self, kind: str, features: torch.Tensor) -> torch.Tensor:
+        """An auxiliary map (B, C, h, w) pooled to (B, C, anchors, anchors): average pooling,
+        or max pooling for the TL detector's map with ``tl_pooling: max``."""
+        pool = (self.config.anchors, self.config.anchors)
+        if kind == "tl" and self.config.tl_pooling == "max":
+            return F.adaptive_max_pool2d(features, pool)
+        return F.adaptive_avg_pool2d(features, pool)
+
     def loss(
         self, outputs: dict[str, torch.Tensor], targets: dict[str, torch.Tensor]
     ) -> dict[str, torch.Tensor]:
         """Weighted loss and its terms. targets: ``waypoints`` (B, pred_len, 2); with a TL head
-        ``tl_state`` (B,) long (0 stop, 1 proceed); with an SS head ``semantics`` (B, H, W) long
+        ``tl_state`` (B,) long (0 stop, 1 proceed) and optionally ``tl_in_view`` (B,) float
+        (0: the frame's TL label is masked); with an SS head ``semantics`` (B, H, W) long
         (19 Cityscapes ids, 255 ignore)."""
         return transfuser_loss(outputs, targets, self.config.loss_weights)
 
@@ -559,16 +572,30 @@ def waypoint_l1_loss(pred: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
 def transfuser_loss(
     outputs: dict[str, torch.Tensor], targets: dict[str, torch.Tensor], weights: LossWeights
 ) -> dict[str, torch.Tensor]:
-    """``{"loss": λ_wp·L1 + λ_tl·CE_tl + λ_ss·CE_ss, "wp": ..., "tl": ..., "ss": ...}``."""
+    """``{"loss": λ_wp·L1 + λ_tl·CE_tl + λ_ss·CE_ss, "wp": ..., "tl": ..., "ss": ...}``.
+
+    With ``targets["tl_in_view"]`` (the training option ``tl_label_frames: head_in_view``),
+    CE_tl is the mean over the frames whose mask is 1 (0 when a batch has none): masked frames
+    contribute nothing. Without it, the mean over all frames (the paper)."""
     terms = {"wp": waypoint_l1_loss(outputs["waypoints"], targets["waypoints"])}
     total = weights.wp * terms["wp"]
     if "tl_logits" in outputs:
-        terms["tl"] = F.cross_entropy(outputs["tl_logits"], targets["tl_state"].long())
+        terms["tl"] = _tl_loss(outputs["tl_logits"], targets["tl_state"].long(),
+                               targets.get("tl_in_view"))  # fmt: skip
         total = total + weights.tl * terms["tl"]
     if "ss_logits" in outputs:
         terms["ss"] = _segmentation_loss(outputs["ss_logits"], targets["semantics"].long())
         total = total + weights.ss * terms["ss"]
     return {"loss": total, **terms}
+
+
+def _tl_loss(logits: torch.Tensor, labels: torch.Tensor, mask: torch.Tensor | None) -> torch.Tensor:
+    """Stop/proceed cross-entropy, over all frames or over the frames ``mask`` keeps."""
+    if mask is None:
+        return F.cross_entropy(logits, labels)
+    per_frame = F.cross_entropy(logits, labels, reduction="none")
+    mask = mask.to(per_frame.dtype).reshape(per_frame.shape)
+    return (per_frame * mask).sum() / mask.sum().clamp(min=1.0)
 
 
 def count_parameters(model: nn.Module, trainable_only: bool = False) -> int:

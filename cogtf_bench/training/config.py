@@ -50,6 +50,11 @@ class TrainingConfig:
         splits (1: all). Small collections are ≈ 40 % such frames, and a speed-conditioned model
         trained on them learns that a car at rest stays at rest (docs/benchmarks.md, "The quick
         profile").
+    tl_label_frames: driving rows with a TL head only: ``all`` (the paper: every frame's
+        stop/proceed label trains the head) or ``head_in_view`` (the TL loss is masked on frames
+        where a light governs the route but none of its heads is in the camera image, the
+        measurement ``traffic_light_in_view``; docs/conventions.md). Rows without a TL head
+        ignore it.
     max_steps_per_epoch, max_val_batches: caps for smoke tests (0: the whole split).
     log_every: a progress line every this many optimiser steps.
     image_size: auxiliary networks only: input side, px (None: the recorded 256). Train it at
@@ -73,6 +78,7 @@ class TrainingConfig:
     in_memory: bool = False
     channels_last: bool = False
     idle_keep_every: int = 1
+    tl_label_frames: Literal["all", "head_in_view"] = "all"
     max_steps_per_epoch: int = 0
     max_val_batches: int = 0
     log_every: int = 20

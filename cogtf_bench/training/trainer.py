@@ -265,6 +265,8 @@ def _dataset(
         with_semantic="ss" in _heads(model_config),
         with_lidar=arch == "transfuser",
         idle_keep_every=config.idle_keep_every,
+        with_tl_visibility=config.tl_label_frames == "head_in_view"
+        and "tl" in _heads(model_config),
     )
     return decoded_dataset(data) if config.in_memory else data
 
@@ -279,6 +281,21 @@ def _build(model_config, config: TrainingConfig, image_init) -> nn.Module:
     if config.channels_last:
         model = model.to(memory_format=torch.channels_last)
     return model
+
+
+# Model-config fields added after trainings were kept (runs/quick): left out of a run's identity
+# while at their default, so such a run still resumes (and its checkpoint loads to the same
+# model: a missing field reads as its default).
+LATE_DEFAULTS = {"tl_pooling": "avg"}
+
+
+def config_identity(model_config) -> dict[str, Any]:
+    """``to_mapping(model_config)`` without the :data:`LATE_DEFAULTS` fields at their default."""
+    mapping = to_mapping(model_config)
+    for name, default in LATE_DEFAULTS.items():
+        if mapping.get(name, default) == default:
+            mapping.pop(name, None)
+    return mapping
 
 
 def _task(agent, agent_name, profile, model, model_config, config, aux_used, splits, data_root):
@@ -314,7 +331,7 @@ def _task(agent, agent_name, profile, model, model_config, config, aux_used, spl
             "kind": "model",
             "agent": agent_name,
             "profile": profile,
-            "model_config": to_mapping(model_config),
+            "model_config": config_identity(model_config),
         },
         metadata=metadata,
         # best.pt by the waypoint L1 alone (both released codes), so rows with auxiliary heads
