@@ -89,3 +89,40 @@ def test_a_creep_waits_while_something_is_just_ahead():
     assert rule.apply(stop, 0.0, _histogram((20.0, 0.0, 1.0)))[1] == 0.4  # cleared: it creeps
     rule.reset()
     assert rule.apply(stop, 0.0, None)[1] == 0.0  # a new route starts the count again
+
+
+def test_the_model_agents_pid_follows_recorded_expert_waypoints_through_a_junction_turn():
+    # Real SUMO, Town05 Short route 2 (a 73 m route with an 8 m right turn, the tightest kind):
+    # the expert drives it, then ModelAgent's control path (ReplayAgent) drives it on the
+    # expert's recorded positions 0.5-2 s ahead, its PID every step (pid_every_step).
+    from cogtf_bench.benchmarks.controller_bench import (
+        QUIET_TOWN,
+        ReplayAgent,
+        drive_expert,
+        drive_replay,
+        turn_errors,
+    )
+    from cogtf_bench.env import CogTFEnv
+
+    env = CogTFEnv("Town05Short", config=QUIET_TOWN)
+    try:
+        poses, record = drive_expert(env, "2")
+        route = env.route
+        expert = turn_errors(route, poses)
+        replay, replay_record = drive_replay(env, "2", poses, pid_every_step=True)
+        repeated, _ = drive_replay(env, "2", poses)  # today's: the action repeated between steps
+    finally:
+        env.close()
+    assert record["status"] == replay_record["status"] == "Completed"
+    assert len(expert) == 1 and 6.0 <= expert[0].length_m <= 16.0  # one junction turn
+    follower = turn_errors(route, replay)[0].peak_m
+    tracking = turn_errors(route, replay, reference=poses[:, :2])[0].peak_m
+    assert 0.0 < follower <= 1.5 * expert[0].peak_m, (follower, expert[0].peak_m)
+    assert 0.0 < tracking <= 1.5 * expert[0].peak_m, (tracking, expert[0].peak_m)
+    assert not np.allclose(replay, repeated[: len(replay)])  # the option changes the drive
+    # The replay's waypoints are the expert's future in the ego frame: ahead, 0.5 s apart.
+    agent = ReplayAgent(poses, pid_every_step=True)
+    agent.setup(route)
+    x, y, yaw = poses[100]
+    agent.run_step({"speed": np.array([4.0])}, {"ego": {"x": x, "y": y, "yaw": yaw}})
+    assert agent.last_waypoints.shape == (4, 2) and np.all(np.diff(agent.last_waypoints[:, 0]) > 0)

@@ -482,3 +482,34 @@ def test_tl_pooling_at_its_default_keeps_the_run_identity_of_older_trainings():
     assert config_identity(row) == older  # an earlier checkpoint's model_config resumes
     assert config_identity(replace(row, tl_pooling="max"))["tl_pooling"] == "max"
     assert model_config_from_mapping(older).tl_pooling == "avg"
+
+
+def test_model_agent_runs_its_pid_every_step_on_the_latest_waypoints_when_asked(transfuser_run):
+    from cogtf_bench.control.waypoint_pid import WaypointController
+
+    rng = np.random.default_rng(2)
+
+    def observation(speed):
+        return {"rgb": rng.integers(0, 256, (256, 256, 3), dtype=np.uint8),
+                "lidar": rng.random((2, 256, 256), dtype=np.float32),
+                "speed": np.array([speed], dtype=np.float32),
+                "target_point": np.array([12.0, -1.5], dtype=np.float32), "command": 3}  # fmt: skip
+
+    agent = ModelAgent(checkpoint=transfuser_run.last, optimize=False, creep=False,
+                       pid_every_step=True, controller={"turn_pid": [2.0, 0.75, 0.3]})  # fmt: skip
+    assert agent.controller.config.turn_pid == (2.0, 0.75, 0.3)
+    agent.setup(None)
+    first = agent.run_step(observation(3.0))
+    waypoints = agent.last_waypoints.copy()
+    reference = WaypointController(agent.controller.config)
+    assert np.allclose(first, reference.step(waypoints, 3.0))
+    calls = []
+    network = agent._forward
+    agent._forward = lambda inputs: calls.append(1) or network(inputs)
+    second = agent.run_step(observation(0.5))  # between network steps: the PID, new speed
+    assert not calls and agent.last_step_inferred is False
+    assert np.allclose(second, reference.step(waypoints, 0.5))
+    agent.run_step(observation(0.5))
+    assert len(calls) == 1  # step 3: the network again
+    with pytest.raises(ConfigError, match="turn_gain"):
+        ModelAgent(checkpoint=transfuser_run.last, controller={"turn_gain": 1.0})

@@ -10,6 +10,7 @@ needs from the checkpoint (model config included), so any checkpoint written by
 from __future__ import annotations
 
 import inspect
+from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
@@ -18,9 +19,9 @@ import numpy as np
 import torch
 
 from cogtf_bench.agent_api import Agent
-from cogtf_bench.configuration import ConfigError
+from cogtf_bench.configuration import ConfigError, from_mapping
 from cogtf_bench.control.creep import CreepRule
-from cogtf_bench.control.waypoint_pid import WaypointController
+from cogtf_bench.control.waypoint_pid import WaypointController, WaypointControllerConfig
 from cogtf_bench.planning.dense_route import DenseRoute
 
 WEIGHT_FILE_KEYS = ("imagenet_weights", "ss_net_weights", "tl_net_weights")
@@ -119,6 +120,14 @@ class ModelAgent(Agent):
         creep: the released TransFuser agent's unblocking rule on every step's control
             (cogtf_bench/control/creep.py; a departure from the 2021 agent, on by default for
             every learned row); ``creeps`` counts the creeps of the current route.
+        pid_every_step: between network steps, run the PID controller on the latest predicted
+            waypoints and the current speed instead of repeating the last control (the 2021
+            TransFuser agent: its PID ran every 20 Hz tick); off by default (the whole action
+            is repeated, the PID runs at the network's rate). CILRS, which predicts its control,
+            always repeats it.
+        controller: the waypoint controller's gains and windows, a
+            :class:`WaypointControllerConfig` or its fields as a mapping (a row's ``params``;
+            default: TransFuser's).
     """
 
     privileged = False
@@ -133,8 +142,32 @@ class ModelAgent(Agent):
         bf16: bool = False,
         skip_sensors: bool = True,
         creep: bool = True,
+        pid_every_step: bool = False,
+        controller: WaypointControllerConfig | Mapping[str, Any] | None = None,
         **_: Any,
     ) -> None:
+        if inference_every < 1:
+            raise ConfigError(f"inference_every must be >= 1, got {inference_every}")
+        self.inference_every = inference_every
+        self.skip_sensors = skip_sensors
+        self.pid_every_step = pid_every_step
+        self._step = 0
+        self._last_action: np.ndarray | None = None
+        if isinstance(controller, Mapping):
+            controller = from_mapping(WaypointControllerConfig, controller, where="controller")
+        self.controller = WaypointController(controller)
+        self.creep = CreepRule() if creep else None
+        self.last_waypoints: np.ndarray | None = None
+        self._load_model(checkpoint, device, threads, bf16)
+        # Inference-only graph (traced, frozen, fused) on the first step: about 1.7× faster at
+        # batch 1 on a CPU; the eager model is kept if tracing fails.
+        self._optimize = optimize
+        self._graph = None
+
+    def _load_model(
+        self, checkpoint: str | Path | None, device: str, threads: int | None, bf16: bool
+    ) -> None:
+        """The network, its config and the sensors it reads, from a trainer checkpoint."""
         from cogtf_bench.models.registry import build_model, model_config_from_mapping
 
         if checkpoint is None:
@@ -154,15 +187,9 @@ class ModelAgent(Agent):
         self.model = build_model(self.model_config).to(self.device)
         self.model.load_state_dict(state["model"])
         self.model.eval()
-        if inference_every < 1:
-            raise ConfigError(f"inference_every must be >= 1, got {inference_every}")
-        self.inference_every = inference_every
-        self.skip_sensors = skip_sensors
         self.dtype = torch.bfloat16 if bf16 else torch.float32
         if bf16:
             self.model = self.model.to(torch.bfloat16)
-        self._step = 0
-        self._last_action: np.ndarray | None = None
         self.architecture = self.model_config.architecture
         self.sensors = SENSORS_BY_ARCHITECTURE[self.architecture]
         parameters = inspect.signature(self.model.forward).parameters
@@ -171,13 +198,6 @@ class ModelAgent(Agent):
             for name in ("image", "lidar", "speed", "target_point", "command")
             if name in parameters
         }
-        self.controller = WaypointController()
-        self.creep = CreepRule() if creep else None
-        self.last_waypoints: np.ndarray | None = None
-        # Inference-only graph (traced, frozen, fused) on the first step: about 1.7× faster at
-        # batch 1 on a CPU; the eager model is kept if tracing fails.
-        self._optimize = optimize
-        self._graph = None
 
     def setup(self, route: DenseRoute) -> None:
         self.controller.reset()
@@ -185,6 +205,7 @@ class ModelAgent(Agent):
             self.creep.reset()
         self._step = 0
         self._last_action = None
+        self.last_waypoints = None
 
     def _forward(self, inputs: dict[str, torch.Tensor]) -> dict[str, torch.Tensor]:
         names = sorted(inputs)
@@ -208,8 +229,12 @@ class ModelAgent(Agent):
     ) -> np.ndarray:
         step, self._step = self._step, self._step + 1
         self.last_step_inferred = self._last_action is None or not step % self.inference_every
-        if self.last_step_inferred:  # else the last control again, between network steps
+        if self.last_step_inferred:
             self._last_action = self._act(observation)
+        elif self.pid_every_step and self.last_waypoints is not None:  # the latest waypoints
+            speed = float(observation["speed"][0])
+            self._last_action = np.array(self.controller.step(self.last_waypoints, speed))
+        # else the last control again, between network steps
         if self.creep is None:
             return self._last_action.copy()
         lidar = observation.get("lidar") if "lidar" in self.sensors else None
