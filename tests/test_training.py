@@ -278,14 +278,21 @@ def test_throughput_bench_runs_every_candidate(data_root):
     assert (compiled.name, compiled.channels_last, compiled.bf16) == ("compile", True, False)
 
 
-def test_model_agent_repeats_its_control_between_network_steps(runs, transfuser_run):
-    rng = np.random.default_rng(1)
+def random_observations(seed: int):
+    """A function of the speed giving a random camera/LiDAR observation (a 256 px frame)."""
+    rng = np.random.default_rng(seed)
 
     def observation(speed):
         return {"rgb": rng.integers(0, 256, (256, 256, 3), dtype=np.uint8),
                 "lidar": rng.random((2, 256, 256), dtype=np.float32),
                 "speed": np.array([speed], dtype=np.float32),
                 "target_point": np.array([12.0, -1.5], dtype=np.float32), "command": 3}  # fmt: skip
+
+    return observation
+
+
+def test_model_agent_repeats_its_control_between_network_steps(runs, transfuser_run):
+    observation = random_observations(1)
 
     every2 = ModelAgent(checkpoint=transfuser_run.last, inference_every=2)
     every2.setup(None)
@@ -487,14 +494,7 @@ def test_tl_pooling_at_its_default_keeps_the_run_identity_of_older_trainings():
 def test_model_agent_runs_its_pid_every_step_on_the_latest_waypoints_when_asked(transfuser_run):
     from cogtf_bench.control.waypoint_pid import WaypointController
 
-    rng = np.random.default_rng(2)
-
-    def observation(speed):
-        return {"rgb": rng.integers(0, 256, (256, 256, 3), dtype=np.uint8),
-                "lidar": rng.random((2, 256, 256), dtype=np.float32),
-                "speed": np.array([speed], dtype=np.float32),
-                "target_point": np.array([12.0, -1.5], dtype=np.float32), "command": 3}  # fmt: skip
-
+    observation = random_observations(2)
     agent = ModelAgent(checkpoint=transfuser_run.last, optimize=False, creep=False,
                        pid_every_step=True, controller={"turn_pid": [2.0, 0.75, 0.3]})  # fmt: skip
     assert agent.controller.config.turn_pid == (2.0, 0.75, 0.3)
