@@ -278,14 +278,21 @@ def test_throughput_bench_runs_every_candidate(data_root):
     assert (compiled.name, compiled.channels_last, compiled.bf16) == ("compile", True, False)
 
 
-def test_model_agent_repeats_its_control_between_network_steps(runs, transfuser_run):
-    rng = np.random.default_rng(1)
+def random_observations(seed: int):
+    """A function of the speed giving a random camera/LiDAR observation (a 256 px frame)."""
+    rng = np.random.default_rng(seed)
 
     def observation(speed):
         return {"rgb": rng.integers(0, 256, (256, 256, 3), dtype=np.uint8),
                 "lidar": rng.random((2, 256, 256), dtype=np.float32),
                 "speed": np.array([speed], dtype=np.float32),
                 "target_point": np.array([12.0, -1.5], dtype=np.float32), "command": 3}  # fmt: skip
+
+    return observation
+
+
+def test_model_agent_repeats_its_control_between_network_steps(runs, transfuser_run):
+    observation = random_observations(1)
 
     every2 = ModelAgent(checkpoint=transfuser_run.last, inference_every=2)
     every2.setup(None)
@@ -452,3 +459,57 @@ def test_a_bf16_run_says_so_and_a_float32_one_does_not(data_root, tmp_path):
                        log=lines.append)  # fmt: skip
         assert ("[transfuser] bfloat16 autocast on cpu" in lines) is bf16
         assert np.isfinite(result.best_val_loss)
+
+
+def test_tl_label_frames_head_in_view_masks_the_tl_loss_of_rows_with_a_tl_head(data_root, tmp_path):
+    from cogtf_bench.models.registry import load_model_config
+    from cogtf_bench.training.trainer import _dataset
+
+    masked = replace(TINY, tl_label_frames="head_in_view")
+    tl_row = load_model_config("aux_head_tl", "quick")
+    assert "tl_in_view" in _dataset(data_root, "val", tl_row, masked)[0]
+    assert "tl_in_view" not in _dataset(data_root, "val", tl_row, TINY)[0]  # the paper: all frames
+    no_tl = load_model_config("transfuser", "quick")  # no TL head: the option does not apply
+    assert "tl_in_view" not in _dataset(data_root, "val", no_tl, masked)[0]
+    # A masked row trains end to end (the loss's masking itself: tests/test_models.py).
+    history = train("aux_head_tl", data_root, tmp_path / "run", device="cpu",
+                    training_config=masked, **QUIET).history  # fmt: skip
+    assert np.isfinite(history[0]["val_tl"]) and history[0]["val_wp"] > 0
+    with pytest.raises(ConfigError, match="tl_label_frames"):
+        load_training_config("quick", "model", tl_label_frames="visible")
+
+
+def test_tl_pooling_at_its_default_keeps_the_run_identity_of_older_trainings():
+    from cogtf_bench.configuration import to_mapping
+    from cogtf_bench.models.registry import load_model_config
+    from cogtf_bench.training.trainer import config_identity
+
+    row = load_model_config("early_fusion_tl", "quick")
+    older = {k: v for k, v in to_mapping(row).items() if k != "tl_pooling"}
+    assert config_identity(row) == older  # an earlier checkpoint's model_config resumes
+    assert config_identity(replace(row, tl_pooling="max"))["tl_pooling"] == "max"
+    assert model_config_from_mapping(older).tl_pooling == "avg"
+
+
+def test_model_agent_runs_its_pid_every_step_on_the_latest_waypoints_when_asked(transfuser_run):
+    from cogtf_bench.control.waypoint_pid import WaypointController
+
+    observation = random_observations(2)
+    agent = ModelAgent(checkpoint=transfuser_run.last, optimize=False, creep=False,
+                       pid_every_step=True, controller={"turn_pid": [2.0, 0.75, 0.3]})  # fmt: skip
+    assert agent.controller.config.turn_pid == (2.0, 0.75, 0.3)
+    agent.setup(None)
+    first = agent.run_step(observation(3.0))
+    waypoints = agent.last_waypoints.copy()
+    reference = WaypointController(agent.controller.config)
+    assert np.allclose(first, reference.step(waypoints, 3.0))
+    calls = []
+    network = agent._forward
+    agent._forward = lambda inputs: calls.append(1) or network(inputs)
+    second = agent.run_step(observation(0.5))  # between network steps: the PID, new speed
+    assert not calls and agent.last_step_inferred is False
+    assert np.allclose(second, reference.step(waypoints, 0.5))
+    agent.run_step(observation(0.5))
+    assert len(calls) == 1  # step 3: the network again
+    with pytest.raises(ConfigError, match="turn_gain"):
+        ModelAgent(checkpoint=transfuser_run.last, controller={"turn_gain": 1.0})
