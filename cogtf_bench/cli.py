@@ -40,6 +40,60 @@ def _cmd_build_routes(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_check_assets(args: argparse.Namespace) -> int:
+    """`cogtf-bench check-assets --carla-data DIR`: verify the CARLA data folder (SHA-256)."""
+    from cogtf_bench.world.carla_assets import MANIFEST, carla_data_dir, verify_assets
+
+    assets = verify_assets(args.carla_data)
+    print(f"{len(assets)} CARLA data files in {carla_data_dir(args.carla_data)} match {MANIFEST}")
+    return 0
+
+
+def _cmd_convert_carla_routes(args: argparse.Namespace) -> int:
+    """`cogtf-bench convert-carla-routes SOURCE --out DIR`: a leaderboard route file onto
+    CARLA's net, written as ``DIR/<name>.xml`` and its report ``DIR/<name>.json``."""
+    from cogtf_bench.planning.carla_routes import convert_routes, write_converted
+    from cogtf_bench.world.carla_assets import carla_net_path
+    from cogtf_bench.world.road_network import RoadNetwork
+
+    network = RoadNetwork.load(carla_net_path(args.town, args.carla_data))
+    rule = {"rule": args.rule, "max_offset_m": args.max_offset, "max_yaw_deg": args.max_yaw}
+    converted = convert_routes(
+        args.source, network, args.max_offset, args.max_yaw, use_yaw=args.rule == "yaw"
+    )
+    name = args.name or Path(args.source).stem.replace("routes_", "carla_")
+    for path in write_converted(Path(args.out), name, args.source, converted, **rule):
+        print(f"wrote {path}")
+    return 0
+
+
+def _cmd_convert_carla_scenarios(args: argparse.Namespace) -> int:
+    """`cogtf-bench convert-carla-scenarios ROUTES SCENARIOS... --out DIR`: CARLA trigger points
+    onto a converted route set, written as ``DIR/<set>_scenarios.json``."""
+    from cogtf_bench.planning.carla_routes import net_offset
+    from cogtf_bench.planning.carla_scenarios import place_scenarios, read_triggers
+    from cogtf_bench.planning.dense_route import plan_route
+    from cogtf_bench.planning.route_files import read_routes, write_scenarios
+    from cogtf_bench.world.carla_assets import carla_net_path
+    from cogtf_bench.world.road_network import RoadNetwork
+
+    network = RoadNetwork.load(carla_net_path(args.town, args.carla_data))
+    triggers, skipped = read_triggers(args.scenarios, args.town, net_offset(network.path))
+    routes_path = Path(args.routes)
+    scenarios, dropped = {}, 0
+    for route in read_routes(routes_path):
+        placed, lost = place_scenarios(network, plan_route(network, route.keypoints), triggers)
+        scenarios[route.id], dropped = placed, dropped + lost
+    name = routes_path.stem
+    out = write_scenarios(Path(args.out) / f"{name}_scenarios.json", name, scenarios)
+    counts: dict[str, int] = {}
+    for item in (s for placed in scenarios.values() for s in placed):
+        counts[item["type"]] = counts.get(item["type"], 0) + 1
+    print(f"wrote {out}: {sum(counts.values())} scenarios {dict(sorted(counts.items()))}; "
+          f"{dropped} drawn but not playable; skipped types {skipped or 'none'}")  # fmt: skip
+    return 0
+
+
 def _cmd_envs(args: argparse.Namespace) -> int:
     """`cogtf-bench envs`: one line per registered environment (town, route set)."""
     import cogtf_bench
@@ -339,6 +393,37 @@ def _args_build_routes(p: argparse.ArgumentParser) -> None:
     p.add_argument("--out", help="output folder (default: the routes/ folder)")
 
 
+def _add_carla_data(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--carla-data", metavar="DIR",
+                   help="CARLA data folder (default: $COGTF_CARLA_DATA; no other default): "
+                        "docs/carla_towns.md, 'Getting the data'")  # fmt: skip
+
+
+def _args_check_assets(p: argparse.ArgumentParser) -> None:
+    _add_carla_data(p)
+
+
+def _args_convert_carla_routes(p: argparse.ArgumentParser) -> None:
+    p.add_argument("source", help="leaderboard route XML in CARLA coordinates")
+    p.add_argument("--out", required=True, help="output folder (written atomically)")
+    _add_carla_data(p)
+    p.add_argument("--town", default="Town05", help="CARLA town of the data folder (Town05)")
+    p.add_argument("--name", help="output set name (default: routes_X -> carla_X)")
+    p.add_argument("--rule", choices=["yaw", "leaderboard"], default="yaw",
+                   help="yaw: nearest lane heading within --max-yaw; leaderboard: nearest lane "
+                        "of any heading (leaderboard 1.0 reads only x, y, z)")  # fmt: skip
+    p.add_argument("--max-offset", type=float, default=1.0, help="metres from the lane (1.0)")
+    p.add_argument("--max-yaw", type=float, default=10.0, help="degrees from the lane (10)")
+
+
+def _args_convert_carla_scenarios(p: argparse.ArgumentParser) -> None:
+    p.add_argument("routes", help="a converted route set (convert-carla-routes' XML)")
+    p.add_argument("scenarios", nargs="+", help="CARLA available_scenarios JSON files")
+    p.add_argument("--out", required=True, help="output folder (written atomically)")
+    _add_carla_data(p)
+    p.add_argument("--town", default="Town05", help="CARLA town of the data folder (Town05)")
+
+
 def _args_none(p: argparse.ArgumentParser) -> None:
     """A command without arguments."""
 
@@ -467,6 +552,12 @@ COMMANDS: tuple[Command, ...] = (
             _cmd_build_towns),
     Command("build-routes", "regenerate routes/ from the towns", _args_build_routes,
             _cmd_build_routes),
+    Command("check-assets", "verify the CARLA data folder's networks and route files (SHA-256)",
+            _args_check_assets, _cmd_check_assets),
+    Command("convert-carla-routes", "convert a leaderboard route file onto CARLA's SUMO net",
+            _args_convert_carla_routes, _cmd_convert_carla_routes),
+    Command("convert-carla-scenarios", "place CARLA's scenario trigger points on a converted "
+            "route set", _args_convert_carla_scenarios, _cmd_convert_carla_scenarios),
     Command("envs", "list the registered environments", _args_none, _cmd_envs),
     Command("drive", "drive routes with the pure-pursuit follower and print records", _args_drive,
             _cmd_drive),

@@ -13,8 +13,10 @@ SPACING = 150.0
 SIGNALISED = {(1, 1), (1, 0), (2, 1)}
 
 
-def build_small_net(folder: Path) -> Path:
-    """Write and netconvert the grid into ``folder``; returns the .net.xml path."""
+def build_small_net(folder: Path, netconvert_args: tuple[str, ...] = ()) -> Path:
+    """Write and netconvert the grid into ``folder``; returns the .net.xml path.
+
+    ``netconvert_args`` are added to netconvert's command line (e.g. ``--offset.x``)."""
     nodes, edges = [], []
     for i in range(3):
         for j in range(3):
@@ -51,6 +53,7 @@ def build_small_net(folder: Path) -> Path:
             "true",
             "--no-warnings",
             "true",
+            *netconvert_args,
         ],
         check=True,
         env=sumo_subprocess_env(),

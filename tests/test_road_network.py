@@ -87,3 +87,24 @@ def test_town05_stop_lines_lie_at_their_lane_ends() -> None:
         lane = network.lane(line.lane_id)
         inside = np.array(lane.shape[-1]) - 1.0 * np.array([math.cos(line.yaw), math.sin(line.yaw)])
         assert network.lane_at(*inside) == lane.index
+
+
+def test_zero_length_lanes_load(tmp_path) -> None:
+    # CARLA's nets (netconvert of OpenDRIVE) hold zero-length internal lanes at the joints of
+    # OpenDRIVE roads (Town05: 65): both shape points equal. Their outline is empty; loading must
+    # skip it when rasterising (cv2.fillPoly failed on it before).
+    source = build_small_net(tmp_path / "grid").read_text()
+    start = source.index('<lane id=":n11_')
+    end = source.index("/>", start)
+    lane = source[start:end]
+    shape = lane.split('shape="')[1].split('"')[0]
+    point = shape.split()[0]
+    (tmp_path / "zero.net.xml").write_text(
+        source[:start] + lane.replace(f'shape="{shape}"', f'shape="{point} {point}"') + source[end:]
+    )
+    network = RoadNetwork.load(tmp_path / "zero.net.xml")
+    lane_id = lane.split('"')[1]
+    assert np.ptp(network.lane(lane_id).shape, axis=0).max() == 0.0
+    # The rest of the junction is still rasterised as junction.
+    n11 = next(junction for junction in network.junctions if junction.id == "n11")
+    assert network.lane_at(n11.x, n11.y) == JUNCTION

@@ -35,11 +35,16 @@ SCENARIO_TYPES = ("S1", "S3", "S4", "S7", "S8", "S9", "S10")
 
 @dataclass(frozen=True)
 class RouteDefinition:
-    """A route as stored: its id, town and keypoints (x, y in world metres, yaw radians CCW)."""
+    """A route as stored: its id, town and keypoints (x, y in world metres, yaw radians CCW).
+
+    ``length`` (metres of the densified route) is optional: converted CARLA sets record it as the
+    route's ``length`` attribute; generated sets leave it out.
+    """
 
     id: str
     town: str
     keypoints: list[tuple[float, float, float]]
+    length: float | None = None
 
 
 def _fmt(value: float) -> str:
@@ -58,7 +63,8 @@ def routes_to_xml(routes: list[RouteDefinition]) -> str:
     """The XML text of a route set (deterministic)."""
     lines = ['<?xml version="1.0" encoding="UTF-8"?>', "<routes>"]
     for route in routes:
-        lines.append(f'  <route id="{route.id}" town="{route.town}">')
+        length = "" if route.length is None else f' length="{route.length:.1f}"'
+        lines.append(f'  <route id="{route.id}" town="{route.town}"{length}>')
         for x, y, yaw in route.keypoints:
             lines.append(
                 f'    <waypoint x="{_fmt(x)}" y="{_fmt(y)}" z="0.000" pitch="0.000" roll="0.000" '
@@ -110,7 +116,12 @@ def read_routes(path: str | os.PathLike) -> list[RouteDefinition]:
             raise ValueError(
                 f"{path}: route {route_id!r} has {len(keypoints)} waypoints, needs >= 2"
             )
-        routes.append(RouteDefinition(route_id, town, keypoints))
+        length = element.get("length")
+        try:
+            length = None if length is None else float(length)
+        except ValueError:
+            raise ValueError(f"{path}: route {route_id!r} has a non-numeric length") from None
+        routes.append(RouteDefinition(route_id, town, keypoints, length))
     if not routes:
         raise ValueError(f"{path}: no <route> elements")
     return routes

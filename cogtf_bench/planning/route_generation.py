@@ -418,8 +418,9 @@ def _scenario(kind: str, route: DenseRoute, trigger: int, params: dict) -> dict:
     return {"type": kind, "trigger_index": int(trigger), "trigger": _xy(x, y), "params": params}
 
 
-def _junction_scenario(network, route, crossing, kind, rng):
-    trigger = _index_at(route, max(0.0, route.cumulative[crossing.start] - 30.0))
+def _junction_scenario(network, route, crossing, kind, rng, trigger=None):
+    if trigger is None:
+        trigger = _index_at(route, max(0.0, route.cumulative[crossing.start] - 30.0))
     if kind == "S7":
         vehicle = _approach_vehicle(
             network, route, crossing, "left", 10.0, True, trigger
@@ -452,7 +453,7 @@ def _junction_scenario(network, route, crossing, kind, rng):
     return _scenario(kind, route, trigger, {"vehicles": vehicles})
 
 
-def _s4_scenario(network, route, crossing, rng):
+def _s4_scenario(network, route, crossing, rng, trigger=None):
     exit_index = _index_at(route, route.cumulative[crossing.end] + 12.0)
     if exit_index >= len(route) - 2 or not _is_plain(network, route, exit_index):
         return None
@@ -469,7 +470,8 @@ def _s4_scenario(network, route, crossing, rng):
         "path": [_xy(*a), _xy(*b)],
         "speed": 1.4 if actor == "pedestrian" else 3.5,
     }
-    trigger = _index_at(route, max(0.0, route.cumulative[crossing.start] - 5.0))
+    if trigger is None:
+        trigger = _index_at(route, max(0.0, route.cumulative[crossing.start] - 5.0))
     return _scenario("S4", route, trigger, params)
 
 
@@ -553,6 +555,46 @@ def _build(network, route, crossing, kind, rng, s3_station):
     if kind == "S1":
         return _s1_scenario(network, route, 8.0)
     raise ValueError(kind)
+
+
+def scenario_at(
+    network: RoadNetwork, route: DenseRoute, kind: str, trigger: int, rng: random.Random
+) -> dict | None:
+    """A ``kind`` scenario (S1 … S10) triggered at dense index ``trigger`` of ``route``, with
+    the parameters the generated sets use; None where this route cannot play it there.
+
+    For triggers placed elsewhere (CARLA's trigger points): junction scenarios (S4, S7-S10) act
+    at the route's next decision junction after the trigger, which must suit the type (S4: a
+    turn; S7: signalised; S8/S9: a signalised left/right turn; S10: unsignalised); S1 moves its
+    trigger to the nearest plain lane point; S3 needs a plain stretch on one edge ahead.
+    """
+    if kind == "S1":
+        return _s1_scenario(network, route, float(route.cumulative[trigger]))
+    if kind == "S3":
+        return _s3_scenario(network, route, trigger)
+    crossing = next(
+        (
+            c
+            for c in junction_crossings(network, route)
+            if c.start >= trigger and c.option in TURN_OPTIONS
+        ),
+        None,
+    )
+    if crossing is None:
+        return None
+    turn = crossing.option in (RoadOption.LEFT, RoadOption.RIGHT)
+    suits = {
+        "S4": turn,
+        "S7": crossing.signalised,
+        "S8": crossing.signalised and crossing.option == RoadOption.LEFT,
+        "S9": crossing.signalised and crossing.option == RoadOption.RIGHT,
+        "S10": not crossing.signalised,
+    }
+    if not suits[kind]:
+        return None
+    if kind == "S4":
+        return _s4_scenario(network, route, crossing, rng, trigger)
+    return _junction_scenario(network, route, crossing, kind, rng, trigger)
 
 
 def _route_scenarios(network, route, rng, gap: float = 60.0, s1_probability: float = 1.0):

@@ -472,15 +472,17 @@ def _rasterise(
     internal_polys = [
         pixels(_lane_polygon(lane)) for lane in lanes if lane.is_internal and lane.allows_passenger
     ]
+    # Zero-length lanes (netconvert's joints between OpenDRIVE roads, e.g. CARLA's nets) cover
+    # no area: their buffered outline is empty.
+    internal_polys = [p for p in internal_polys if len(p) >= 3]
     # One fillPoly call per polygon: a single call with several overlapping contours fills them
     # with an even-odd rule, leaving holes where they overlap (e.g. mid-junction).
     for polygon in junction_polys + internal_polys:
         cv2.fillPoly(raster, [polygon], JUNCTION, lineType=cv2.LINE_8, shift=_SHIFT)
     for lane in lanes:
-        if lane.function == "" and lane.allows_passenger:
-            cv2.fillPoly(
-                raster, [pixels(_lane_polygon(lane))], lane.index, lineType=cv2.LINE_8, shift=_SHIFT
-            )
+        polygon = _lane_polygon(lane) if lane.function == "" and lane.allows_passenger else ()
+        if len(polygon) >= 3:
+            cv2.fillPoly(raster, [pixels(polygon)], lane.index, lineType=cv2.LINE_8, shift=_SHIFT)
     walk_polys = [pixels(_lane_polygon(lane)) for lane in lanes if lane.is_sidewalk]
     walk_polys += [
         pixels(_walkingarea_polygon(lane)) for lane in lanes if lane.function == "walkingarea"
