@@ -13,7 +13,6 @@ import pytest
 from cogtf_bench import scoring as S
 from cogtf_bench.report import ReportError, build_report, format_console_table, load_report_data
 from cogtf_bench.report.data import AgentInfo
-from cogtf_bench.report.tables import BEST, SECOND, Cell, Column, Row, mark_best
 
 LABELS = {
     "expert": "Expert (privileged autopilot)",
@@ -138,39 +137,25 @@ def test_csv_numbers_equal_independent_recomputation(results_dir: Path, tmp_path
     assert rows["expert"]["privileged"] == "1" and rows["cogtf"]["privileged"] == "0"
 
 
-def test_best_and_second_exclude_the_expert(results_dir: Path, tmp_path: Path):
+def test_nothing_is_marked_that_the_ci_does_not_separate(results_dir: Path, tmp_path: Path):
+    # Three Short routes (cogtf − TransFuser: +44, +45.36, −5 DS, mean +28.12) and two Long
+    # ones (+31.71, +28.00): too few routes for a CI, so no cell is bold or underlined (the old
+    # rule marked cogtf's 86.00 and its Long DS).
     paths = build_report(results_dir, tmp_path / "out", machine="m", date="d")
-    # Only the leaderboard section: the paper's table below repeats the labels.
-    md = paths["md"].read_text(encoding="utf-8").split("## Leaderboard")[1].split("\n## ")[0]
+    md = paths["md"].read_text(encoding="utf-8")
+    board = md.split("## Leaderboard")[1].split("\n## ")[0]
+    table = board.split("\n\n")[1]
+    assert table.startswith("| Agent") and "**" not in table and "<u>" not in table
     lines = {
-        line.split(" | ")[0].lstrip("| "): line for line in md.splitlines() if line.startswith("| ")
+        line.split(" | ")[0].lstrip("| "): line for line in board.splitlines() if line.startswith("| ")
     }
-    expert = lines[LABELS["expert"]]
-    assert "**" not in expert and "<u>" not in expert  # DS 100 but privileged: never marked
-    # Town05 Short DS: cogtf (100 + 90*0.7 + 95)/3 = 86.0, aux_head_tl_ss the same: tied best.
-    ours_cells = lines[LABELS["cogtf"]].split(" | ")
-    aux_cells = lines[LABELS["aux_head_tl_ss"]].split(" | ")
-    tf_cells = lines[LABELS["transfuser"]].split(" | ")
-    assert ours_cells[1].startswith("**86.00") and aux_cells[1].startswith("**86.00")
-    assert tf_cells[1].startswith("<u>")  # the next distinct value is second
-    # Long DS: only cogtf and transfuser have it; aux_head_tl_ss shows "–".
-    assert ours_cells[3].startswith("**") and tf_cells[3].startswith("<u>")
-    assert aux_cells[3] == "–"
-    # Inference ms, lower is better: aux_head_tl_ss 16.3 best, transfuser 16.5 second.
-    assert aux_cells[6].startswith("**16.3") and tf_cells[6].startswith("<u>16.5")
-    assert "(+" in ours_cells[6]  # +Δ vs TransFuser
-
-
-def test_mark_best_ties_and_privileged_rows():
-    def row(key: str, value: float | None, privileged: bool = False) -> Row:
-        return Row(AgentInfo(key, key, privileged), {"x": Cell(str(value), value)})
-
-    rows = [row("a", 5.0), row("b", 5.0), row("c", 3.0), row("d", 1.0), row("e", 9.0, True)]
-    rows.append(row("f", None))
-    mark_best(rows, [Column("x", "x", True, 2)])
-    assert [r.cells["x"].mark for r in rows] == [BEST, BEST, SECOND, None, None, None]
-    mark_best(rows, [Column("x", "x", False, 2)])
-    assert [r.cells["x"].mark for r in rows] == [None, None, SECOND, BEST, None, None]
+    assert "(+" in lines[LABELS["cogtf"]].split(" | ")[6]  # +Δ ms vs TransFuser still shown
+    paired = md.split("## Paired differences vs TransFuser")[1].split("\n## ")[0]
+    ours = next(line for line in paired.splitlines() if line.startswith(f"| {LABELS['cogtf']}"))
+    cells = ours.split(" | ")
+    assert cells[1] == "+28.12 [n/a]"  # 3 routes: too few for a 95 % bootstrap interval
+    assert LABELS["expert"] not in paired and LABELS["transfuser"] not in paired
+    assert "Design, Town05 Short: 3 routes × 1 repetition(s) × 1 training seed(s)" in paired
 
 
 def test_html_is_self_contained(results_dir: Path, tmp_path: Path):
@@ -193,9 +178,10 @@ def test_latex_and_markdown_hold_every_row(results_dir: Path, tmp_path: Path):
     paths = build_report(results_dir, tmp_path / "out", machine="m", date="d")
     tex = paths["tex"].read_text(encoding="utf-8")
     md = paths["md"].read_text(encoding="utf-8")
-    assert r"\toprule" in tex and r"\bottomrule" in tex and r"\textbf{86.00 $\pm$" in tex
-    assert r"\underline{" in tex and r"Aux. head (TL \& SS)" in tex
-    assert tex.count(r"\begin{tabular}") == 3  # ours, the paper's, transfer
+    assert r"\toprule" in tex and r"\bottomrule" in tex and r"Aux. head (TL \& SS)" in tex
+    assert r"\textbf{" not in tex and r"\underline{" not in tex  # nothing separated here
+    assert r"$\Delta$ Town05 Short DS" in tex and "tab:cogtf-bench-paired" in tex
+    assert tex.count(r"\begin{tabular}") == 4  # ours, paired differences, the paper's, transfer
     for label in LABELS.values():
         if label != "my_agent":
             assert label in md
@@ -203,7 +189,8 @@ def test_latex_and_markdown_hold_every_row(results_dir: Path, tmp_path: Path):
     assert "## Transfer route sets" in md and "| n/a |" in md
     assert "## Auxiliary networks" in md and "62.0" in md
     console = format_console_table(results_dir)
-    assert len(console.splitlines()) == 2 + 4 + 1  # header, rule, four agents, legend
+    # header, rule, four agents, legend, the design lines of Short and Long
+    assert len(console.splitlines()) == 2 + 4 + 1 + 2
 
 
 def test_user_agent_and_incomplete_files_are_listed(results_dir: Path, tmp_path: Path):

@@ -15,6 +15,7 @@ from pathlib import Path
 from urllib.parse import quote
 
 from cogtf_bench.report import tables
+from cogtf_bench.report.comparisons import Comparisons, build_comparisons
 from cogtf_bench.report.data import ReportData
 from cogtf_bench.report.paper import PAPER_AUX
 from cogtf_bench.report.plots import SET_TITLES, heat_colour, route_ids
@@ -124,6 +125,7 @@ def render_html(
     machine: str,
     date: str,
     embed_videos: bool = False,
+    comparisons: Comparisons | None = None,
 ) -> str:
     """The whole page as one string."""
     parts = [
@@ -137,6 +139,13 @@ def render_html(
         _leaderboard(rows),
         f'<p class="note">{escape(tables.footnote("bold", "underlined"))}</p>',
     ]
+    comparisons = build_comparisons(data) if comparisons is None else comparisons
+    deltas = tables.delta_rows(rows, comparisons)
+    if deltas:
+        parts.append("<h2>Paired differences vs TransFuser</h2>")
+        parts.append(_table([escape(h) for h in tables.delta_header(comparisons)],
+                            _plain_rows(deltas)))  # fmt: skip
+        parts.append(f'<p class="note">{escape(tables.delta_note(comparisons))}</p>')
     if data.notes:
         items = "".join(f"<li>{escape(n)}</li>" for n in data.notes)
         parts.append(f'<ul class="note">{items}</ul>')

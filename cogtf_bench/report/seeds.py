@@ -14,7 +14,7 @@ import statistics
 from dataclasses import dataclass
 from pathlib import Path
 
-from cogtf_bench.report.data import LEADERBOARD_SETS, SEPARATOR, ReportData, summarise
+from cogtf_bench.report.data import LEADERBOARD_SETS, SEPARATOR, ReportData, Summary, summarise
 
 SEEDS_DIR = "seeds"
 _SEED_FILE = re.compile(r"^(?P<agent>[^_].*?)__(?P<set>.+?)__seed(?P<seed>\d+)$")
@@ -52,29 +52,46 @@ class SeedRow:
                 mean_std(self.rc)]  # fmt: skip
 
 
-def seed_rows(data: ReportData) -> list[SeedRow]:
-    """Rows for every (agent, leaderboard set) with at least one extra training seed."""
+def extra_seed_paths(data: ReportData, note: bool = True) -> dict[tuple[str, str], dict[int, Path]]:
+    """(agent, route set) → {seed ≥ 1: results path} of ``<results>/seeds/``; files not named
+    ``<agent>__<set>__seed<N>.json`` are skipped, with a note in ``data.notes`` if ``note``."""
     extra: dict[tuple[str, str], dict[int, Path]] = {}
     for path in sorted((data.results_dir / SEEDS_DIR).glob("*.json")):
         match = _SEED_FILE.match(path.stem)
         if match is None:
-            data.notes.append(f"skipped {SEEDS_DIR}/{path.name}: not <agent>__<set>__seed<N>.json")
+            if note:
+                data.notes.append(f"skipped {SEEDS_DIR}/{path.name}: not <agent>__<set>__seed<N>.json")
             continue
-        key = (match["agent"], match["set"])
-        extra.setdefault(key, {})[int(match["seed"])] = path
+        extra.setdefault((match["agent"], match["set"]), {})[int(match["seed"])] = path
+    return extra
+
+
+def seed_summaries(
+    data: ReportData, agent_key: str, route_set: str, extra: dict | None = None
+) -> dict[int, Summary]:
+    """Training seed → its summary with records, seed 0 the main file (seeds without records
+    left out). ``extra``: :func:`extra_seed_paths` when the caller already has it."""
+    extra = extra_seed_paths(data, note=False) if extra is None else extra
+    main = data.get(agent_key, route_set)
+    summaries = {0: main} if main is not None and main.records else {}
+    for seed, path in sorted(extra.get((agent_key, route_set), {}).items()):
+        summary = summarise(path, agent_key, route_set)
+        if summary.records:
+            summaries[seed] = summary
+    return summaries
+
+
+def seed_rows(data: ReportData) -> list[SeedRow]:
+    """Rows for every (agent, leaderboard set) with at least one extra training seed."""
+    extra = extra_seed_paths(data)
     labels = {a.key: a.label for a in data.agents}
     rows = []
     for agent in data.agents:
         for route_set in LEADERBOARD_SETS:
-            seeds = extra.get((agent.key, route_set))
-            main = data.get(agent.key, route_set)
-            if not seeds:
+            if not extra.get((agent.key, route_set)):
                 continue
-            summaries = {0: main} if main is not None and main.records else {}
-            for seed, path in sorted(seeds.items()):
-                summary = summarise(path, agent.key, route_set)
-                if summary.records:
-                    summaries[seed] = summary
+            main = data.get(agent.key, route_set)
+            summaries = seed_summaries(data, agent.key, route_set, extra)
             ordered = sorted(summaries)
             rows.append(SeedRow(
                 agent.key, labels.get(agent.key, agent.key), route_set, tuple(ordered),

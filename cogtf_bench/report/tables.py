@@ -4,9 +4,12 @@ Columns: Town05 Short DS / RC, Town05 Long DS / RC (mean ± sample std over rout
 repetitions), the average red-light violations per route run on Town05 Short with the count per
 km in brackets, and the mean inference time in ms (+Δ vs TransFuser) [FPS].
 
-Best (bold) and second (underlined) are chosen per column among the non-privileged rows, on the
-value *as displayed* (so two cells that read the same are tied): every row with the best value
-is bold, every row with the next distinct value is underlined (dense ranking).
+Marks (report/comparisons.py): a cell is ranked only when its row's paired 95 % bootstrap CI
+against TransFuser lies wholly on the better side of 0 in that column; among those, per column,
+the best value *as displayed* is bold and the next distinct one underlined (dense ranking, ties
+share the mark). TransFuser itself, privileged drivers, rows the CI does not separate and the
+inference column (timings are not resampled) are never marked. Below the leaderboard, the table
+of paired differences (Δ vs TransFuser with the CI) and one design line per route set.
 """
 
 from __future__ import annotations
@@ -16,6 +19,7 @@ import io
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
+from cogtf_bench.report.comparisons import Comparisons, build_comparisons
 from cogtf_bench.report.data import (
     BASELINE_KEY,
     LONG,
@@ -25,6 +29,7 @@ from cogtf_bench.report.data import (
     Summary,
 )
 from cogtf_bench.report.paper import PAPER_ROWS, PaperRow
+from cogtf_bench.report.significance import BOOTSTRAP_SEED, MIN_ROUTES
 
 DASH = "–"  # not evaluated
 NOT_APPLICABLE = "n/a"
@@ -83,8 +88,10 @@ def _inference_text(ms: float | None, baseline: float | None, is_baseline: bool)
     return text
 
 
-def leaderboard_rows(data: ReportData) -> list[Row]:
-    """One row per agent (paper order), cells marked best/second."""
+def leaderboard_rows(data: ReportData, comparisons: Comparisons | None = None) -> list[Row]:
+    """One row per agent (paper order), cells marked by :func:`mark_separated` (the
+    comparisons are built from ``data`` unless given)."""
+    comparisons = build_comparisons(data) if comparisons is None else comparisons
     baseline_ms = data.inference_ms(BASELINE_KEY)
     rows = []
     for agent in data.agents:
@@ -118,24 +125,40 @@ def leaderboard_rows(data: ReportData) -> list[Row]:
             ms - baseline_ms if ms is not None and baseline_ms is not None else None
         )
         numbers["fps"] = 1000.0 / ms if ms else None
+        _delta_numbers(numbers, agent.key, comparisons)
         rows.append(Row(agent, cells, numbers))
-    mark_best(rows)
+    mark_separated(rows, comparisons)
     return rows
 
 
-def mark_best(rows: Sequence[Row], columns: Sequence[Column] = COLUMNS) -> None:
-    """Mark per column the best (bold) and second (underlined) values of non-privileged rows."""
+def _delta_numbers(numbers: dict[str, float | None], key: str, comparisons: Comparisons) -> None:
+    """The CSV's Δ columns of one row: ``<column>_delta``, ``_delta_low``, ``_delta_high``."""
+    for column_id in DELTA_COLUMNS:
+        comparison = comparisons.get(key, column_id)
+        e = comparison.estimate if comparison is not None else None
+        numbers[f"{column_id}_delta"] = e.estimate if e is not None else None
+        numbers[f"{column_id}_delta_low"] = e.low if e is not None else None
+        numbers[f"{column_id}_delta_high"] = e.high if e is not None else None
+
+
+def mark_separated(
+    rows: Sequence[Row], comparisons: Comparisons, columns: Sequence[Column] = COLUMNS
+) -> None:
+    """Per column, best (bold) and second (underlined) among the non-privileged rows whose
+    paired CI against TransFuser lies wholly on the better side of 0 (dense ranking on the
+    value as displayed); every other cell, and every column without comparisons, unmarked."""
     for column in columns:
-        ranked = [
-            row.cells[column.id]
-            for row in rows
-            if not row.agent.privileged and row.cells[column.id].value is not None
-        ]
-        for cell in ranked:
+        eligible = []
+        for row in rows:
+            cell = row.cells[column.id]
             cell.mark = None
-        distinct = sorted({c.value for c in ranked}, reverse=column.higher_is_better)
+            comparison = comparisons.get(row.agent.key, column.id)
+            if (not row.agent.privileged and cell.value is not None and comparison is not None
+                    and comparison.better):  # fmt: skip
+                eligible.append(cell)
+        distinct = sorted({c.value for c in eligible}, reverse=column.higher_is_better)
         for mark, value in zip((BEST, SECOND), distinct, strict=False):
-            for cell in ranked:
+            for cell in eligible:
                 if cell.value == value:
                     cell.mark = mark
 
@@ -143,13 +166,52 @@ def mark_best(rows: Sequence[Row], columns: Sequence[Column] = COLUMNS) -> None:
 def footnote(bold: str = "**bold**", underline: str = "<u>underlined</u>") -> str:
     """The table's footnote; ``bold``/``underline`` are the words in the output's own markup."""
     return (
-        f"Mean ± sample std over routes × repetitions. Best in {bold}, second {underline} "
-        "(ties share the mark), among the learned agents only: privileged drivers (the expert, "
-        "pure pursuit) are shown for reference and not ranked. Red lights: average violations "
+        f"Mean ± sample std over routes × repetitions. {bold.capitalize()} (best) and "
+        f"{underline} (second) mark only cells whose row the paired 95 % bootstrap CI separates "
+        "from TransFuser on the better side (table of paired differences below); unmarked: "
+        "not separated, TransFuser itself, the inference column, and the privileged drivers "
+        "(the expert, pure pursuit), shown for reference only. Red lights: average violations "
         "per route run on Town05 Short, violations per km driven in brackets. Inference: mean "
         "agent step time over the Town05 route runs, the difference to TransFuser in "
         f"parentheses, frames per second in brackets. {DASH}: not evaluated."
     )
+
+
+# Columns with a paired Δ vs TransFuser (report/comparisons.py COLUMN_METRICS), in table order.
+DELTA_COLUMNS = ("short_ds", "short_rc", "long_ds", "long_rc", "red_lights")
+
+
+def delta_header(comparisons: Comparisons) -> list[str]:
+    unit = comparisons.red_light_unit
+    return ["Agent", "Δ Town05 Short DS", "Δ Town05 Short RC", "Δ Town05 Long DS",
+            "Δ Town05 Long RC", f"Δ red lights {unit}, Town05 Short"]  # fmt: skip
+
+
+def delta_rows(rows: Sequence[Row], comparisons: Comparisons) -> list[list[str]]:
+    """[label, "Δ [low, high]" per DELTA_COLUMNS] for rows with any comparison."""
+    body = []
+    for row in rows:
+        found = [comparisons.get(row.agent.key, c) for c in DELTA_COLUMNS]
+        if not any(found):
+            continue
+        cells = [row.agent.label]
+        for column_id, comparison in zip(DELTA_COLUMNS, found, strict=True):
+            decimals = 3 if column_id == "red_lights" else 2
+            cells.append(DASH if comparison is None else comparison.estimate.text(decimals))
+        body.append(cells)
+    return body
+
+
+def delta_note(comparisons: Comparisons) -> str:
+    """What the Δ table holds, then one design line per route set (routes, repetitions,
+    seeds, and the minimum detectable difference)."""
+    text = (
+        "Δ = row − TransFuser, paired by training seed × route × repetition, with its 95 % "
+        "bootstrap CI in brackets (routes resampled, and training seeds where there are "
+        f"several; expanded percentile interval, seed {BOOTSTRAP_SEED}). Red lights: violations "
+        f"{comparisons.red_light_unit} (ratio of totals). n/a: fewer than {MIN_ROUTES} paired routes, too few for a 95 % bootstrap interval."
+    )
+    return " ".join([text] + [line.text() for line in comparisons.designs])
 
 
 # --------------------------------------------------------------------------------------------
@@ -202,6 +264,7 @@ CSV_FIELDS = (
     "inference_ms",
     "inference_delta_ms",
     "fps",
+    *(f"{c}_delta{end}" for c in DELTA_COLUMNS for end in ("", "_low", "_high")),
 )
 
 
