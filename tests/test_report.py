@@ -12,7 +12,6 @@ import pytest
 
 from cogtf_bench import scoring as S
 from cogtf_bench.report import ReportError, build_report, format_console_table, load_report_data
-from cogtf_bench.report.data import AgentInfo
 
 LABELS = {
     "expert": "Expert (privileged autopilot)",
@@ -147,7 +146,9 @@ def test_nothing_is_marked_that_the_ci_does_not_separate(results_dir: Path, tmp_
     table = board.split("\n\n")[1]
     assert table.startswith("| Agent") and "**" not in table and "<u>" not in table
     lines = {
-        line.split(" | ")[0].lstrip("| "): line for line in board.splitlines() if line.startswith("| ")
+        line.split(" | ")[0].lstrip("| "): line
+        for line in board.splitlines()
+        if line.startswith("| ")
     }
     assert "(+" in lines[LABELS["cogtf"]].split(" | ")[6]  # +Δ ms vs TransFuser still shown
     paired = md.split("## Paired differences vs TransFuser")[1].split("\n## ")[0]

@@ -52,7 +52,8 @@ def red_light_rate_unit(records: Sequence[Mapping[str, Any]]) -> str:
     """:data:`PER_ENCOUNTER` if every record counts its red-light encounters, else
     :data:`PER_KM` (the switch between the two rates)."""
     counted = bool(records) and all(
-        isinstance(r.get(ENCOUNTERS_FIELD), int | float) and not isinstance(r.get(ENCOUNTERS_FIELD), bool)
+        isinstance(r.get(ENCOUNTERS_FIELD), int | float)
+        and not isinstance(r.get(ENCOUNTERS_FIELD), bool)
         for r in records
     )
     return PER_ENCOUNTER if counted else PER_KM
@@ -87,7 +88,11 @@ def paired_arrays(
         num, den = np.full(shape, np.nan), np.full(shape, np.nan)
         for s_index, seed in enumerate(seeds):
             for record in runs[seed]:
-                at = (s_index, route_at[str(record["route_id"])], rep_at[int(record.get("repetition", 0))])
+                at = (
+                    s_index,
+                    route_at[str(record["route_id"])],
+                    rep_at[int(record.get("repetition", 0))],
+                )
                 num[at], den[at] = _value(record, metric, unit)
         out += [num, den]
     return out[0], out[1], out[2], out[3]
@@ -136,7 +141,9 @@ def compare_runs(
 
 
 def _runs(data: ReportData, agent_key: str, route_set: str, extra: dict) -> dict[int, tuple]:
-    return {seed: s.records for seed, s in seed_summaries(data, agent_key, route_set, extra).items()}
+    return {
+        seed: s.records for seed, s in seed_summaries(data, agent_key, route_set, extra).items()
+    }
 
 
 @dataclass(frozen=True)
@@ -219,7 +226,9 @@ def design_line(route_set: str, comparisons: Sequence[Comparison]) -> DesignLine
         return None
     pooled = sig.pool_components([c.components for c in with_components if c.components],
                                  source="this run")  # fmt: skip
-    widest = max(with_components, key=lambda c: (c.estimate.n_seeds, c.estimate.n_routes, c.estimate.n_reps))
+    widest = max(
+        with_components, key=lambda c: (c.estimate.n_seeds, c.estimate.n_routes, c.estimate.n_reps)
+    )
     e = widest.estimate
     design = sig.Design(e.n_seeds, e.n_routes, max(1, round(e.n_reps)))
     mde = sig.planned_mde(design.n_routes, design.n_reps, design.n_seeds, pooled)

@@ -60,7 +60,9 @@ def extra_seed_paths(data: ReportData, note: bool = True) -> dict[tuple[str, str
         match = _SEED_FILE.match(path.stem)
         if match is None:
             if note:
-                data.notes.append(f"skipped {SEEDS_DIR}/{path.name}: not <agent>__<set>__seed<N>.json")
+                data.notes.append(
+                    f"skipped {SEEDS_DIR}/{path.name}: not <agent>__<set>__seed<N>.json"
+                )
             continue
         extra.setdefault((match["agent"], match["set"]), {})[int(match["seed"])] = path
     return extra

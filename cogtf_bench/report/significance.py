@@ -340,7 +340,9 @@ def paired_bootstrap_ci(
     """
     x, b = np.asarray(row, dtype=float), np.asarray(baseline, dtype=float)
     if x.shape != b.shape or x.ndim != 3:
-        raise ValueError(f"row and baseline must share a (seeds, routes, reps) shape: {x.shape}, {b.shape}")
+        raise ValueError(
+            f"row and baseline must share a (seeds, routes, reps) shape: {x.shape}, {b.shape}"
+        )
     xd = np.ones_like(x) if row_den is None else np.asarray(row_den, dtype=float)
     bd = np.ones_like(b) if baseline_den is None else np.asarray(baseline_den, dtype=float)
     both = ~(np.isnan(x) | np.isnan(b) | np.isnan(xd) | np.isnan(bd))
@@ -407,7 +409,9 @@ class Design:
         """Route runs of the comparison (both rows)."""
         return 2 * self.n_seeds * self.n_routes * self.n_reps
 
-    def seconds(self, seconds_per_route: float, workers: int = 1, train_seconds: float = 0.0) -> float:
+    def seconds(
+        self, seconds_per_route: float, workers: int = 1, train_seconds: float = 0.0
+    ) -> float:
         """Wall seconds: the runs over ``workers`` plus ``train_seconds`` per training seed."""
         return self.runs * seconds_per_route / workers + self.n_seeds * train_seconds
 
@@ -508,9 +512,15 @@ def what_more_buys(
                        Design(design.n_seeds, design.n_routes, design.n_reps + 1)))  # fmt: skip
     for more in (1, 2):
         seeds = design.n_seeds + more
-        candidates.append((f"{seeds} training seeds", Design(seeds, design.n_routes, design.n_reps)))
+        candidates.append(
+            (f"{seeds} training seeds", Design(seeds, design.n_routes, design.n_reps))
+        )
     return [
-        (what, d, planned_mde(d.n_routes, d.n_reps, d.n_seeds, components, power=power, alpha=alpha))
+        (
+            what,
+            d,
+            planned_mde(d.n_routes, d.n_reps, d.n_seeds, components, power=power, alpha=alpha),
+        )
         for what, d in candidates
     ]
 
