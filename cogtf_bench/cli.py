@@ -319,6 +319,23 @@ def _cmd_benchmark(args: argparse.Namespace) -> int:
     return run_study(args.profile, args.executor, args.address, args.workers)
 
 
+def _cmd_compare(args: argparse.Namespace) -> int:
+    """`cogtf-bench compare`: a row against a baseline row, paired, with CIs and the design."""
+    from cogtf_bench.benchmarks.compare import CompareRequest, run_compare
+
+    paths = lambda values: tuple(Path(v) for v in values or ())  # noqa: E731
+    request = CompareRequest(
+        args.row, args.baseline, args.route_set, Path(args.results) if args.results else None,
+        paths(args.row_results), paths(args.baseline_results), args.target, args.budget_min,
+        args.seconds_per_route, args.workers, args.train_minutes, args.max_seeds, args.max_reps,
+        args.sd_route, args.sd_seed, Path(args.out) if args.drive else None,
+        tuple(args.checkpoint or ()), tuple(args.baseline_checkpoint or ()), args.profile,
+    )  # fmt: skip
+    if args.drive and not args.out:
+        raise ValueError("--drive needs --out DIR (where the two rows' results files go)")
+    return run_compare(request)
+
+
 def _add_executor_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--executor",
@@ -443,6 +460,39 @@ def _args_video(p: argparse.ArgumentParser) -> None:
     p.add_argument("--every", type=int, default=1, help="keep every n-th frame")
 
 
+def _args_compare(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--row", required=True, help="the row to test: agent key (agents/<key>.yaml, "
+                   "the results files' <key>) or an agent config path")  # fmt: skip
+    p.add_argument("--baseline", default="transfuser", help="the row it is compared against")
+    p.add_argument("--route-set", default="town05_short", help="route set (routes/<name>.xml)")
+    p.add_argument("--results", help="results folder: <DIR>/<row>__<set>.json and seeds/")
+    p.add_argument(
+        "--row-results", nargs="+", help="the row's results files, one per training seed"
+    )
+    p.add_argument("--baseline-results", nargs="+", help="the baseline's, in the same seed order")
+    p.add_argument("--target", type=float, help="plan: detectable Δ DS wanted (DS points, 80 %% "
+                   "power, two-sided α 0.05); the cheapest design meeting it")  # fmt: skip
+    p.add_argument("--budget-min", type=float, help="plan: wall-clock minutes; the most sensitive "
+                   "design that fits")  # fmt: skip
+    p.add_argument("--seconds-per-route", type=float, help="worker seconds per route run (default: "
+                   "calibrated from the results given, else docs/benchmarks.md's Zen 4 figure)")  # fmt: skip
+    p.add_argument("--workers", type=int, default=2, help="parallel evaluation workers")
+    p.add_argument("--train-minutes", type=float, default=0.0,
+                   help="plan: minutes to train one more seed of both rows (prices seeds)")  # fmt: skip
+    p.add_argument("--max-seeds", type=int, default=3, help="plan: most training seeds allowed")
+    p.add_argument("--max-reps", type=int, default=3, help="plan: most repetitions allowed")
+    p.add_argument("--sd-route", type=float, help="plan: assumed route std of the paired Δ DS")
+    p.add_argument("--sd-seed", type=float, help="plan: assumed training-seed std of the Δ DS")
+    p.add_argument("--drive", action="store_true", help="drive the planned design into --out, "
+                   "then compare (needs --target or --budget-min)")  # fmt: skip
+    p.add_argument("--out", help="--drive: results folder to write (resumes)")
+    p.add_argument("--checkpoint", nargs="+", help="--drive: the row's best.pt, one per seed")
+    p.add_argument("--baseline-checkpoint", nargs="+", help="--drive: the baseline's, one per seed")
+    p.add_argument(
+        "--profile", default="quick", choices=["quick", "paper"], help="--drive: model size"
+    )
+
+
 def _args_benchmark(p: argparse.ArgumentParser) -> None:
     p.add_argument("--profile", choices=["quick", "paper"], default="quick")
     p.add_argument("--workers", type=int, help="collection and evaluation workers (default: the "
@@ -485,6 +535,8 @@ COMMANDS: tuple[Command, ...] = (
             _args_verify_data, _cmd_verify_data),
     Command("video", "write an MP4 of one episode (camera | LiDAR | map)", _args_video,
             _cmd_video),
+    Command("compare", "a row against a baseline row: paired Δ with CIs, and the design for a "
+            "target detectable difference", _args_compare, _cmd_compare),
     Command("benchmark", "run the study end to end", _args_benchmark, _cmd_benchmark),
 )  # fmt: skip
 

@@ -420,8 +420,10 @@ class Design:
                 "training seed(s)")  # fmt: skip
 
 
-def designs(max_routes: int, max_reps: int, max_seeds: int, min_routes: int = 2) -> list[Design]:
-    """Every design within the limits."""
+def designs(
+    max_routes: int, max_reps: int, max_seeds: int, min_routes: int = MIN_ROUTES
+) -> list[Design]:
+    """Every design within the limits (at least ``min_routes``: fewer get no CI)."""
     return [
         Design(s, r, k)
         for s, r, k in itertools.product(
@@ -456,8 +458,9 @@ def choose_design(
     if seconds_per_route <= 0 or workers < 1:
         raise DesignError(f"seconds per route must be > 0 and workers ≥ 1, got "
                           f"{seconds_per_route}, {workers}")  # fmt: skip
-    if max_routes < 2:
-        raise DesignError(f"the route set has {max_routes} route(s); a paired CI needs ≥ 2")
+    if max_routes < MIN_ROUTES:
+        raise DesignError(f"the route set has {max_routes} route(s); a paired 95 % CI needs "
+                          f"≥ {MIN_ROUTES}")  # fmt: skip
     scored = [
         (d, planned_mde(d.n_routes, d.n_reps, d.n_seeds, components, power=power, alpha=alpha))
         for d in designs(max_routes, max_reps, max_seeds)
