@@ -323,6 +323,8 @@ def _cmd_compare(args: argparse.Namespace) -> int:
     """`cogtf-bench compare`: a row against a baseline row, paired, with CIs and the design."""
     from cogtf_bench.benchmarks.compare import CompareRequest, run_compare
 
+    if args.drive and not args.out:
+        raise ValueError("--drive needs --out DIR (where the two rows' results files go)")
     paths = lambda values: tuple(Path(v) for v in values or ())  # noqa: E731
     request = CompareRequest(
         args.row, args.baseline, args.route_set, Path(args.results) if args.results else None,
@@ -331,8 +333,6 @@ def _cmd_compare(args: argparse.Namespace) -> int:
         args.sd_route, args.sd_seed, Path(args.out) if args.drive else None,
         tuple(args.checkpoint or ()), tuple(args.baseline_checkpoint or ()), args.profile,
     )  # fmt: skip
-    if args.drive and not args.out:
-        raise ValueError("--drive needs --out DIR (where the two rows' results files go)")
     return run_compare(request)
 
 

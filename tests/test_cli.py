@@ -114,3 +114,20 @@ def test_compare_bad_input_is_one_line_and_exit_2(tmp_path, capsys, argv, messag
     assert cli.main(["compare", *argv]) == 2
     err = capsys.readouterr().err.strip()
     assert err.startswith("cogtf-bench compare: ") and message in err and "\n" not in err
+
+
+def test_compare_drives_the_planned_design_then_compares(tmp_path, capsys):
+    # Two drivers without checkpoints on real SUMO: 6 Town01 tiny routes each (the smallest
+    # design with a CI), chosen for a loose target, written as a results folder, compared.
+    out = tmp_path / "drive"
+    argv = ["compare", "--row", "pure_pursuit", "--baseline", "expert", "--route-set",
+            "town01_tiny", "--target", "60", "--max-seeds", "1", "--max-reps", "1",
+            "--workers", "1", "--drive", "--out", str(out)]  # fmt: skip
+    assert cli.main(argv) == 0
+    text = capsys.readouterr().out
+    assert "driving 6 routes × 1 repetition(s) × 1 training seed(s)" in text
+    assert "pure_pursuit − expert on town01_tiny, paired over 6 routes" in text
+    for key in ("pure_pursuit", "expert"):
+        assert (out / f"{key}__town01_tiny.json").is_file()
+    assert cli.main(argv[:-2]) == 2  # --drive without --out
+    assert "--drive needs --out" in capsys.readouterr().err

@@ -168,7 +168,7 @@ def run_compare(request: CompareRequest, log: Callable[[str], None] = print) -> 
     components = sig.DEFAULT_COMPONENTS
     design = None
     if runs is not None:
-        comparisons = compare_rows(request.row, route_set.name, *runs)
+        comparisons = compare_rows(request.row, route_set.name, *runs, request.baseline)
         ds = comparisons[0]
         log(comparison_text(request.row, request.baseline, route_set.name, comparisons))
         if ds.components is not None:
@@ -216,13 +216,15 @@ def _request_runs(request: CompareRequest) -> tuple[dict, dict] | None:
             _load_runs(base, request.baseline, request.route_set))  # fmt: skip
 
 
-def compare_rows(row_key: str, route_set: str, row: dict, baseline: dict) -> list[Comparison]:
+def compare_rows(
+    row_key: str, route_set: str, row: dict, baseline: dict, baseline_key: str
+) -> list[Comparison]:
     """The DS, RC and red-light comparisons (in :data:`METRICS` order)."""
     records = [r for runs in (row, baseline) for rs in runs.values() for r in rs]
     unit = red_light_rate_unit(records)
     out = []
     for metric, _, _ in METRICS:
-        comparison = compare_runs(row_key, route_set, metric, row, baseline, unit)
+        comparison = compare_runs(row_key, route_set, metric, row, baseline, unit, baseline_key)
         if comparison is None:
             raise ValueError(f"no run of {row_key} is paired with the baseline on {route_set}: "
                              "the files share no training seed, route and repetition")  # fmt: skip

@@ -119,7 +119,13 @@ class Comparison:
 
 
 def compare_runs(
-    agent_key: str, route_set: str, metric: str, row: Runs, baseline: Runs, unit: str = PER_KM
+    agent_key: str,
+    route_set: str,
+    metric: str,
+    row: Runs,
+    baseline: Runs,
+    unit: str = PER_KM,
+    baseline_key: str = BASELINE_KEY,
 ) -> Comparison | None:
     """The paired comparison, or None when no run is paired."""
     x, xd, b, bd = paired_arrays(row, baseline, metric, unit)
@@ -134,7 +140,7 @@ def compare_runs(
     components = None
     if not ratio:
         try:
-            components = sig.estimate_components(x - b, source=f"{agent_key} − {BASELINE_KEY}")
+            components = sig.estimate_components(x - b, source=f"{agent_key} − {baseline_key}")
         except ValueError:
             components = None
     return Comparison(agent_key, route_set, metric, estimate, components, unit if ratio else "")
@@ -256,7 +262,11 @@ def components_from_results(
         if agent.privileged or agent.key == baseline or not base:
             continue
         row = _runs(data, agent.key, route_set, extra)
-        comparison = compare_runs(agent.key, route_set, "ds", row, base) if row else None
+        comparison = (
+            compare_runs(agent.key, route_set, "ds", row, base, baseline_key=baseline)
+            if row
+            else None
+        )
         if comparison is not None and comparison.components is not None:
             found.append(comparison.components)
     if not found:
