@@ -478,7 +478,7 @@ def _args_compare(p: argparse.ArgumentParser) -> None:
                    "calibrated from the results given, else docs/benchmarks.md's Zen 4 figure)")  # fmt: skip
     p.add_argument("--workers", type=int, default=2, help="parallel evaluation workers")
     p.add_argument("--train-minutes", type=float, default=0.0,
-                   help="plan: minutes to train one more seed of both rows (prices seeds)")  # fmt: skip
+                   help="plan: minutes to train one seed of both rows (prices seeds)")  # fmt: skip
     p.add_argument("--max-seeds", type=int, default=3, help="plan: most training seeds allowed")
     p.add_argument("--max-reps", type=int, default=3, help="plan: most repetitions allowed")
     p.add_argument("--sd-route", type=float, help="plan: assumed route std of the paired Δ DS")
