@@ -6,7 +6,7 @@ km in brackets, and the mean inference time in ms (+Δ vs TransFuser) [FPS].
 
 Marks (report/comparisons.py): a cell is ranked only when its row's paired 95 % bootstrap CI
 against TransFuser lies wholly on the better side of 0 in that column; among those, per column,
-the best value *as displayed* is bold and the next distinct one underlined (dense ranking, ties
+the best paired Δ *as printed* is bold and the next distinct one underlined (dense ranking, ties
 share the mark). TransFuser itself, privileged drivers, rows the CI does not separate and the
 inference column (timings are not resampled) are never marked. Below the leaderboard, the table
 of paired differences (Δ vs TransFuser with the CI) and one design line per route set.
@@ -145,22 +145,31 @@ def mark_separated(
     rows: Sequence[Row], comparisons: Comparisons, columns: Sequence[Column] = COLUMNS
 ) -> None:
     """Per column, best (bold) and second (underlined) among the non-privileged rows whose
-    paired CI against TransFuser lies wholly on the better side of 0 (dense ranking on the
-    value as displayed); every other cell, and every column without comparisons, unmarked."""
+    paired CI against TransFuser lies wholly on the better side of 0, ranked by the paired Δ
+    as printed in the table of differences (dense ranking: equal Δs share a mark; the Δ, not
+    the cell, because with several training seeds the cell shows seed 0 and the Δ all of
+    them); every other cell, and every column without comparisons, unmarked."""
     for column in columns:
-        eligible = []
+        eligible: list[tuple[Cell, float]] = []
         for row in rows:
             cell = row.cells[column.id]
             cell.mark = None
             comparison = comparisons.get(row.agent.key, column.id)
             if (not row.agent.privileged and cell.value is not None and comparison is not None
                     and comparison.better):  # fmt: skip
-                eligible.append(cell)
-        distinct = sorted({c.value for c in eligible}, reverse=column.higher_is_better)
+                eligible.append(
+                    (cell, round(comparison.estimate.estimate, delta_decimals(column.id)))
+                )
+        distinct = sorted({delta for _, delta in eligible}, reverse=column.higher_is_better)
         for mark, value in zip((BEST, SECOND), distinct, strict=False):
-            for cell in eligible:
-                if cell.value == value:
+            for cell, delta in eligible:
+                if delta == value:
                     cell.mark = mark
+
+
+def delta_decimals(column_id: str) -> int:
+    """Decimals of a Δ as printed: red-light rates 3, DS and RC 2."""
+    return 3 if column_id == "red_lights" else 2
 
 
 def footnote(bold: str = "**bold**", underline: str = "<u>underlined</u>") -> str:
@@ -196,8 +205,10 @@ def delta_rows(rows: Sequence[Row], comparisons: Comparisons) -> list[list[str]]
             continue
         cells = [row.agent.label]
         for column_id, comparison in zip(DELTA_COLUMNS, found, strict=True):
-            decimals = 3 if column_id == "red_lights" else 2
-            cells.append(DASH if comparison is None else comparison.estimate.text(decimals))
+            text = (
+                DASH if comparison is None else comparison.estimate.text(delta_decimals(column_id))
+            )
+            cells.append(text)
         body.append(cells)
     return body
 
