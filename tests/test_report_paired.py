@@ -132,3 +132,8 @@ def test_red_lights_per_encounter_when_counted_else_per_km(tmp_path: Path):
     assert comparisons.red_light_unit == PER_KM
     assert comparisons.get("cogtf", "red_lights").estimate.estimate == pytest.approx(-12 / 2.0)
     assert red_light_rate_unit([]) == PER_KM
+
+
+def test_the_latex_is_ascii(results: Path, tmp_path: Path):
+    tex = build_report(results, tmp_path / "out", machine="m", date="d")["tex"].read_text()
+    assert tex.isascii() and r"two-sided $\alpha$ = 0.05" in tex and r"row $-$ TransFuser" in tex

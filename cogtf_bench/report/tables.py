@@ -312,13 +312,15 @@ _LATEX_SPECIAL = {
 
 
 def latex_escape(text: str) -> str:
-    """Escape LaTeX specials; ± and Δ become math, – an en dash (ASCII-safe output)."""
+    """Escape LaTeX specials; ±, Δ, ×, α and − become math, – an en dash (ASCII-safe output)."""
     out = "".join(_LATEX_SPECIAL.get(ch, ch) for ch in text)
     return (
         out.replace("±", r"$\pm$")
         .replace("Δ", r"$\Delta$")
         .replace("–", "--")
         .replace("×", r"$\times$")
+        .replace("α", r"$\alpha$")
+        .replace("−", r"$-$")
     )
 
 
