@@ -137,3 +137,19 @@ def test_red_lights_per_encounter_when_counted_else_per_km(tmp_path: Path):
 def test_the_latex_is_ascii(results: Path, tmp_path: Path):
     tex = build_report(results, tmp_path / "out", machine="m", date="d")["tex"].read_text()
     assert tex.isascii() and r"two-sided $\alpha$ = 0.05" in tex and r"row $-$ TransFuser" in tex
+
+
+def test_the_paper_plan_uses_a_folder_s_components_else_the_defaults(results: Path, tmp_path: Path):
+    from cogtf_bench.report import significance as sig
+    from cogtf_bench.report.comparisons import paper_plan
+
+    default = paper_plan(None)
+    short = sig.planned_mde(32, 3, 3, sig.DEFAULT_COMPONENTS)
+    assert default[0].startswith("Town05 Short: 32 routes × 3 repetition(s) × 3 training seed(s)")
+    assert f": {short:.1f} (variance: defaults" in default[0] and default[1].startswith(
+        "Town05 Long"
+    )
+    measured = paper_plan(results)  # route std of the Δ ≈ 1.8 here, seed std: the default's
+    assert "variance: " + str(results) in measured[0] and measured[1] == default[1]
+    assert float(measured[0].split(": ")[2].split(" ")[0]) < short
+    assert paper_plan(tmp_path / "nowhere") == default

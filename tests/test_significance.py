@@ -132,12 +132,12 @@ def test_the_design_choice_is_the_cheapest_that_meets_the_target():
     c = sig.DEFAULT_COMPONENTS
     limits = {"seconds_per_route": 13.0, "max_routes": 32, "max_reps": 3, "max_seeds": 3,
               "workers": 2, "train_seconds": 600.0}  # fmt: skip
-    design, mde = sig.choose_design(c, target=25.0, **limits)
-    assert mde <= 25.0 and mde == pytest.approx(sig.planned_mde(design.n_routes, design.n_reps,
+    design, mde = sig.choose_design(c, target=30.0, **limits)
+    assert mde <= 30.0 and mde == pytest.approx(sig.planned_mde(design.n_routes, design.n_reps,
                                                                 design.n_seeds, c))  # fmt: skip
     cost = design.seconds(13.0, 2, 600.0)
     for other in sig.designs(32, 3, 3):
-        if sig.planned_mde(other.n_routes, other.n_reps, other.n_seeds, c) <= 25.0:
+        if sig.planned_mde(other.n_routes, other.n_reps, other.n_seeds, c) <= 30.0:
             assert other.seconds(13.0, 2, 600.0) >= cost
     # Where seeds and repetitions both shrink the spread (no seed variance, route × seed and
     # repetition variance): free training buys a seed, costly training a repetition instead.
@@ -165,15 +165,24 @@ def test_what_more_buys_lists_each_lever():
     assert mdes["2 repetitions"] == pytest.approx(mdes["this design"])
 
 
-def test_the_paper_design_is_far_more_sensitive_than_the_quick_one():
+def test_the_paper_design_is_limited_by_its_three_seeds():
     paper = sig.paper_design_mde()
     assert set(paper) == {"town05_short", "town05_long"}
     assert paper["town05_short"] == pytest.approx(sig.planned_mde(32, 3, 3, sig.DEFAULT_COMPONENTS))
     assert paper["town05_long"] == pytest.approx(sig.planned_mde(10, 3, 3, sig.DEFAULT_COMPONENTS))
-    quick = sig.planned_mde(8, 1, 1, sig.DEFAULT_COMPONENTS)
-    assert paper["town05_short"] < 25.0 < 40.0 < quick
     # The defaults are the documented quick numbers.
-    assert sig.DEFAULT_COMPONENTS.sd_seed == pytest.approx(math.sqrt(2) * 5.78, abs=0.01)
+    c = sig.DEFAULT_COMPONENTS
+    assert c.sd_seed == pytest.approx(math.sqrt(2) * 5.78, abs=0.01) and c.sd_route == 30.0
+    # With 32 routes the seed term dominates: the MDE is that of a t-test on 3 seed means
+    # (2 df), not the smaller one Satterthwaite's df would promise.
+    seeds_alone = (sig.t_quantile(0.975, 2) + sig.t_quantile(0.8, 2)) * c.sd_seed / math.sqrt(3)
+    assert paper["town05_short"] == pytest.approx(seeds_alone, rel=0.01)
+    assert paper["town05_short"] < sig.planned_mde(8, 1, 1, c) < sig.planned_mde(8, 1, 2, c)
+    # Less route noise never makes the MDE larger, more never smaller.
+    by_route_std = [sig.planned_mde(32, 3, 3, VarianceComponents(sd, c.sd_seed)) for sd in
+                    (0.0, 10.0, 30.0, 60.0, 90.0)]  # fmt: skip
+    assert all(b >= a - 0.05 for a, b in zip(by_route_std, by_route_std[1:], strict=False))
+    assert by_route_std[-1] > by_route_std[0] + 5
     quiet = sig.paper_design_mde({"town05_short": VarianceComponents(10.0, 2.0)})
     assert quiet["town05_short"] < paper["town05_short"]
     assert quiet["town05_long"] == paper["town05_long"]  # not given: the defaults

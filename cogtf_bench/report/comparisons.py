@@ -11,6 +11,7 @@ driven (scoring.record_distance_km): :func:`red_light_rate_unit`.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
@@ -27,6 +28,7 @@ from cogtf_bench.report.data import (
     LONG,
     SHORT,
     ReportData,
+    ReportError,
     load_report_data,
     natural_key,
 )
@@ -272,3 +274,29 @@ def components_from_results(
     if not found:
         raise ValueError(f"{results_dir}: no learned row paired with {baseline} on {route_set}")
     return sig.pool_components(found, source=f"{results_dir} ({route_set}, {len(found)} rows)")
+
+
+def paper_plan(
+    results_dir: str | Path | None = None, design: Mapping[str, sig.Design] | None = None
+) -> list[str]:
+    """The lines `cogtf-bench benchmark --profile paper --plan` prints: per Town05 set, the
+    design (default :data:`significance.PAPER_DESIGN`) and its expected detectable Δ DS, from
+    ``results_dir``'s own variance components where it holds paired rows on that set, else
+    from the documented defaults (:data:`significance.DEFAULT_COMPONENTS`)."""
+    design = dict(design or sig.PAPER_DESIGN)
+    lines = []
+    for route_set, d in design.items():
+        components = sig.DEFAULT_COMPONENTS
+        if results_dir is not None and Path(results_dir).is_dir():
+            try:
+                components = components_from_results(results_dir, route_set)
+            except (ValueError, ReportError):
+                components = sig.DEFAULT_COMPONENTS
+        if "seed" not in components.measured and components is not sig.DEFAULT_COMPONENTS:
+            components = dataclasses.replace(components, sd_seed=sig.DEFAULT_COMPONENTS.sd_seed)
+        mde = sig.planned_mde(d.n_routes, d.n_reps, d.n_seeds, components)
+        lines.append(
+            f"{SET_NAMES.get(route_set, route_set)}: {d.text()}; expected detectable Δ DS at 80 % "
+            f"power (two-sided α = 0.05): {mde:.1f} (variance: {components.source})"
+        )
+    return lines

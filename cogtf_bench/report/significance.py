@@ -53,13 +53,15 @@ def t_cdf(x: float, df: float) -> float:
         return _NORMAL.cdf(x)
     if x == 0:
         return 0.5
-    # Integrate the density over θ = atan(t / √df) ∈ [0, atan(|x| / √df)]: smooth and bounded,
-    # so a few thousand trapezoids give ~1e-9 even for df = 1 (where t has no variance).
+    # Integrate the density over θ = atan(t / √df) ∈ [0, atan(|x| / √df)]: smooth and bounded
+    # for df ≥ 1, so Simpson's rule on 513 points is exact to ~1e-12.
     upper = math.atan(abs(x) / math.sqrt(df))
-    theta = np.linspace(0.0, upper, 4001)
+    theta = np.linspace(0.0, upper, 513)
     log_c = math.lgamma((df + 1) / 2) - math.lgamma(df / 2) - 0.5 * math.log(math.pi)
     density = np.exp(log_c) * np.cos(theta) ** (df - 1)  # the t density times dt/dθ
-    half = float(np.sum((density[1:] + density[:-1]) * np.diff(theta)) / 2)
+    weights = np.ones(513)
+    weights[1:-1:2], weights[2:-1:2] = 4.0, 2.0
+    half = float(np.dot(weights, density) * (upper / 512) / 3)
     return 0.5 + half if x > 0 else 0.5 - half
 
 
@@ -147,17 +149,48 @@ DEFAULT_COMPONENTS = VarianceComponents(
 
 
 def design_df(components: VarianceComponents, n_routes: int, n_reps: int, n_seeds: int) -> float:
-    """Degrees of freedom of the mean difference: ``n_routes − 1`` with one seed (whose
-    seed variance, if any, is assumed rather than estimated, and must not buy df: the MDE
-    would then fall as variance is added); with several, Welch–Satterthwaite over the seed
-    term (``n_seeds − 1``) and the route terms (``n_routes − 1``)."""
-    route_df = max(n_routes - 1, 1)
+    """Degrees of freedom of the mean difference.
+
+    One seed: ``n_routes − 1`` (a seed variance, if any, is assumed, not estimated, and buys
+    no df). Several: Welch–Satterthwaite over the seed term (``n_seeds − 1``) and the route
+    terms (``n_routes − 1``), but never more than the df at which the t interval is as wide
+    as the seed term alone would make it with ``n_seeds − 1`` df: Satterthwaite overstates the
+    df when a term of few df carries much of the variance, and would otherwise let route noise
+    *narrow* the interval (adding noise cannot make a difference easier to detect).
+    """
+    route_df = float(max(n_routes - 1, 1))
     if n_seeds == 1:
-        return float(route_df)
+        return route_df
     v_seed = components.seed_variance(n_seeds)
     v_route = components.route_variance(n_routes, n_reps, n_seeds)
     denominator = v_route**2 / route_df + v_seed**2 / (n_seeds - 1)
-    return float(route_df) if denominator <= 0 else (v_seed + v_route) ** 2 / denominator
+    if denominator <= 0:
+        return route_df
+    satterthwaite = (v_seed + v_route) ** 2 / denominator
+    # The floor: q(df) · SE ≥ q(S−1) · SE_seed with q = t[0.975] + t[0.8] (the MDE's
+    # multiplier), solved for df: the MDE is then flat, never falling, as route noise grows.
+    need = _q(n_seeds - 1) * math.sqrt(v_seed / (v_seed + v_route))
+    if _q(satterthwaite) >= need:
+        return satterthwaite
+    return max(float(n_seeds - 1), _df_of_q(need))
+
+
+def _q(df: float) -> float:
+    return t_quantile(0.975, df) + t_quantile(POWER, df)
+
+
+@functools.lru_cache(maxsize=1)
+def _q_table() -> tuple[np.ndarray, np.ndarray]:
+    """(log df, q(df)) on a geometric grid of df from 1 to 10⁵ (q falls with df; log q is
+    nearly linear in log df there, so interpolation is close)."""
+    log_df = np.linspace(0.0, math.log(1e5), 160)
+    return log_df, np.array([_q(math.exp(x)) for x in log_df])
+
+
+def _df_of_q(q: float) -> float:
+    """The df whose q(df) is ``q`` (interpolated on :func:`_q_table`)."""
+    log_df, values = _q_table()
+    return math.exp(float(np.interp(math.log(q), np.log(values[::-1]), log_df[::-1])))
 
 
 def minimum_detectable_difference(
