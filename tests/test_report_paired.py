@@ -78,8 +78,9 @@ def test_every_output_holds_the_delta_and_its_ci(results: Path, tmp_path: Path):
     ours = next(line for line in paired.splitlines() if line.startswith(f"| {LABELS['cogtf']}"))
     expected = float(np.mean(WOBBLE)) + 30.0
     assert ours.split(" | ")[1].startswith(f"{expected:+.2f} [")
-    assert "Design, Town05 Short: 10 routes × 1 repetition(s) × 1 training seed(s)" in paired
-    assert f"route std of the paired DS differences {np.std(WOBBLE, ddof=1):.1f}" in paired
+    board = md.split("## Leaderboard")[1].split("\n## ")[0]  # the design line, under the table
+    assert "Design, Town05 Short: 10 routes × 1 repetition(s) × 1 training seed(s)" in board
+    assert f"route std of the paired DS differences {np.std(WOBBLE, ddof=1):.1f}" in board
     assert "Δ Town05 Short DS" in html and "Design, Town05 Short" in html
     assert r"$\Delta$ Town05 Short DS" in tex and "Design, Town05 Short" in tex
     with open(paths["csv"], newline="") as handle:

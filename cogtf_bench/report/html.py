@@ -140,6 +140,7 @@ def render_html(
         f'<p class="note">{escape(tables.footnote("bold", "underlined"))}</p>',
     ]
     comparisons = build_comparisons(data) if comparisons is None else comparisons
+    parts += [f'<p class="note">{escape(line)}</p>' for line in tables.design_lines(comparisons)]
     deltas = tables.delta_rows(rows, comparisons)
     if deltas:
         parts.append("<h2>Paired differences vs TransFuser</h2>")

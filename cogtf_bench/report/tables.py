@@ -213,16 +213,21 @@ def delta_rows(rows: Sequence[Row], comparisons: Comparisons) -> list[list[str]]
     return body
 
 
+def design_lines(comparisons: Comparisons) -> list[str]:
+    """One line per Town05 set, printed under the leaderboard: the paired design (routes,
+    repetitions, training seeds) and its minimum detectable Δ DS."""
+    return [line.text() for line in comparisons.designs]
+
+
 def delta_note(comparisons: Comparisons) -> str:
-    """What the Δ table holds, then one design line per route set (routes, repetitions,
-    seeds, and the minimum detectable difference)."""
-    text = (
+    """What the table of paired differences holds."""
+    return (
         "Δ = row − TransFuser, paired by training seed × route × repetition, with its 95 % "
         "bootstrap CI in brackets (routes resampled, and training seeds where there are "
         f"several; expanded percentile interval, seed {BOOTSTRAP_SEED}). Red lights: violations "
-        f"{comparisons.red_light_unit} (ratio of totals). n/a: fewer than {MIN_ROUTES} paired routes, too few for a 95 % bootstrap interval."
+        f"{comparisons.red_light_unit} (ratio of totals). n/a: fewer than {MIN_ROUTES} paired "
+        "routes, too few for a 95 % bootstrap interval."
     )
-    return " ".join([text] + [line.text() for line in comparisons.designs])
 
 
 # --------------------------------------------------------------------------------------------
