@@ -157,6 +157,7 @@ def test_nothing_is_marked_that_the_ci_does_not_separate(results_dir: Path, tmp_
     assert cells[1] == "+28.12 [n/a]"  # 3 routes: too few for a 95 % bootstrap interval
     assert LABELS["expert"] not in paired and LABELS["transfuser"] not in paired
     assert "Design, Town05 Short: 3 routes × 1 repetition(s) × 1 training seed(s)" in board
+    assert "fewer than 6 routes give no CI, so nothing here is marked" in board
 
 
 def test_html_is_self_contained(results_dir: Path, tmp_path: Path):

@@ -178,6 +178,8 @@ class DesignLine:
             f"Design, {name}: {self.design.text()}; detectable Δ DS at 80 % power (two-sided "
             f"α = 0.05): {self.mde:.1f} ({spread})"
         )
+        if self.design.n_routes < sig.MIN_ROUTES:
+            line += f"; fewer than {sig.MIN_ROUTES} routes give no CI, so nothing here is marked"
         if self.mde_with_seed_default is not None:
             line += (
                 f"; one training seed, so retraining is not in the CIs: with the quick "
