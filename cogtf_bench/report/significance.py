@@ -43,7 +43,7 @@ class DesignError(ValueError):
 
 
 # --------------------------------------------------------------------------------------------
-# Student's t (no scipy): the CDF by numerical integration, the quantile by bisection
+# Student's t (no scipy): the CDF by numerical integration, the quantile by Newton steps
 # --------------------------------------------------------------------------------------------
 
 
