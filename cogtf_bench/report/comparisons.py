@@ -212,8 +212,9 @@ def build_comparisons(data: ReportData) -> Comparisons:
     for agent in data.agents:
         if agent.privileged or agent.key == BASELINE_KEY:
             continue
+        rows = {s: _runs(data, agent.key, s, extra) for s in LEADERBOARD_SETS}  # read once
         for column_id, (route_set, metric) in COLUMN_METRICS.items():
-            row = _runs(data, agent.key, route_set, extra)
+            row = rows[route_set]
             if not row or not baselines[route_set]:
                 continue
             comparison = compare_runs(agent.key, route_set, metric, row, baselines[route_set],
