@@ -29,6 +29,18 @@ from cogtf_bench.planning.dense_route import DenseRoute
 
 OBSERVATION_KEYS = ("rgb", "lidar", "speed", "target_point", "command")
 
+# The leaderboard's ``sensors_to_icons`` names of the CARLA sensors an observation key stands
+# for: the target point is what CARLA agents compute from GNSS and compass (IMU); the command
+# comes with the route plan, not from a sensor. Written to the results file's ``sensors``.
+SENSOR_ICONS = {
+    "rgb": ("carla_camera",),
+    "lidar": ("carla_lidar",),
+    "speed": ("carla_speedometer",),
+    "target_point": ("carla_gnss", "carla_imu"),
+    "command": (),
+}
+PRIVILEGED_ICON = "privileged"  # ours: ground truth, which no leaderboard track hands out
+
 # The route an agent is set up with: the dense 1 m route (world frame) with its road options and
 # sparse target points (``route.sparse_indices``), exactly what the environment uses.
 RoutePlan = DenseRoute
@@ -79,3 +91,10 @@ def validate_sensors(agent: Agent) -> tuple[str, ...]:
             f"{type(agent).__name__}.sensors has unknown key(s) {unknown}; valid: {', '.join(OBSERVATION_KEYS)}"
         )
     return tuple(agent.sensors)
+
+
+def sensor_icons(agent: Agent) -> list[str]:
+    """The results file's ``sensors``: the leaderboard icons of the agent's declared keys, in
+    order, then :data:`PRIVILEGED_ICON` for a privileged agent."""
+    icons = [icon for key in validate_sensors(agent) for icon in SENSOR_ICONS[key]]
+    return icons + ([PRIVILEGED_ICON] if agent.privileged else [])

@@ -37,6 +37,7 @@ import math
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 
+import cv2
 import numpy as np
 
 from cogtf_bench import scoring
@@ -58,12 +59,16 @@ ROUTE_COMPLETED = "route_completed"
 
 # Contact kinds the env reports -> infraction key. "vehicle" covers cars, trucks, bicycles and
 # motorcycles (CARLA's "vehicle.*" blueprints); "layout" covers buildings, poles, props and parked
-# cars that are part of the static layout (CARLA's "static.*"/"traffic.*").
+# cars that are part of the static layout (CARLA's map objects, "static.*"/"traffic.*", id 0);
+# "static" a scenario's prop actor (S3's blocker: CARLA spawns a "static.prop.*" actor, with an
+# id of its own, so it is remembered like a vehicle).
 COLLISION_KINDS = {
     "vehicle": COLLISIONS_VEHICLE,
     "pedestrian": COLLISIONS_PEDESTRIAN,
     "layout": COLLISIONS_LAYOUT,
+    "static": COLLISIONS_LAYOUT,
 }
+UNREMEMBERED_KINDS = frozenset({"layout"})  # CARLA's id 0: CollisionTest never keeps it
 
 # SUMO link states that mean "red" for the ego: 'r' red and 'u' red-yellow (SUMO's "about to
 # turn green": vehicles must still stop). 'y'/'Y' yellow is not an infraction (CARLA only
@@ -216,13 +221,16 @@ class LanePosition:
 
     ``lane_id`` is the nearest driving lane ("" inside a junction), ``lane_yaw`` its direction
     at the projection (radians CCW from +x), ``outside`` whether the centre is farther than
-    ``lane_width / 2 + allowance`` from that lane's centre line.
+    ``lane_width / 2 + allowance`` from that lane's centre line. ``joins_roads``: the junction
+    is a SUMO node that only joins two roads (a bend or a change of road, where CARLA's map has
+    a plain road change, no junction).
     """
 
     lane_id: str
     is_junction: bool
     lane_yaw: float
     outside: bool
+    joins_roads: bool = False
 
 
 def _project(shape: np.ndarray, x: float, y: float) -> tuple[float, float]:
@@ -247,7 +255,7 @@ def lane_position(network: RoadNetwork, x: float, y: float, allowed_m: float = 1
     parts of the junction area uncovered, CARLA's junction lanes do not)."""
     index = network.lane_at(x, y)
     if index == JUNCTION:
-        return LanePosition("", True, 0.0, False)
+        return _at_junction(network, x, y)
     if index >= 0:
         lane = network.lanes[index]
         return LanePosition(lane.id, False, _project(lane.shape, x, y)[1], False)
@@ -257,13 +265,63 @@ def lane_position(network: RoadNetwork, x: float, y: float, allowed_m: float = 1
     if distance > 0.5 * lane.width + allowed_m:
         for k in range(8):
             a = k * math.pi / 4
-            if (
-                network.lane_at(x + allowed_m * math.cos(a), y + allowed_m * math.sin(a))
-                == JUNCTION
-            ):
-                return LanePosition("", True, 0.0, False)
+            px, py = x + allowed_m * math.cos(a), y + allowed_m * math.sin(a)
+            if network.lane_at(px, py) == JUNCTION:
+                return _at_junction(network, px, py)
         return LanePosition(lane.id, False, yaw, True)
     return LanePosition(lane.id, False, yaw, False)
+
+
+def _at_junction(network: RoadNetwork, x: float, y: float) -> LanePosition:
+    return LanePosition("", True, 0.0, False, joins_roads=_in_road_join(network, x, y))
+
+
+def _road_joins(network: RoadNetwork) -> list[tuple[np.ndarray, tuple[float, float, float, float]]]:
+    """Outlines (and bounding boxes) of the nodes that join exactly two roads: the node's
+    drivable edges lead to two other nodes only (cached on the network)."""
+    joins = network.cache.get("road_joins")
+    if joins is None:
+        joins = []
+        for node in network.sumo_net.getNodes():
+            others = {
+                (edge.getFromNode() if edge.getToNode() is node else edge.getToNode()).getID()
+                for edge in node.getIncoming() + node.getOutgoing()
+                if edge.getFunction() == "" and edge.allows("passenger")
+            }
+            shape = np.asarray([p[:2] for p in node.getShape() or []], dtype=np.float32)
+            if len(others) == 2 and len(shape) >= 3:
+                low, high = shape.min(axis=0), shape.max(axis=0)
+                joins.append(
+                    (shape, (float(low[0]), float(low[1]), float(high[0]), float(high[1])))
+                )
+        network.cache["road_joins"] = joins
+    return joins
+
+
+def _in_road_join(network: RoadNetwork, x: float, y: float, margin_m: float = 1.5) -> bool:
+    """Whether (x, y) is in (or within ``margin_m`` of: internal lanes reach a little beyond the
+    outline) a node that only joins two roads."""
+    for shape, (x0, y0, x1, y1) in _road_joins(network):
+        near = x0 - margin_m <= x <= x1 + margin_m and y0 - margin_m <= y <= y1 + margin_m
+        if near and cv2.pointPolygonTest(shape, (float(x), float(y)), True) >= -margin_m:
+            return True
+    return False
+
+
+def lanes_continue(network: RoadNetwork, lane_a: str, lane_b: str) -> bool:
+    """Whether a lane of ``lane_a``'s edge connects to one of ``lane_b``'s edge or the other way
+    round: the two lanes carry one direction of traffic on from one road to the next."""
+    successors = network.cache.get("edge_successors")
+    if successors is None:
+        successors = {}
+        for lane in network.lanes:
+            if lane.function == "":
+                targets = successors.setdefault(lane.edge_id, set())
+                targets.update(network.lane(c.to_lane_id).edge_id
+                               for c in network.connections_from(lane.id))  # fmt: skip
+        network.cache["edge_successors"] = successors
+    edge_a, edge_b = network.lane(lane_a).edge_id, network.lane(lane_b).edge_id
+    return edge_b in successors.get(edge_a, ()) or edge_a in successors.get(edge_b, ())
 
 
 class RedLightGeometry:
@@ -363,10 +421,11 @@ class CollisionMonitor:
        since the last registered collision (of any kind: a layout hit restarts that clock);
     3. each contact, in the order given: ignored if its actor id equals the last remembered id,
        or if the ego is within ``min_area`` (3 m, inclusive) of a registered location; otherwise
-       it is a collision and the ego location is registered. Its id is remembered only for
-       vehicles and pedestrians: CARLA's map objects all have id 0, which ``CollisionTest``
+       it is a collision and the ego location is registered. Its id is remembered except for
+       "layout" (map objects): CARLA's map objects all have id 0, which ``CollisionTest``
        never remembers, so layout hits are de-duplicated by the distance rule alone and do not
-       displace the vehicle or pedestrian met before.
+       displace the vehicle or pedestrian met before; a scenario's "static" prop is an actor
+       with an id, remembered as a vehicle's (its collision is still a layout one).
 
     As in CARLA, the *ego* location is registered and compared, not the contact point, so two
     contacts in the same step count once (the second is within 0 m of the first's location).
@@ -418,7 +477,7 @@ class CollisionMonitor:
                 continue
             self.registered.append((x, y))
             self.last_time = t
-            if key != COLLISIONS_LAYOUT:
+            if kind not in UNREMEMBERED_KINDS:
                 self.last_id = other_id
             self.count += 1
             message = (
@@ -596,7 +655,11 @@ class OutsideLanesMonitor:
     and on a *wrong lane* by the leaderboard's toggle (:meth:`_wrong_lane`): entering a lane
     from a junction against its direction (more than 120° off), or a lane change whose lane
     direction jumps by 150°-210° (toggles: going onto the opposite lane and coming back).
-    Junction interiors are never wrong. Either makes the step's route progress count as outside.
+    Junction interiors are never wrong. A SUMO node that only joins two roads
+    (``LanePosition.joins_roads``) is CARLA's plain road change, not a junction: the state
+    stands inside it, and the lane after it is judged against the lane before it: carrying the
+    same direction on (``continues``) resets the state, coming out on the other direction's
+    lanes toggles it. Either makes the step's route progress count as outside.
 
     The distances are the leaderboard's: an own index over the dense route, advanced over the
     next ``window`` (3) points whose ``dot(ego - point, direction) > 0``, adding the straight
@@ -610,9 +673,17 @@ class OutsideLanesMonitor:
     MAX_VEHICLE_ANGLE = 120.0  # degrees between the ego's yaw and the lane entered from a junction
     MAX_WAYPOINT_ANGLE = 150.0  # degrees of lane-direction change that toggles "wrong lane"
 
-    def __init__(self, route: RouteProgress, window: int = 3):
+    def __init__(
+        self,
+        route: RouteProgress,
+        window: int = 3,
+        continues: Callable[[str, str], bool] | None = None,
+    ):
         self._route = route  # shares the point and direction lists
         self._window = window
+        # Whether two lanes carry one direction on across a node that joins two roads (the map's
+        # answer); None: such nodes are judged by the lane directions' angle alone.
+        self._continues = continues
         self.index = 0
         self.total_m = 0.0
         self.outside_m = 0.0
@@ -621,6 +692,7 @@ class OutsideLanesMonitor:
         self.wrong_lane_active = False
         self._last_lane: str | None = None
         self._previous: LanePosition | None = None
+        self._through_join = False
 
     @property
     def percentage(self) -> float:
@@ -628,6 +700,11 @@ class OutsideLanesMonitor:
 
     def _wrong_lane(self, position: LanePosition, yaw: float) -> None:
         previous = self._previous or position  # the leaderboard starts from the ego's waypoint
+        if position.is_junction and position.joins_roads:
+            # CARLA's map has no junction at a mere change of road: the state stands, and the
+            # lane after the node is judged against the lane before it.
+            self._through_join = self._previous is not None and not previous.is_junction
+            return
         if position.is_junction:
             self.wrong_lane_active = False
         elif position.lane_id != self._last_lane:
@@ -635,6 +712,13 @@ class OutsideLanesMonitor:
                 angle = math.degrees(position.lane_yaw - yaw) % 360.0
                 limit = self.MAX_VEHICLE_ANGLE
                 self.wrong_lane_active = not (angle < limit or angle > 360.0 - limit)
+            elif self._through_join and self._continues is not None:
+                # A road change: the lane directions are continuous unless the ego came out on
+                # the other direction's lanes (CARLA: a 150-210 degree jump, which toggles).
+                if self._continues(previous.lane_id, position.lane_id):
+                    self.wrong_lane_active = False
+                else:
+                    self.wrong_lane_active = not self.wrong_lane_active
             else:
                 angle = math.degrees(previous.lane_yaw - position.lane_yaw) % 360.0
                 limit = self.MAX_WAYPOINT_ANGLE
@@ -642,6 +726,7 @@ class OutsideLanesMonitor:
                     self.wrong_lane_active = not self.wrong_lane_active
                 else:
                     self.wrong_lane_active = False
+        self._through_join = False
         self._last_lane = position.lane_id
         self._previous = position
 
@@ -787,6 +872,9 @@ class RouteCriteria:
     route's keypoints, :func:`scoring.keypoint_route_length`; default the dense length). The
     timeout uses the dense length: :func:`route_timeout_s`.
 
+    ``lanes_continue(lane_a, lane_b)``: the map's answer whether two lanes carry one direction on
+    across a node that only joins two roads (:class:`OutsideLanesMonitor`).
+
     Call :meth:`step` once per simulation step; when the env stops a route that no criterion
     ended, call :meth:`finish` for the end-of-route event; :meth:`record` gives the record.
     """
@@ -797,6 +885,7 @@ class RouteCriteria:
         cumulative: np.ndarray,
         route_length: float | None = None,
         config: CriteriaConfig | None = None,
+        lanes_continue: Callable[[str, str], bool] | None = None,
     ):
         self.config = config = config or CriteriaConfig()
         config.validate()
@@ -813,7 +902,9 @@ class RouteCriteria:
         )
         self.red_lights = RedLightMonitor()
         self.stop_signs = StopSignMonitor()
-        self.outside_lanes = OutsideLanesMonitor(self.progress, config.outside_window)
+        self.outside_lanes = OutsideLanesMonitor(
+            self.progress, config.outside_window, lanes_continue
+        )
         self.in_route = InRouteMonitor(
             self.progress,
             config.deviation_window,
@@ -859,7 +950,8 @@ class RouteCriteria:
             outside_lanes: the ego centre's :class:`LanePosition` (:func:`lane_position`), or
                 a bool saying whether it is outside its route lanes at this step.
             contacts: ``(other_id, kind, x, y)`` for every actor overlapping the ego at this step,
-                kind in ``"vehicle" | "pedestrian" | "layout"``, x/y the contact point.
+                kind in ``"vehicle" | "pedestrian" | "layout" | "static"``, x/y the contact
+                point.
             red_light_crossings: ``(light_id, lane_id, state_char, x, y)`` for each light whose
                 stop line the ego's tail crosses at this step (:class:`RedLightGeometry`).
             stop_violations: ``(stop_id, x, y)`` for each stop sign the env decided was run.

@@ -186,8 +186,10 @@ class CogTFEnv(RouteDrivingEnv):
     def _make_criteria(self, route: DenseRoute) -> crit.RouteCriteria:
         # The leaderboard's route length is the keypoint polyline (compute_route_length).
         keypoints = self._route_by_id[self.route_id].keypoints
+        network = self.network
         return crit.RouteCriteria(route.points, route.cumulative, config=self.config.criteria,
-                                  route_length=crit.keypoint_route_length(keypoints))  # fmt: skip
+                                  route_length=crit.keypoint_route_length(keypoints),
+                                  lanes_continue=lambda a, b: crit.lanes_continue(network, a, b))  # fmt: skip
 
     def _traffic_light_ahead(self) -> dict[str, Any]:
         route = self.route

@@ -46,7 +46,12 @@ from cogtf_bench.sensors.suite import SensorsConfig, SensorSuite, choose_weather
 from cogtf_bench.sensors.top_down import StaticObjects, TopDownScene, render_top_down
 from cogtf_bench.world.contact import CONTACT_RANGE
 from cogtf_bench.world.ego import EgoState, EgoVehicleConfig, KinematicBicycle
-from cogtf_bench.world.simulation import KIND_PEDESTRIAN, ActorSnapshot, SimulationError
+from cogtf_bench.world.simulation import (
+    KIND_PEDESTRIAN,
+    KIND_STATIC,
+    ActorSnapshot,
+    SimulationError,
+)
 
 INFRACTION_REWARD = -10.0
 EARLY_END_REWARD = -50.0
@@ -82,6 +87,10 @@ class RouteDefinitionLike(Protocol):
     """A route of a route set: only its id is read by the core."""
 
     id: str
+
+
+# An actor's kind -> the contact kind the criteria take (vehicles and bicycles: "vehicle").
+_CONTACT_KIND = {KIND_PEDESTRIAN: "pedestrian", KIND_STATIC: "static"}
 
 
 def validate_action(action: Any) -> tuple[float, float, float]:
@@ -426,7 +435,7 @@ class RouteDrivingEnv(gym.Env):
             for i in near:
                 other = tuple(boxes[i])
                 if boxes_overlap(box, other):
-                    kind = "pedestrian" if actors.kinds[i] == KIND_PEDESTRIAN else "vehicle"
+                    kind = _CONTACT_KIND.get(int(actors.kinds[i]), "vehicle")
                     contacts.append((actors.ids[i], kind, float(other[0]), float(other[1])))
         objects = self._static_objects()
         for index in objects.overlapping(box):

@@ -20,7 +20,8 @@ import numpy as np
 from cogtf_bench.agent_api import Agent, validate_sensors
 from cogtf_bench.control.pure_pursuit import PurePursuitAgent
 from cogtf_bench.env import CogTFEnv
-from cogtf_bench.scoring import STATUS_AGENT_CRASHED
+from cogtf_bench.env_core import validate_action
+from cogtf_bench.scoring import STATUS_AGENT_CRASHED, STATUS_SIMULATION_CRASHED
 
 
 @dataclass
@@ -30,8 +31,10 @@ class EpisodeResult:
     ``agent_seconds``: wall time spent in the agent's ``run_step`` over every step (s);
     ``inferred_seconds``, ``inferred_steps``: the same over the steps whose ``run_step``
     computed its action (``Agent.last_step_inferred``; every step for most agents). ``error``:
-    the traceback of an agent crash (``catch_agent_errors``; then ``agent_crashed``) or the
-    environment's ``info["error"]``.
+    the traceback of an agent crash (``catch_agent_errors``; then ``agent_crashed``), of an
+    exception out of the environment's ``step`` (then ``simulation_crashed``) or the
+    environment's ``info["error"]`` (a :class:`~cogtf_bench.world.actors.SimulationError` it
+    recorded itself, also ``simulation_crashed``).
     """
 
     record: dict[str, Any]
@@ -43,6 +46,7 @@ class EpisodeResult:
     agent_crashed: bool = False
     inferred_seconds: float = 0.0
     inferred_steps: int = 0
+    simulation_crashed: bool = False
 
     @property
     def inference_ms(self) -> float:
@@ -135,10 +139,14 @@ def run_episode(
     ``max_seconds`` simulated seconds have passed; ``weather`` overrides the environment's for
     this episode; ``hooks`` run every step, in order.
 
-    With ``catch_agent_errors`` an exception of the agent's ``setup``/``run_step`` (or of the
-    step it commanded) ends the episode as "Failed - Agent crashed", keeping the scores reached,
-    and the crashed agent is not destroyed (its owner drops it); otherwise it propagates. An
-    exception of ``reset`` always propagates.
+    With ``catch_agent_errors`` a crash ends the episode with a status, keeping the scores
+    reached (the leaderboard's ``AgentError`` vs any other exception): an exception of the
+    agent's ``setup``, ``run_step`` or ``reads_next_observation``, or an action that is not
+    three finite numbers, is "Failed - Agent crashed" (the crashed agent is not destroyed: its
+    owner drops it); an exception out of the environment's ``step`` (SUMO, the world, the
+    criteria) is "Failed - Simulation crashed" (``simulation_crashed``: the environment must not
+    be reused). Otherwise both propagate, and so does an exception of a hook (the driver's own
+    code) or of ``reset`` (always: the route could not start).
     """
     keys = validate_sensors(agent)
     core = env.unwrapped
@@ -151,41 +159,67 @@ def run_episode(
     events: list[dict[str, Any]] = []
     crashed = False
     try:
-        agent.setup(env.route)
+        _guard(agent.setup, AgentCrash, env.route)
         while True:
             for hook in hooks:
                 hook.before_step(steps, observation, info)
             seen = {key: observation[key] for key in keys}
             start = time.perf_counter()
-            action = agent.run_step(seen, info["privileged"] if agent.privileged else None)
+            action = _guard(agent.run_step, AgentCrash, seen,
+                            info["privileged"] if agent.privileged else None)  # fmt: skip
             timing.add(agent, time.perf_counter() - start)
-            action = np.asarray(action, dtype=np.float64)
+            action = np.asarray(_guard(_checked_action, AgentCrash, action), dtype=np.float64)
             for hook in hooks:
                 action = hook.on_action(steps, observation, info, action)
-            if skippable and not agent.reads_next_observation():
+            if skippable and not _guard(agent.reads_next_observation, AgentCrash):
                 core.reuse_sensors_next_step()  # frames nobody reads are not rendered
-            observation, _, terminated, truncated, info = env.step(action)
+            observation, _, terminated, truncated, info = _guard(env.step, WorldCrash, action)
             steps += 1
             events.extend(info["events"])
             if terminated or truncated:
                 record = info["route_record"]
                 return EpisodeResult(record, steps, events, info, error=info.get("error"),
-                                     **timing.fields())  # fmt: skip
+                                     simulation_crashed="error" in info, **timing.fields())  # fmt: skip
             if (max_steps is not None and steps >= max_steps) or (
                 max_seconds is not None and info["time"] >= max_seconds
             ):
                 return EpisodeResult(env.current_record(), steps, events, info, **timing.fields())
-    except Exception:
+    except (AgentCrash, WorldCrash) as crash:
         if not catch_agent_errors:
-            raise
-        crashed = True
-        record = env.current_record(status_override=STATUS_AGENT_CRASHED)
-        error = traceback.format_exc(limit=5)
-        return EpisodeResult(record, steps, events, info, error=error, agent_crashed=True,
-                             **timing.fields())  # fmt: skip
+            raise crash.__cause__ from None
+        agent_side = isinstance(crash, AgentCrash)
+        crashed = agent_side
+        status = STATUS_AGENT_CRASHED if agent_side else STATUS_SIMULATION_CRASHED
+        record = env.current_record(status_override=status)
+        error = "".join(traceback.format_exception(crash.__cause__, limit=5))
+        return EpisodeResult(record, steps, events, info, error=error, agent_crashed=agent_side,
+                             simulation_crashed=not agent_side, **timing.fields())  # fmt: skip
     finally:
         if not crashed:
             agent.destroy()
+
+
+class AgentCrash(Exception):
+    """An exception of the agent (its ``__cause__``), told apart from the environment's."""
+
+
+class WorldCrash(Exception):
+    """An exception out of the environment's ``step`` (its ``__cause__``)."""
+
+
+def _guard(call, wrapper: type[Exception], *args):
+    """``call(*args)``, with an exception it raises wrapped in ``wrapper`` (kept as cause)."""
+    try:
+        return call(*args)
+    except Exception as error:
+        raise wrapper() from error
+
+
+def _checked_action(action: Any) -> Any:
+    """The agent's action, if it is one the environment accepts (ValueError otherwise: the
+    agent's fault, so it is raised on the agent's side of the step)."""
+    validate_action(action)
+    return action
 
 
 def drive_route(

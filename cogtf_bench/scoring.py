@@ -363,6 +363,13 @@ def _sort_key(record: Mapping[str, Any]) -> tuple:
     return (record["index"], str(record["route_id"]))
 
 
+def counted_records(records: Iterable[Mapping[str, Any]]) -> int:
+    """The checkpoint's ``progress[0]``: the records whose simulation did not crash (the
+    leaderboard's ``RouteIndexer`` does not move past a route whose simulation crashed, so a
+    resumed run runs it again)."""
+    return sum(r["status"] != STATUS_SIMULATION_CRASHED for r in records)
+
+
 def build_results(
     records: Iterable[Mapping[str, Any]],
     total: int,
@@ -372,14 +379,19 @@ def build_results(
     """The full checkpoint JSON for ``records`` out of ``total`` planned route runs.
 
     Records are sorted by index. ``entry_status`` defaults, once every planned run has a record,
-    to ``save_global_record``'s: "Finished with agent errors" when a route status names the agent
-    (any "Failed - Agent ..."), else "Finished"; before that "Started". Pass "Crashed" when the
-    evaluation itself died. ``eligible`` is true for the two finished states, as there.
+    to ``save_global_record``'s: "Finished with missing data" when a route's simulation crashed
+    (``progress[0]`` does not count it: :func:`counted_records`), else "Finished with agent
+    errors" when a route status names the agent (any "Failed - Agent ..."), else "Finished";
+    before that "Started". Pass "Crashed" when the evaluation itself died. ``eligible`` is true
+    for "Finished" and "Finished with agent errors", as there.
     """
     records = sorted((dict(r) for r in records), key=_sort_key)
+    counted = counted_records(records)
     if entry_status is None:
         if len(records) < total:
             entry_status = "Started"
+        elif counted < total:
+            entry_status = "Finished with missing data"
         elif any("Agent" in str(r["status"]) for r in records):
             entry_status = "Finished with agent errors"
         else:
@@ -390,7 +402,7 @@ def build_results(
         )
     results = empty_results(total, sensors)
     results["_checkpoint"]["records"] = records
-    results["_checkpoint"]["progress"] = [len(records), int(total)]
+    results["_checkpoint"]["progress"] = [counted, int(total)]
     if records:
         g = global_record(records)
         results["_checkpoint"]["global_record"] = g

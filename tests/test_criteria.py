@@ -508,3 +508,47 @@ def test_record_mid_route_is_a_snapshot():
     final = crit.finish()  # 5 m of 40 m: 12.5 %, issued once at the end
     assert [e.value for e in final] == [pytest.approx(12.5)]
     assert crit.record("r", 0, t, 0.2)["infractions"]["outside_route_lanes"] == [final[0].message]
+
+
+def test_a_static_prop_is_a_layout_collision_remembered_by_its_id():
+    # CARLA's S3 blocker is a static.prop.* actor: a layout collision (0.65), with an id of its
+    # own, so staying in contact with it does not count again once the ego has moved 3 m on.
+    mon = C.CollisionMonitor()
+    first = mon.step(1.0, 0.0, 0.0, [("scenario_parked1", "static", 1.0, 0.0)])
+    assert [e.kind for e in first] == ["collisions_layout"]
+    assert "type=static and id=scenario_parked1" in first[0].message
+    assert mon.step(2.0, 3.5, 0.0, [("scenario_parked1", "static", 4.0, 0.0)]) == []
+    # A map object (id 0 in CARLA) is not remembered: the same pole 3.5 m on counts again.
+    mon = C.CollisionMonitor()
+    mon.step(1.0, 0.0, 0.0, [("pole", "layout", 1.0, 0.0)])
+    assert len(mon.step(2.0, 3.5, 0.0, [("pole", "layout", 4.0, 0.0)])) == 1
+
+
+def run_lanes(plan, continues=None):
+    """Wrong-lane flags of an ego heading east at 1 m per step through ``plan``."""
+    mon = C.OutsideLanesMonitor(straight(100).progress, continues=continues)
+    wrong = []
+    for k, position in enumerate(plan):
+        mon.step(k + 0.5, 0.0, 0.0, position, 1.0)
+        wrong.append(mon.wrong_lane_active)
+    return wrong
+
+
+def test_a_node_joining_two_roads_is_a_plain_road_change_for_the_wrong_lane_rule():
+    # Wrong-way on the opposite lane -a_0 (toggled on), through a node that only joins road a to
+    # road b, out on -b_0, which carries -a_0's direction on: CARLA resets at a road change
+    # (the waypoints' directions are continuous), where a junction would keep it wrong (the
+    # ego heads 180 deg against -b_0).
+    join = C.LanePosition("", True, 0.0, False, joins_roads=True)
+    continues = {("-a_0", "-b_0"), ("a_0", "b_0")}.__contains__
+    plan = [lane("a_0", 0)] * 2 + [lane("-a_0", 180)] * 2 + [join] * 2 + [lane("-b_0", 180)] * 2
+    assert run_lanes(plan, lambda p, q: continues((p, q))) == [False] * 2 + [True] * 4 + [False] * 2
+    real_junction = [lane("", 0, junction=True)] * 2
+    plan = [lane("a_0", 0)] * 2 + [lane("-a_0", 180)] * 2 + real_junction + [lane("-b_0", 180)] * 2
+    assert (
+        run_lanes(plan, lambda p, q: continues((p, q)))
+        == [False] * 2 + [True] * 2 + [False] * 2 + [True] * 2
+    )
+    # Coming out of the node on the other direction's lanes toggles, as a 180 deg jump does.
+    plan = [lane("a_0", 0)] * 2 + [join] * 2 + [lane("-b_0", 180)] * 2
+    assert run_lanes(plan, lambda p, q: continues((p, q))) == [False] * 4 + [True] * 2

@@ -93,6 +93,43 @@ def test_agent_crash_becomes_a_status_only_when_asked(env):
     assert agent.destroyed
 
 
+def test_an_exception_out_of_the_environment_step_is_a_simulation_crash(env, monkeypatch):
+    # Not a SimulationError the env records itself: e.g. SUMO's own exception types, or a bug in
+    # the world or criteria code. The agent did nothing wrong: "Failed - Simulation crashed".
+    calls = {"n": 0}
+    advance = type(env)._advance_world
+
+    def flaky(self):
+        calls["n"] += 1
+        if calls["n"] > 40:
+            raise KeyError("lost lane 'e3_0'")
+        return advance(self)
+
+    monkeypatch.setattr(type(env), "_advance_world", flaky)
+    agent = CrashAt(10_000, env.config.ego)
+    result = run_episode(env, agent, "0", seed=0, catch_agent_errors=True)
+    assert result.simulation_crashed and not result.agent_crashed and result.steps == 40
+    assert result.record["status"] == scoring.STATUS_SIMULATION_CRASHED
+    assert "lost lane" in result.error and result.record["scores"]["score_route"] > 0
+    assert agent.destroyed  # the agent is fine: it is released as after any route
+    monkeypatch.undo()
+    with pytest.raises(KeyError):  # without catch_agent_errors it propagates as raised
+        monkeypatch.setattr(type(env), "_advance_world", lambda self: {}["x"])
+        run_episode(env, PurePursuitAgent(env.config.ego), "0", seed=0)
+
+
+class BadAction(PurePursuitAgent):
+    def run_step(self, observation, privileged=None):
+        return np.array([0.0, np.nan, 0.0])
+
+
+def test_an_action_the_environment_refuses_is_the_agents_crash(env):
+    result = run_episode(env, BadAction(env.config.ego), "0", seed=0, catch_agent_errors=True)
+    assert result.agent_crashed and not result.simulation_crashed and result.steps == 0
+    assert result.record["status"] == scoring.STATUS_AGENT_CRASHED
+    assert "non-finite" in result.error or "finite" in result.error
+
+
 def test_worker_resource_is_reused_per_key_and_closed_on_change():
     closed: list[str] = []
     try:

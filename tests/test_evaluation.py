@@ -185,3 +185,54 @@ def test_unknown_routes_and_agents_are_named(tmp_path):
         runner.evaluate("pure_pursuit", tmp_path / "x.json", routes=["nope"], log=lambda *_: None)
     with pytest.raises(Exception, match="available in agents/"):
         runner.evaluate("no_such_agent", tmp_path / "x.json", log=lambda *_: None)
+
+
+def test_an_environment_failure_is_a_simulation_crash_and_runs_again_on_resume(
+    tmp_path, monkeypatch
+):
+    import gymnasium
+
+    out = tmp_path / "pp.json"
+    make = gymnasium.make
+
+    def no_sumo(*args, **kwargs):
+        raise OSError("sumo: cannot open the net")
+
+    monkeypatch.setattr(gymnasium, "make", no_sumo)
+    runner.close_worker()
+    results = runner.evaluate(
+        "pure_pursuit", out, routes=["0", "1"], env_overrides=QUIET, log=lambda *_: None
+    )
+    records = results["_checkpoint"]["records"]
+    # The agent was built: the environment failed, not the agent's setup.
+    assert [r["status"] for r in records] == ["Failed - Simulation crashed"] * 2
+    assert all("cannot open the net" in r["error"] for r in records)
+    # The leaderboard's RouteIndexer does not count them: missing data, not eligible.
+    assert results["entry_status"] == "Finished with missing data"
+    assert results["_checkpoint"]["progress"] == [0, 2] and results["eligible"] is False
+
+    monkeypatch.setattr(gymnasium, "make", make)
+    again = runner.evaluate(
+        "pure_pursuit", out, routes=["0", "1"], env_overrides=QUIET, log=lambda *_: None
+    )
+    records = again["_checkpoint"]["records"]
+    assert [r["route_id"] for r in records] == ["0", "1"]  # replaced, not added
+    assert [r["status"] for r in records] == ["Completed"] * 2
+    assert again["entry_status"] == "Finished" and again["_checkpoint"]["progress"] == [2, 2]
+    # save_sensors: the agent's sensors in the leaderboard's icons (pure pursuit: speed + ground
+    # truth), written by the first run that built the agent and environment.
+    assert again["sensors"] == ["carla_speedometer", "privileged"]
+    assert all("_sensors" not in r for r in records)
+
+
+def test_sensors_are_the_leaderboard_icons_of_the_declared_keys():
+    from cogtf_bench.agent_api import Agent, sensor_icons
+
+    class Fusion(Agent):
+        sensors = ("rgb", "lidar", "speed", "target_point", "command")
+
+        def run_step(self, observation, privileged=None):
+            return None
+
+    assert sensor_icons(Fusion()) == ["carla_camera", "carla_lidar", "carla_speedometer",
+                                      "carla_gnss", "carla_imu"]  # fmt: skip

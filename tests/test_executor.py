@@ -176,7 +176,9 @@ def test_a_route_whose_worker_dies_twice_is_a_simulation_crash(
     records = results["_checkpoint"]["records"]
     assert [r["status"] for r in records] == [scoring.STATUS_SIMULATION_CRASHED] * 2
     assert all("worker lost twice" in r["error"] for r in records)
-    assert results["_checkpoint"]["progress"] == [2, 2]  # recorded: a rerun does not redo them
+    # Recorded, but as the leaderboard's RouteIndexer not counted: a rerun runs them again.
+    assert results["_checkpoint"]["progress"] == [0, 2]
+    assert results["entry_status"] == "Finished with missing data"
     assert scoring.load_results(out)["_checkpoint"]["records"] == records
 
 

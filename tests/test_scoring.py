@@ -204,6 +204,20 @@ def test_checkpoint_layout_progress_and_entry_status():
         S.build_results(records, total=3, entry_status="Done")
 
 
+def test_a_route_whose_simulation_crashed_is_missing_data_until_it_is_run_again():
+    # save_global_record: the RouteIndexer's progress does not pass a simulation crash, so the
+    # finished entry is "Finished with missing data" (not eligible) until a resume reruns it.
+    records = [record(0, 100.0, status="Completed"), record(1, 30.0, status="Completed")]
+    crashed = record(2, 40.0, status="Failed - Simulation crashed")
+    results = S.build_results(records + [crashed], total=3)
+    assert results["_checkpoint"]["progress"] == [2, 3]
+    assert results["entry_status"] == "Finished with missing data"
+    assert results["eligible"] is False
+    S.merge_record(results, record(2, 100.0, status="Completed"))  # the rerun replaces it
+    assert results["_checkpoint"]["progress"] == [3, 3]
+    assert results["entry_status"] == "Finished" and results["eligible"] is True
+
+
 def test_merge_record_replaces_same_route_and_index():
     results = S.build_results([record(0, 20.0), record(1, 40.0)], total=3)
     S.merge_record(results, record(0, 100.0, status="Completed"))

@@ -101,6 +101,23 @@ def test_a_vehicle_ahead_is_reported_where_it_stands_and_hit_once(env):
     assert "blocker" in record["infractions"]["collisions_vehicle"][0]
 
 
+def test_the_s3_blocker_is_a_static_prop_hit_as_layout(env):
+    # CARLA's S3 (DynamicObjectCrossing) hides the walker behind a static.prop actor: a hit is a
+    # layout collision (0.65), counted once while the ego pushes against it.
+    env.reset(seed=0)
+    env.scenarios._add_parked({"x": 175.0, "y": LANE_Y, "yaw": 0.0})
+    _, _, _, _, info = env.step(np.zeros(3, np.float32))
+    actors = info["privileged"]["actors"]
+    assert "scenario_parked1" in actors.ids  # seen, drawn and avoided as the car it looks like
+    hold(env, [0.0, 0.6, 0.0], 200)
+    record = env.current_record()
+    assert record["infractions"]["collisions_vehicle"] == [], record["infractions"]
+    assert len(record["infractions"]["collisions_layout"]) == 1, record["infractions"]
+    assert "type=static and id=scenario_parked1" in record["infractions"]["collisions_layout"][0]
+    assert record["scores"]["score_penalty"] == pytest.approx(0.65)
+    assert env.ego.x < 175.0  # it stopped the car
+
+
 def test_hitting_a_pedestrian_on_the_road(env):
     env.reset(seed=0)
     api = env.sim.api

@@ -5,9 +5,15 @@ default; one SUMO per worker). Repetition r uses traffic seed ``seed + r``. Afte
 route the results file (the leaderboard 1.0 checkpoint JSON, cogtf_bench/scoring.py) is
 rewritten atomically, so a rerun resumes from it, skipping what is recorded; a file of another
 agent or route selection is refused, never overwritten. A route whose simulation crashes is
-recorded as "Failed - Simulation crashed", one whose agent raises as "Failed - Agent crashed"
-(both keep the route completion reached, as the leaderboard), one whose agent cannot be built as
-"Failed - Agent couldn't be set up" (R = 0), and the run goes on. Bad input (a learned agent
+recorded as "Failed - Simulation crashed" (an exception of the environment: it could not be
+built or reset, or its step raised), one whose agent raises as "Failed - Agent crashed" (both keep
+the route completion reached, as the leaderboard), one whose agent cannot be built as
+"Failed - Agent couldn't be set up" (R = 0), and the run goes on. As the leaderboard's
+``RouteIndexer`` (whose progress does not pass a route whose simulation crashed), a rerun runs
+the simulation-crashed routes again and replaces their records; until then the finished entry is
+"Finished with missing data". The results file's ``sensors`` is the agent's sensor list in the
+leaderboard's icons (:func:`cogtf_bench.agent_api.sensor_icons`), written by the first route run
+that built the agent. Bad input (a learned agent
 without a usable checkpoint of its own row, a results file that cannot be resumed) fails before
 any route runs, with a :class:`~cogtf_bench.configuration.ConfigError` or
 :class:`~cogtf_bench.scoring.ResultsError` naming the fix.
@@ -31,7 +37,7 @@ from pathlib import Path
 from typing import Any
 
 from cogtf_bench import scoring
-from cogtf_bench.agent_api import validate_sensors
+from cogtf_bench.agent_api import sensor_icons, validate_sensors
 from cogtf_bench.agent_config import MODEL_AGENT_CLASS, AgentSpec, build_agent, load_agent_spec
 from cogtf_bench.configuration import ConfigError
 from cogtf_bench.episode import run_episode
@@ -42,6 +48,7 @@ from cogtf_bench.progress import eta
 from cogtf_bench.workers import release_worker_resource, worker_resource
 
 SENSOR_OBSERVATIONS = ("rgb", "lidar")  # what the env renders per step when an agent reads it
+SENSORS_FIELD = "_sensors"  # a worker's record carries the agent's sensor icons under this key
 
 
 @dataclass(frozen=True)
@@ -69,6 +76,10 @@ def _worker_env_and_agent(job: EvaluationJob):
     return worker_resource(key, lambda: _build_env_and_agent(job), lambda held: held[0].close())
 
 
+class EnvironmentBuildError(Exception):
+    """The environment of a job could not be built (its ``__cause__``); the agent was."""
+
+
 def _build_env_and_agent(job: EvaluationJob):
     import gymnasium
 
@@ -82,8 +93,10 @@ def _build_env_and_agent(job: EvaluationJob):
         "sensors": {"observations": sensors},
         **dict(job.env_overrides),
     }
-    # Through the registry, so every backend (SUMO towns, highway-env) builds the same way.
-    env = gymnasium.make(job.env_id, config=overrides).unwrapped
+    try:  # through the registry, so every backend (SUMO towns, highway-env) builds the same way
+        env = gymnasium.make(job.env_id, config=overrides).unwrapped
+    except Exception as error:
+        raise EnvironmentBuildError() from error
     return env, agent, spec
 
 
@@ -96,7 +109,12 @@ def evaluate_route(job: EvaluationJob) -> dict[str, Any]:
     """Run one job; always returns a record (crashes are recorded, not raised)."""
     try:
         env, agent, spec = _worker_env_and_agent(job)
-    except Exception as error:  # the agent or env could not even be built
+    except EnvironmentBuildError as error:  # the environment's failure, not the agent's
+        cause = error.__cause__
+        return _failed_record(
+            job, scoring.STATUS_SIMULATION_CRASHED, f"{type(cause).__name__}: {cause}"
+        )
+    except Exception as error:  # the agent could not be built
         return _failed_record(job, scoring.STATUS_AGENT_SETUP, f"{type(error).__name__}: {error}")
     wall = time.perf_counter()
     try:
@@ -107,8 +125,8 @@ def evaluate_route(job: EvaluationJob) -> dict[str, Any]:
         return _failed_record(
             job, scoring.STATUS_SIMULATION_CRASHED, f"{type(error).__name__}: {error}"
         )
-    if result.agent_crashed:
-        close_worker()  # a crashed agent may have left the env mid-episode: start clean
+    if result.agent_crashed or result.simulation_crashed:
+        close_worker()  # a crashed agent or world may have left the env mid-episode: start clean
     record = dict(result.record)
     record.update(_extras(job, spec.name if spec else job.agent))
     record["index"] = job.index
@@ -120,6 +138,7 @@ def evaluate_route(job: EvaluationJob) -> dict[str, Any]:
     record["red_lights_per_km"] = len(record["infractions"]["red_light"]) / km if km > 0 else 0.0
     if result.error:
         record["error"] = result.error
+    record[SENSORS_FIELD] = sensor_icons(agent)  # taken out of the record by the main process
     return record
 
 
@@ -304,7 +323,11 @@ def evaluate_many(
         check_checkpoint(spec, task.checkpoint)
         out = Path(task.out)
         results = _resumable_results(out, spec, route_set, jobs)
-        done = {(r["route_id"], r.get("repetition", 0)) for r in results["_checkpoint"]["records"]}
+        done = {
+            (r["route_id"], r.get("repetition", 0))
+            for r in results["_checkpoint"]["records"]
+            if r["status"] != scoring.STATUS_SIMULATION_CRASHED  # run again, as the leaderboard
+        }
         todo = [job for job in jobs if (job.route_id, job.repetition) not in done]
         log(
             f"evaluate {spec.name} on {route_set}: {len(jobs)} route runs, {len(jobs) - len(todo)} already in {out}"
@@ -323,6 +346,9 @@ def evaluate_many(
         try:
             for done, (job, record) in enumerate(runs, start=1):
                 spec, out, results, _ = states[job.task]
+                sensors = record.pop(SENSORS_FIELD, None)
+                if sensors is not None and not results.get("sensors"):
+                    results["sensors"] = sensors  # save_sensors: the first agent built sets it
                 scoring.merge_record(results, record)
                 scoring.save_results(out, results)
                 s = record["scores"]

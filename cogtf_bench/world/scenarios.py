@@ -22,7 +22,7 @@ from typing import Any
 import numpy as np
 
 from cogtf_bench.world.road_network import RoadNetwork
-from cogtf_bench.world.simulation import HIDDEN_PREFIX, KIND_VEHICLE, ActorSnapshot, SumoSimulation
+from cogtf_bench.world.simulation import HIDDEN_PREFIX, KIND_STATIC, ActorSnapshot, SumoSimulation
 
 # SUMO speed mode 7 + 32: keep safe gaps and physical limits but ignore right of way and red
 # lights, also inside the junction (without bit 32 an S7 runner turning into the ego's exit
@@ -204,7 +204,8 @@ class ScenarioPlayer:
         self.active.append(vid)
 
     def _add_parked(self, parked: dict[str, Any]) -> None:
-        """A parked car as a static prop. SUMO does not get a moved vehicle for it: a
+        """A parked car as a static prop (``KIND_STATIC``: hitting it is a layout collision, as
+        CARLA's S3 blocker is a static prop, ``static.prop.vendingmachine``). SUMO does not get a moved vehicle for it: a
         remote-controlled vehicle on the same lane as the (remote-controlled) ego corrupts
         SUMO's vehicle order on that lane, and followers then stop seeing the ego. Where the car
         stands on a lane, a SUMO vehicle halted at that spot keeps traffic from driving through
@@ -212,7 +213,7 @@ class ScenarioPlayer:
         x, y, yaw = float(parked["x"]), float(parked["y"]), float(parked["yaw"])
         length, width = float(parked.get("length", 4.6)), float(parked.get("width", 1.9))
         prop_id = self._new_id("parked")
-        row = (x, y, yaw, 0.5 * length, 0.5 * width, 0.0, 1.5, KIND_VEHICLE)
+        row = (x, y, yaw, 0.5 * length, 0.5 * width, 0.0, 1.5, KIND_STATIC)
         self._props.append((prop_id, row))
         self.active.append(prop_id)
         if self.network is None:

@@ -30,6 +30,9 @@ Backend = Literal["libsumo", "traci"]
 KIND_VEHICLE = 0
 KIND_PEDESTRIAN = 1
 KIND_BICYCLE = 2  # a vehicle for the leaderboard's collision categories
+# A scenario's static prop (S3's blocker): drawn, hit and avoided as the car it looks like, but a
+# collision with it is a layout one, as with CARLA's static.prop.* actors.
+KIND_STATIC = 3
 
 _VAR_POSITION = tc.VAR_POSITION
 _VAR_ANGLE = tc.VAR_ANGLE
