@@ -5,6 +5,7 @@ and a trained checkpoint driving through the ModelAgent. Quick sizes, a few step
 from __future__ import annotations
 
 import csv
+import dataclasses
 import json
 from dataclasses import replace
 
@@ -208,11 +209,96 @@ def test_training_config_errors_name_the_key(tmp_path):
             train("transfuser", tmp_path, tmp_path / "run", device="cuda", training_config=TINY)
 
 
+def _scene(rng, obstacle: bool) -> np.ndarray:
+    """A 256 x 256 camera frame: grey road under a sky with noise; with ``obstacle`` a red box
+    (a car's back) of random size on the road ahead."""
+    rgb = np.empty((256, 256, 3), np.uint8)
+    rgb[:128] = (150, 180, 220)
+    rgb[128:] = (90, 90, 90)
+    rgb = np.clip(rgb + rng.normal(0, 12, rgb.shape), 0, 255).astype(np.uint8)
+    if obstacle:
+        half = int(rng.integers(28, 56))
+        cx, cy = 128 + int(rng.integers(-20, 21)), 150 + int(rng.integers(-10, 11))
+        rgb[cy - half : cy + half // 2, cx - half : cx + half] = (200, 30, 30)
+    return rgb
+
+
+GO = np.array([[2.0, 0.0], [4.0, 0.0], [6.0, 0.0], [8.0, 0.0]], np.float32)  # 4 m/s ahead
+STOP = np.zeros((4, 2), np.float32)  # standing where it is
+
+
+def _stop_or_go_checkpoint(path, steps=150):
+    """A tiny AIM trained by its own loss on constructed frames: a red box ahead -> standing
+    waypoints, a clear road -> 4 m/s straight on; written as a trainer checkpoint."""
+    import cv2
+
+    from cogtf_bench.models.aim import AIMConfig
+
+    torch.manual_seed(0)
+    rng = np.random.default_rng(0)
+    config = AIMConfig(image_size=64, image_backbone="resnet18", width_mult=0.25, gru_hidden=32)
+    model = build_model(config)
+    optimiser = torch.optim.Adam(model.parameters(), lr=2e-3)
+    for _ in range(steps):
+        blocked = rng.random(16) < 0.5
+        frames = [
+            cv2.resize(_scene(rng, b), (64, 64), interpolation=cv2.INTER_AREA) for b in blocked
+        ]
+        image = torch.from_numpy(np.stack(frames).transpose(0, 3, 1, 2).copy()).float()
+        target_point = torch.tensor([[20.0, 0.0]]).repeat(16, 1) + torch.randn(16, 2)
+        waypoints = torch.from_numpy(np.stack([STOP if b else GO for b in blocked]))
+        loss = model.loss(model(image=image, target_point=target_point), {"waypoints": waypoints})
+        optimiser.zero_grad()
+        loss["loss"].backward()
+        optimiser.step()
+    torch.save({"model": model.state_dict(), "model_config": dataclasses.asdict(config)}, path)
+    return path
+
+
+def _drive(agent, rng, obstacle: bool, speed: float, steps: int = 40):
+    """Closed loop on the ego's kinematic bicycle: the agent's controls over ``steps`` steps of
+    0.05 s from ``speed`` m/s, the frame showing (or not) the obstacle; (metres, final speed)."""
+    from cogtf_bench.world.ego import EgoState, KinematicBicycle
+
+    bicycle, ego = KinematicBicycle(), EgoState(0.0, 0.0, 0.0)
+    ego.speed = speed
+    agent.setup(None)
+    controls = []
+    for _ in range(steps):
+        observation = {"rgb": _scene(rng, obstacle), "speed": np.array([ego.speed], np.float32),
+                       "target_point": np.array([20.0, 0.0], np.float32), "command": 3}  # fmt: skip
+        controls.append(agent.run_step(observation))
+        bicycle.step(ego, *controls[-1], 0.05)
+    return ego.x, ego.speed, np.array(controls)
+
+
+def test_a_checkpoint_trained_to_stop_for_an_obstacle_brakes_and_on_a_clear_road_drives(tmp_path):
+    path = _stop_or_go_checkpoint(tmp_path / "stop_or_go.pt")
+    agent = ModelAgent(checkpoint=path)
+    rng = np.random.default_rng(1)  # frames the model was not trained on
+    # A red box ahead at 5 m/s: it brakes from the first step and comes to a standstill.
+    metres, speed, controls = _drive(agent, rng, obstacle=True, speed=5.0)
+    assert controls[0][2] == 1.0 and controls[0][1] == 0.0
+    assert speed < 0.5 and metres < 5.0
+    # The clear road from a standstill: throttle, no brake, and it drives off at about 4 m/s.
+    metres, speed, controls = _drive(agent, rng, obstacle=False, speed=0.0)
+    assert controls[0][1] > 0.0 and controls[0][2] == 0.0
+    assert 2.0 < speed < 6.0 and metres > 2.0
+    # The checkpoint alone determines the action: a second agent loaded from it acts the same.
+    observation = {"rgb": _scene(rng, True), "speed": np.array([3.0], np.float32),
+                   "target_point": np.array([20.0, 0.0], np.float32), "command": 3}  # fmt: skip
+    again = ModelAgent(checkpoint=path)
+    agent.setup(None)
+    np.testing.assert_array_equal(again.run_step(observation), agent.run_step(observation))
+
+
 @pytest.mark.slow
-@pytest.mark.parametrize("run", ["transfuser", "cogtf", "cilrs"])
-def test_model_agent_drives_from_a_trained_checkpoint(run, runs, transfuser_run, data_root, ss_aux):
+@pytest.mark.parametrize("run", ["cogtf", "cilrs"])
+def test_model_agent_loads_a_trained_checkpoint_of_each_architecture(run, runs, data_root, ss_aux):
+    # Loading only (the fused auxiliary networks, CILRS's direct control): what a checkpoint
+    # makes the agent do is the stop-or-go test's above.
     path = runs / run / "last.pt"
-    if not path.is_file():  # transfuser comes from its fixture, cogtf from the fusion test
+    if not path.is_file():  # cogtf comes from the fusion test
         train(run, data_root, runs / run, device="cpu", training_config=TINY,
               aux_dir=runs / "aux", **QUIET)  # fmt: skip
     agent = ModelAgent(checkpoint=path)
@@ -227,10 +313,7 @@ def test_model_agent_drives_from_a_trained_checkpoint(run, runs, transfuser_run,
     action = agent.run_step(observation)
     assert action.shape == (3,)
     assert -1 <= action[0] <= 1 and 0 <= action[1] <= 1 and 0 <= action[2] <= 1
-    # The checkpoint alone determines the action: a second agent loaded from it (eval mode, the
-    # same weights, a fresh controller) acts identically.
-    again = ModelAgent(checkpoint=path)
-    np.testing.assert_array_equal(again.run_step(observation), action)
+    np.testing.assert_array_equal(ModelAgent(checkpoint=path).run_step(observation), action)
 
 
 def test_in_memory_dataset_gives_the_same_samples(data_root):
