@@ -25,37 +25,46 @@ Frames and units: world frame x/y in metres (docs/conventions.md), time in simul
 the route started, speed in m/s. Messages use the leaderboard's wording, coordinates rounded to
 3 decimals, z always 0.0 (the stand-in towns are flat).
 
-:class:`RedLightGeometry` and :func:`lane_position` compute, from the SUMO road network, the facts
-CARLA's map queries give those criteria. Where this file departs from scenario_runner the
-docstring says so; docs/conventions.md lists every departure with its reason. The monitors'
-per-step path uses plain floats and lists (no numpy).
+The rules are pure: no simulator and no road network is read here. The facts CARLA's map queries
+give those criteria (where the ego is on the road network, which stop lines its tail crosses,
+whether two lanes carry one direction on) come through the small
+:class:`~cogtf_bench.world.route_map.RouteMap` interface, answered for the SUMO towns by
+:class:`~cogtf_bench.world.sumo_route_map.SumoRouteMap` and in the tests by fake maps. The
+infraction keys are declared in :mod:`cogtf_bench.infractions`. Where this file departs from
+scenario_runner the docstring says so; docs/conventions.md lists every departure with its
+reason. The monitors' per-step path uses plain floats and lists (no numpy).
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
-import cv2
 import numpy as np
 
 from cogtf_bench import scoring
 from cogtf_bench.configuration import ConfigError
-from cogtf_bench.geometry import segments_intersect
-from cogtf_bench.world.road_network import JUNCTION, RoadNetwork
+from cogtf_bench.infractions import (
+    COLLISIONS_LAYOUT,
+    COLLISIONS_PEDESTRIAN,
+    COLLISIONS_VEHICLE,
+    OUTSIDE_ROUTE_LANES,
+    RED_LIGHT,
+    ROUTE_COMPLETED,
+    ROUTE_DEV,
+    ROUTE_TIMEOUT,
+    STOP_INFRACTION,
+    VEHICLE_BLOCKED,
+)
+from cogtf_bench.world.route_map import RED_STATES, Crossing, LanePosition, RouteMap
 
-# Leaderboard infraction keys (the record's "infractions" dict), plus the completion event.
-COLLISIONS_LAYOUT = "collisions_layout"
-COLLISIONS_PEDESTRIAN = "collisions_pedestrian"
-COLLISIONS_VEHICLE = "collisions_vehicle"
-RED_LIGHT = "red_light"
-STOP_INFRACTION = "stop_infraction"
-OUTSIDE_ROUTE_LANES = "outside_route_lanes"
-ROUTE_DEV = "route_dev"
-ROUTE_TIMEOUT = "route_timeout"
-VEHICLE_BLOCKED = "vehicle_blocked"
-ROUTE_COMPLETED = "route_completed"
+__all__ = [  # the names the environments use (the keys re-exported from infractions)
+    "COLLISIONS_LAYOUT", "COLLISIONS_PEDESTRIAN", "COLLISIONS_VEHICLE", "OUTSIDE_ROUTE_LANES",
+    "RED_LIGHT", "ROUTE_COMPLETED", "ROUTE_DEV", "ROUTE_TIMEOUT", "STOP_INFRACTION",
+    "VEHICLE_BLOCKED", "RED_STATES", "Crossing", "LanePosition", "RouteMap", "RouteCriteria",
+    "CriteriaConfig", "CriteriaEvent",
+]  # fmt: skip
 
 # Contact kinds the env reports -> infraction key. "vehicle" covers cars, trucks, bicycles and
 # motorcycles (CARLA's "vehicle.*" blueprints); "layout" covers buildings, poles, props and parked
@@ -69,11 +78,6 @@ COLLISION_KINDS = {
     "static": COLLISIONS_LAYOUT,
 }
 UNREMEMBERED_KINDS = frozenset({"layout"})  # CARLA's id 0: CollisionTest never keeps it
-
-# SUMO link states that mean "red" for the ego: 'r' red and 'u' red-yellow (SUMO's "about to
-# turn green": vehicles must still stop). 'y'/'Y' yellow is not an infraction (CARLA only
-# penalises TrafficLightState.Red); 'G'/'g' green, 's' green-with-stop, 'o'/'O' off are not red.
-RED_STATES = frozenset("ru")
 
 # The status strings live in scoring (the record format); re-exported for the environment.
 STATUS_COMPLETED = scoring.STATUS_COMPLETED
@@ -94,7 +98,6 @@ END_STATUS = {
 }
 
 Contact = tuple[str, str, float, float]  # (other_id, kind, x, y): an actor overlapping the ego
-Crossing = tuple[str, str, str, float, float]  # (light_id, lane_id, state_char, x, y)
 StopViolation = tuple[str, float, float]  # (stop_id, x, y): the env decided the ego ran it
 
 
@@ -210,202 +213,6 @@ class CriteriaConfig:
 
 
 # --------------------------------------------------------------------------------------------
-# Facts from the road network, computed as CARLA's map queries would give them.
-# --------------------------------------------------------------------------------------------
-
-
-@dataclass(frozen=True, slots=True)
-class LanePosition:
-    """Where the ego's centre is on the road network, as ``OutsideRouteLanesTest`` reads it from
-    ``map.get_waypoint(location, project_to_road=True)``.
-
-    ``lane_id`` is the nearest driving lane ("" inside a junction), ``lane_yaw`` its direction
-    at the projection (radians CCW from +x), ``outside`` whether the centre is farther than
-    ``lane_width / 2 + allowance`` from that lane's centre line. ``joins_roads``: the junction
-    is a SUMO node that only joins two roads (a bend or a change of road, where CARLA's map has
-    a plain road change, no junction).
-    """
-
-    lane_id: str
-    is_junction: bool
-    lane_yaw: float
-    outside: bool
-    joins_roads: bool = False
-
-
-def _project(shape: np.ndarray, x: float, y: float) -> tuple[float, float]:
-    """(distance from (x, y) to the polyline ``shape``, heading of its nearest segment)."""
-    best, yaw = math.inf, 0.0
-    for (ax, ay), (bx, by) in zip(shape[:-1].tolist(), shape[1:].tolist(), strict=True):
-        dx, dy = bx - ax, by - ay
-        length2 = dx * dx + dy * dy
-        if length2 == 0.0:
-            continue
-        u = min(1.0, max(0.0, ((x - ax) * dx + (y - ay) * dy) / length2))
-        d = math.hypot(ax + u * dx - x, ay + u * dy - y)
-        if d < best:
-            best, yaw = d, math.atan2(dy, dx)
-    return best, yaw
-
-
-def lane_position(network: RoadNetwork, x: float, y: float, allowed_m: float = 1.3) -> LanePosition:
-    """The ego centre's :class:`LanePosition` (world metres). On a lane or inside a junction the
-    raster answers at once; off the road the nearest normal lane is searched, and a point within
-    ``allowed_m`` of a junction's area counts as at that junction (SUMO's internal lanes leave
-    parts of the junction area uncovered, CARLA's junction lanes do not)."""
-    index = network.lane_at(x, y)
-    if index == JUNCTION:
-        return _at_junction(network, x, y)
-    if index >= 0:
-        lane = network.lanes[index]
-        return LanePosition(lane.id, False, _project(lane.shape, x, y)[1], False)
-    index, _, _ = network.nearest_lane(x, y)
-    lane = network.lanes[index]
-    distance, yaw = _project(lane.shape, x, y)
-    if distance > 0.5 * lane.width + allowed_m:
-        for k in range(8):
-            a = k * math.pi / 4
-            px, py = x + allowed_m * math.cos(a), y + allowed_m * math.sin(a)
-            if network.lane_at(px, py) == JUNCTION:
-                return _at_junction(network, px, py)
-        return LanePosition(lane.id, False, yaw, True)
-    return LanePosition(lane.id, False, yaw, False)
-
-
-def _at_junction(network: RoadNetwork, x: float, y: float) -> LanePosition:
-    return LanePosition("", True, 0.0, False, joins_roads=_in_road_join(network, x, y))
-
-
-def _road_joins(network: RoadNetwork) -> list[tuple[np.ndarray, tuple[float, float, float, float]]]:
-    """Outlines (and bounding boxes) of the nodes that join exactly two roads: the node's
-    drivable edges lead to two other nodes only (cached on the network)."""
-    joins = network.cache.get("road_joins")
-    if joins is None:
-        joins = []
-        for node in network.sumo_net.getNodes():
-            others = {
-                (edge.getFromNode() if edge.getToNode() is node else edge.getToNode()).getID()
-                for edge in node.getIncoming() + node.getOutgoing()
-                if edge.getFunction() == "" and edge.allows("passenger")
-            }
-            shape = np.asarray([p[:2] for p in node.getShape() or []], dtype=np.float32)
-            if len(others) == 2 and len(shape) >= 3:
-                low, high = shape.min(axis=0), shape.max(axis=0)
-                joins.append(
-                    (shape, (float(low[0]), float(low[1]), float(high[0]), float(high[1])))
-                )
-        network.cache["road_joins"] = joins
-    return joins
-
-
-def _in_road_join(network: RoadNetwork, x: float, y: float, margin_m: float = 1.5) -> bool:
-    """Whether (x, y) is in (or within ``margin_m`` of: internal lanes reach a little beyond the
-    outline) a node that only joins two roads."""
-    for shape, (x0, y0, x1, y1) in _road_joins(network):
-        near = x0 - margin_m <= x <= x1 + margin_m and y0 - margin_m <= y <= y1 + margin_m
-        if near and cv2.pointPolygonTest(shape, (float(x), float(y)), True) >= -margin_m:
-            return True
-    return False
-
-
-def lanes_continue(network: RoadNetwork, lane_a: str, lane_b: str) -> bool:
-    """Whether a lane of ``lane_a``'s edge connects to one of ``lane_b``'s edge or the other way
-    round: the two lanes carry one direction of traffic on from one road to the next."""
-    successors = network.cache.get("edge_successors")
-    if successors is None:
-        successors = {}
-        for lane in network.lanes:
-            if lane.function == "":
-                targets = successors.setdefault(lane.edge_id, set())
-                targets.update(network.lane(c.to_lane_id).edge_id
-                               for c in network.connections_from(lane.id))  # fmt: skip
-        network.cache["edge_successors"] = successors
-    edge_a, edge_b = network.lane(lane_a).edge_id, network.lane(lane_b).edge_id
-    return edge_b in successors.get(edge_a, ()) or edge_a in successors.get(edge_b, ())
-
-
-class RedLightGeometry:
-    """``RunningRedLightTest``'s geometry on a SUMO network: which lights the ego's tail crosses.
-
-    A light is one approach of a traffic-light junction: the stop lines of one incoming edge,
-    its trigger the mean of their centres (id ``"<tls_id>:<edge_id>"``). Per step, as the
-    leaderboard: the tail segment runs from ``-0.8 * half_length`` to ``-(half_length + 1 m)``
-    behind the ego's centre along its heading; a light is examined when its trigger is within
-    ``distance_m`` (15 m) of the centre; its lane counts when the tail's far point is in that
-    lane (nearest driving lane when off the road) and the ego heads along it (positive dot
-    product); the tail then crosses the lane's stop line, 0.8 of the lane width centred on the
-    lane end across it. Red or not is :class:`RedLightMonitor`'s call.
-    """
-
-    def __init__(self, network: RoadNetwork, distance_m: float = 15.0):
-        self.network = network
-        self.distance_m = distance_m
-        groups: dict[tuple[str, str], list] = {}
-        for line in network.stop_lines:
-            edge = network.lane(line.lane_id).edge_id
-            groups.setdefault((line.tls_id, edge), []).append(line)
-        self._light_of: dict[str, tuple[str, float, float]] = {}
-        offset = 0.0
-        for (tls_id, edge), lines in groups.items():
-            cx = sum(line.centre[0] for line in lines) / len(lines)
-            cy = sum(line.centre[1] for line in lines) / len(lines)
-            for line in lines:
-                self._light_of[line.lane_id] = (f"{tls_id}:{edge}", cx, cy)
-                offset = max(offset, math.hypot(line.centre[0] - cx, line.centre[1] - cy))
-        self._reach = distance_m + offset
-
-    def light_of(self, lane_id: str) -> tuple[str, float, float]:
-        """(light id, trigger x, trigger y) of the approach a governed lane belongs to."""
-        return self._light_of[lane_id]
-
-    def crossings(
-        self,
-        x: float,
-        y: float,
-        yaw: float,
-        half_length: float,
-        signals: Callable[[str], str],
-        route_links: Mapping[str, int],
-    ) -> list[Crossing]:
-        """``(light_id, lane_id, signal, trigger_x, trigger_y)`` for each light whose stop line
-        the tail crosses at this step. ``signals(tls_id)`` is the junction's SUMO state string;
-        ``signal`` the char of the link the route takes from that lane (``route_links``), or,
-        off the route, red only when every link of the lane is red."""
-        lines = self.network.stop_lines_near(x, y, self._reach)
-        if not lines:
-            return []
-        c, s = math.cos(yaw), math.sin(yaw)
-        close = (x - 0.8 * half_length * c, y - 0.8 * half_length * s)
-        far = (x - (half_length + 1.0) * c, y - (half_length + 1.0) * s)
-        tail_lane: str | None = None
-        found: list[Crossing] = []
-        for line in lines:
-            light_id, lx, ly = self._light_of[line.lane_id]
-            if (lx - x) ** 2 + (ly - y) ** 2 > self.distance_m**2:
-                continue
-            if c * math.cos(line.yaw) + s * math.sin(line.yaw) <= 0.0:
-                continue
-            if tail_lane is None:
-                tail_lane = lane_position(self.network, far[0], far[1]).lane_id
-            if tail_lane != line.lane_id:
-                continue
-            (ax, ay), (bx, by) = line.p0, line.p1
-            mx, my = 0.5 * (ax + bx), 0.5 * (ay + by)
-            hx, hy = 0.4 * (bx - ax), 0.4 * (by - ay)  # 0.4 lane widths each side of the centre
-            if not segments_intersect(close, far, (mx - hx, my - hy), (mx + hx, my + hy)):
-                continue
-            state = signals(line.tls_id)
-            link = route_links.get(line.lane_id)
-            if link is not None:
-                signal = state[link]
-            else:
-                chars = [state[i] for i in line.link_indices]
-                signal = next((ch for ch in chars if ch not in RED_STATES), chars[0])
-            found.append((light_id, line.lane_id, signal, lx, ly))
-        return found
-
-
-# --------------------------------------------------------------------------------------------
 # Individual monitors. Each ``step`` appends its new events to ``events`` and returns it.
 # --------------------------------------------------------------------------------------------
 
@@ -489,7 +296,7 @@ class CollisionMonitor:
 
 class RedLightMonitor:
     """scenario_runner ``RunningRedLightTest``'s counting, fed the crossings of
-    :class:`RedLightGeometry` (which does its geometry).
+    the map (:meth:`RouteMap.stop_line_crossings`, which does its geometry).
 
     A crossing counts when the signal of the lane the ego's tail is in is red: SUMO's ``'r'``,
     or ``'u'`` (red-yellow, SUMO's last red second before green; CARLA's cycle has no such state
@@ -872,8 +679,9 @@ class RouteCriteria:
     route's keypoints, :func:`scoring.keypoint_route_length`; default the dense length). The
     timeout uses the dense length: :func:`route_timeout_s`.
 
-    ``lanes_continue(lane_a, lane_b)``: the map's answer whether two lanes carry one direction on
-    across a node that only joins two roads (:class:`OutsideLanesMonitor`).
+    ``route_map``: the map the wrong-lane rule asks whether two lanes carry one direction on
+    across a node that only joins two roads (:meth:`RouteMap.lanes_continue`; None: judged by
+    the lane directions' angle, :class:`OutsideLanesMonitor`).
 
     Call :meth:`step` once per simulation step; when the env stops a route that no criterion
     ended, call :meth:`finish` for the end-of-route event; :meth:`record` gives the record.
@@ -885,7 +693,7 @@ class RouteCriteria:
         cumulative: np.ndarray,
         route_length: float | None = None,
         config: CriteriaConfig | None = None,
-        lanes_continue: Callable[[str, str], bool] | None = None,
+        route_map: RouteMap | None = None,
     ):
         self.config = config = config or CriteriaConfig()
         config.validate()
@@ -902,9 +710,8 @@ class RouteCriteria:
         )
         self.red_lights = RedLightMonitor()
         self.stop_signs = StopSignMonitor()
-        self.outside_lanes = OutsideLanesMonitor(
-            self.progress, config.outside_window, lanes_continue
-        )
+        continues = route_map.lanes_continue if route_map is not None else None
+        self.outside_lanes = OutsideLanesMonitor(self.progress, config.outside_window, continues)
         self.in_route = InRouteMonitor(
             self.progress,
             config.deviation_window,
@@ -953,7 +760,7 @@ class RouteCriteria:
                 kind in ``"vehicle" | "pedestrian" | "layout" | "static"``, x/y the contact
                 point.
             red_light_crossings: ``(light_id, lane_id, state_char, x, y)`` for each light whose
-                stop line the ego's tail crosses at this step (:class:`RedLightGeometry`).
+                stop line the ego's tail crosses at this step (:meth:`RouteMap.stop_line_crossings`).
             stop_violations: ``(stop_id, x, y)`` for each stop sign the env decided was run.
             yaw: ego heading, radians CCW from +x (for the wrong-lane rule).
 

@@ -52,6 +52,7 @@ from cogtf_bench.world.layout import StaticLayout
 from cogtf_bench.world.road_network import RoadNetwork
 from cogtf_bench.world.scenarios import ScenarioPlayer, scenario_definitions
 from cogtf_bench.world.simulation import ActorSnapshot, SimulationError, SumoSimulation
+from cogtf_bench.world.sumo_route_map import SumoRouteMap
 from cogtf_bench.world.town_spec import load_town_spec
 from cogtf_bench.world.traffic import BackgroundTraffic, TrafficConfig
 
@@ -103,7 +104,7 @@ class CogTFEnv(RouteDrivingEnv):
         self.sim = SumoSimulation(cfg.net_path, cfg.step_length, cfg.backend, cfg.context_radius,
                                   tuple(cfg.sumo_args))  # fmt: skip
         self._time_offset = 0.0
-        self._red_lights = crit.RedLightGeometry(self.network, cfg.criteria.red_light_distance_m)
+        self.route_map = SumoRouteMap(self.network, cfg.criteria.red_light_distance_m)
 
     # ------------------------------------------------------------------------------- world
     def _plan_route(self, route_id: str) -> DenseRoute:
@@ -174,22 +175,19 @@ class CogTFEnv(RouteDrivingEnv):
 
     def _outside_route_lanes(self) -> crit.LanePosition:
         ego = self.ego
-        return crit.lane_position(
-            self.network, ego.x, ego.y, self.config.criteria.outside_allowed_m
-        )
+        return self.route_map.lane_position(ego.x, ego.y, self.config.criteria.outside_allowed_m)
 
     def _stop_line_crossings(self) -> list[crit.Crossing]:
         ego = self.ego
-        return self._red_lights.crossings(ego.x, ego.y, ego.yaw, 0.5 * self.config.ego.length,
-                                          self.sim.traffic_light_state, self._route_link)  # fmt: skip
+        return self.route_map.stop_line_crossings(ego.x, ego.y, ego.yaw, 0.5 * self.config.ego.length,
+                                                  self.sim.traffic_light_state, self._route_link)  # fmt: skip
 
     def _make_criteria(self, route: DenseRoute) -> crit.RouteCriteria:
         # The leaderboard's route length is the keypoint polyline (compute_route_length).
         keypoints = self._route_by_id[self.route_id].keypoints
-        network = self.network
         return crit.RouteCriteria(route.points, route.cumulative, config=self.config.criteria,
                                   route_length=crit.keypoint_route_length(keypoints),
-                                  lanes_continue=lambda a, b: crit.lanes_continue(network, a, b))  # fmt: skip
+                                  route_map=self.route_map)  # fmt: skip
 
     def _traffic_light_ahead(self) -> dict[str, Any]:
         route = self.route

@@ -32,29 +32,9 @@ from typing import Any
 
 from cogtf_bench.atomic_files import write_json_atomic
 
-# The record's infraction keys, in the leaderboard's RouteRecord order.
-INFRACTION_KEYS = (
-    "collisions_pedestrian",
-    "collisions_vehicle",
-    "collisions_layout",
-    "red_light",
-    "stop_infraction",
-    "outside_route_lanes",
-    "route_dev",
-    "route_timeout",
-    "vehicle_blocked",
-)
-
-# Penalty factor per occurrence (leaderboard 1.0 PENALTY_*). Outside route lanes is applied as
-# (1 - percentage / 100) instead; route_dev, route_timeout and vehicle_blocked carry no penalty
-# (they end the route, which lowers R).
-PENALTIES = {
-    "collisions_pedestrian": 0.50,
-    "collisions_vehicle": 0.60,
-    "collisions_layout": 0.65,
-    "red_light": 0.70,
-    "stop_infraction": 0.80,
-}
+# The record's infraction keys (RouteRecord order) and their penalty factors per occurrence
+# (leaderboard 1.0 PENALTY_*) are declared once, in cogtf_bench/infractions.py.
+from cogtf_bench.infractions import INFRACTION_KEYS, INFRACTIONS, PENALTIES  # noqa: F401
 
 SCORE_KEYS = ("score_route", "score_penalty", "score_composed")
 
@@ -92,15 +72,7 @@ LABELS = [
     "Avg. driving score",
     "Avg. route completion",
     "Avg. infraction penalty",
-    "Collisions with pedestrians",
-    "Collisions with vehicles",
-    "Collisions with layout",
-    "Red lights infractions",
-    "Stop sign infractions",
-    "Off-road infractions",
-    "Route deviations",
-    "Route timeouts",
-    "Agent blocked",
+    *(infraction.label for infraction in INFRACTIONS),
 ]
 
 # The per-km-driven rates divide by at least 1 m (a run that never moved has no rate).

@@ -552,3 +552,61 @@ def test_a_node_joining_two_roads_is_a_plain_road_change_for_the_wrong_lane_rule
     # Coming out of the node on the other direction's lanes toggles, as a 180 deg jump does.
     plan = [lane("a_0", 0)] * 2 + [join] * 2 + [lane("-b_0", 180)] * 2
     assert run_lanes(plan, lambda p, q: continues((p, q))) == [False] * 4 + [True] * 2
+
+
+# -- the rules on a fake map (no SUMO, no road network): cogtf_bench/world/route_map.py ------
+
+
+class FakeMap:
+    """A :class:`RouteMap` of two straight two-way roads along +x joined by a node at
+    x = 40..50: eastbound lanes ``a_0`` / ``b_0`` at y in [-1.75, 1.75], westbound ``-a_0`` /
+    ``-b_0`` at y in [1.75, 5.25]; a stop line across ``b_0`` at x = 60 (light ``tls:b``)."""
+
+    def lane_position(self, x, y, allowed_m=1.3):
+        if 40.0 <= x < 50.0 and -1.75 <= y <= 5.25:
+            return C.LanePosition("", True, 0.0, False, joins_roads=True)
+        road = "a" if x < 40.0 else "b"
+        if y > 1.75:
+            return C.LanePosition(f"-{road}_0", False, math.pi, y > 5.25 + allowed_m)
+        return C.LanePosition(f"{road}_0", False, 0.0, y < -1.75 - allowed_m)
+
+    def lanes_continue(self, lane_a, lane_b):
+        return {lane_a, lane_b} in ({"a_0", "b_0"}, {"-a_0", "-b_0"})
+
+    def stop_line_crossings(self, x, y, yaw, half_length, signals, route_links):
+        close, far = x - 0.8 * half_length, x - (half_length + 1.0)
+        if far <= 60.0 <= close and -1.75 <= y <= 1.75 and math.cos(yaw) > 0:
+            return [("tls:b", "b_0", signals("tls")[route_links.get("b_0", 0)], 60.0, 0.0)]
+        return []
+
+
+def drive_on_map(fake, ys, signal="G"):
+    """The ego heading east at 1 m per step, at y = ys(x); the criteria fed the map's facts."""
+    crit = C.RouteCriteria(*_straight_points(100), route_map=fake)
+    t = 0.0
+    for k in range(90):
+        x = k + 0.5
+        t += 0.05
+        crossings = fake.stop_line_crossings(x, ys(x), 0.0, 2.45, lambda _: signal, {"b_0": 0})
+        crit.step(t, x, ys(x), 10.0, distance=1.0, outside_lanes=fake.lane_position(x, ys(x)),
+                  red_light_crossings=crossings, yaw=0.0)  # fmt: skip
+    return crit
+
+
+def _straight_points(length):
+    xs = np.arange(length + 1, dtype=float)
+    return np.stack([xs, np.zeros_like(xs)], axis=1), xs.copy()
+
+
+def test_outside_lanes_on_a_fake_map_wrong_way_until_the_road_change():
+    # On the westbound lane from x = 10 (a 180 deg jump: wrong) through the node that only joins
+    # the roads, on along -b_0 (which carries -a_0's direction on: CARLA's road change resets).
+    crit = drive_on_map(FakeMap(), lambda x: 3.5 if x >= 10 else 0.0)
+    # Wrong from 10 to the node's end at 50: 40 m of the 89 m completed.
+    assert crit.outside_lanes.percentage == pytest.approx(40 / 89 * 100)
+    assert len(crit.infractions()["outside_route_lanes"]) == 1
+
+
+def test_red_light_on_a_fake_map_counts_the_tail_crossing_on_red_only():
+    assert len(drive_on_map(FakeMap(), lambda x: 0.0, "r").infractions()["red_light"]) == 1
+    assert drive_on_map(FakeMap(), lambda x: 0.0, "y").infractions()["red_light"] == []

@@ -17,7 +17,7 @@ PACKAGE = Path(__file__).resolve().parents[1] / "cogtf_bench"
 # Lowest first. A group is a top-level module or subpackage of cogtf_bench. Groups in one layer
 # do not import each other.
 LAYERS: list[tuple[str, ...]] = [
-    ("resources", "atomic_files", "geometry", "labels", "interrupts", "progress"),
+    ("resources", "atomic_files", "geometry", "labels", "interrupts", "progress", "infractions"),
     ("configuration", "workers"),
     ("world",),
     ("planning",),
@@ -104,3 +104,27 @@ def test_the_contract_sees_an_upward_import(tmp_path: Path) -> None:
     assert [_group(m) for m in modules] == ["env", "cli", "models"]
     assert _group("cogtf_bench") == _group("cogtf_bench.ENV_IDS") == "registration"
     assert RANK["world"] < RANK["planning"] < RANK["env"] < RANK["cli"]
+
+
+SIMULATOR_MODULES = ("sumolib", "traci", "libsumo", "highway_env")
+
+
+def _all_imports(path: Path) -> set[str]:
+    """Every module ``path`` imports (absolute imports), at any level."""
+    found = set()
+    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+        if isinstance(node, ast.Import):
+            found |= {a.name for a in node.names}
+        elif isinstance(node, ast.ImportFrom) and node.level == 0 and node.module:
+            found.add(node.module)
+    return found
+
+
+@pytest.mark.parametrize("module", ["criteria.py", "world/route_map.py", "infractions.py"])
+def test_the_leaderboard_rules_read_no_simulator_and_no_road_network(module) -> None:
+    # The rules take the map's answers through world/route_map.py's RouteMap (implemented for
+    # SUMO in world/sumo_route_map.py), so they run on a fake map without SUMO.
+    imports = _all_imports(PACKAGE / module)
+    assert not [m for m in imports if m.split(".")[0] in SIMULATOR_MODULES], imports
+    world = {m for m in imports if m.startswith("cogtf_bench.world")}
+    assert world <= {"cogtf_bench.world.route_map"}, world

@@ -90,14 +90,15 @@ def test_town05_stop_lines_lie_at_their_lane_ends() -> None:
 
 
 def test_a_corner_node_joins_two_roads_and_its_lanes_carry_one_direction_on(small):
-    from cogtf_bench import criteria as C
+    from cogtf_bench.world.sumo_route_map import SumoRouteMap
 
+    grid = SumoRouteMap(small)
     # The grid's corners join two roads (CARLA: a plain road change); n11 is a junction.
-    corner = C.lane_position(small, ORIGIN[0], ORIGIN[1])
+    corner = grid.lane_position(ORIGIN[0], ORIGIN[1])
     assert corner.is_junction and corner.joins_roads
-    centre = C.lane_position(small, ORIGIN[0] + SPACING, ORIGIN[1] + SPACING)
+    centre = grid.lane_position(ORIGIN[0] + SPACING, ORIGIN[1] + SPACING)
     assert centre.is_junction and not centre.joins_roads
     # At n00: westbound e10_00 turns into northbound e00_01; e01_00 into e00_10.
-    assert C.lanes_continue(small, "e10_00_0", "e00_01_1")
-    assert C.lanes_continue(small, "e00_01_0", "e10_00_0")  # either way round
-    assert not C.lanes_continue(small, "e10_00_0", "e01_00_0")  # the other direction's lanes
+    assert grid.lanes_continue("e10_00_0", "e00_01_1")
+    assert grid.lanes_continue("e00_01_0", "e10_00_0")  # either way round
+    assert not grid.lanes_continue("e10_00_0", "e01_00_0")  # the other direction's lanes

@@ -167,10 +167,8 @@ def test_moving_onto_the_opposite_lane_counts_as_outside_route_lanes(env):
 
 def test_outside_means_more_than_half_a_lane_plus_1_3_m_from_a_driving_lane(env):
     # Lane g1_2_g2_2_1: centre y = 214.75, 3.5 m wide, south border 213.0 (then the sidewalk).
-    from cogtf_bench.criteria import lane_position
-
-    assert not lane_position(env.network, 170.0, 214.75 - 1.75 - 1.25).outside  # 3.00 m
-    assert lane_position(env.network, 170.0, 214.75 - 1.75 - 1.35).outside  # 3.10 m
+    assert not env.route_map.lane_position(170.0, 214.75 - 1.75 - 1.25).outside  # 3.00 m
+    assert env.route_map.lane_position(170.0, 214.75 - 1.75 - 1.35).outside  # 3.10 m
     # Driving with the centre 1 m beyond the lane border (on the sidewalk): not outside.
     env.reset(seed=0)
     env.ego.y = 212.0

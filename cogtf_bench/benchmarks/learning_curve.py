@@ -23,6 +23,7 @@ from typing import Any
 
 from cogtf_bench.atomic_files import write_bytes_atomic, write_text_atomic
 from cogtf_bench.configuration import ConfigError
+from cogtf_bench.infractions import RED_LIGHT
 from cogtf_bench.scoring import completed_routes
 from cogtf_bench.training import load_training_config, train
 from cogtf_bench.training.checkpoint import load_training_checkpoint
@@ -102,7 +103,7 @@ def evaluate_checkpoints(
                 continue
             summary = summarise(out / "results" / f"{row['samples']}__{name}.json", agent, name)
             row[f"{prefix}_ds"], row[f"{prefix}_rc"] = summary.ds[0], summary.rc[0]
-            row[f"{prefix}_red_per_km"] = summary.per_km("red_light")
+            row[f"{prefix}_red_per_km"] = summary.per_km(RED_LIGHT)
             row[f"{prefix}_completed"] = completed_routes(summary.records)
             row[f"{prefix}_creeps"] = (
                 sum(r.get("creeps", 0) for r in summary.records) / summary.runs

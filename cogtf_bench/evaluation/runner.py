@@ -42,6 +42,7 @@ from cogtf_bench.agent_config import MODEL_AGENT_CLASS, AgentSpec, build_agent, 
 from cogtf_bench.configuration import ConfigError
 from cogtf_bench.episode import run_episode
 from cogtf_bench.executor import make_executor, threads_per_worker
+from cogtf_bench.infractions import RED_LIGHT
 from cogtf_bench.interrupts import keep_on_interrupt
 from cogtf_bench.planning.route_files import load_route_set
 from cogtf_bench.progress import eta
@@ -135,7 +136,7 @@ def evaluate_route(job: EvaluationJob) -> dict[str, Any]:
         record["creeps"] = agent.creeps
     record["meta"]["duration_system"] = time.perf_counter() - wall
     km = scoring.record_distance_km(record)
-    record["red_lights_per_km"] = len(record["infractions"]["red_light"]) / km if km > 0 else 0.0
+    record["red_lights_per_km"] = len(record["infractions"][RED_LIGHT]) / km if km > 0 else 0.0
     if result.error:
         record["error"] = result.error
     record[SENSORS_FIELD] = sensor_icons(agent)  # taken out of the record by the main process

@@ -18,11 +18,7 @@ from cogtf_bench import scoring
 from cogtf_bench.env import CogTFEnv
 from cogtf_bench.episode import run_episode
 from cogtf_bench.expert.agent import ExpertAgent, ExpertConfig
-
-INFRACTION_KEYS = (
-    "collisions_pedestrian", "collisions_vehicle", "collisions_layout", "red_light",
-    "stop_infraction", "outside_route_lanes", "route_dev", "route_timeout", "vehicle_blocked",
-)  # fmt: skip
+from cogtf_bench.infractions import INFRACTION_KEYS
 
 
 def evaluate_expert(

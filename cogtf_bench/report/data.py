@@ -25,6 +25,7 @@ from pathlib import Path
 from typing import Any
 
 from cogtf_bench import scoring
+from cogtf_bench.infractions import COLLISION_KEYS
 
 # The leaderboard route sets; every other route set goes to the "transfer" table.
 SHORT = "town05_short"
@@ -118,10 +119,7 @@ class Summary:
     def collisions_per_km(self) -> float | None:
         if not self.records:
             return None
-        return sum(
-            self.per_km(k) or 0.0
-            for k in ("collisions_pedestrian", "collisions_vehicle", "collisions_layout")
-        )
+        return sum(self.per_km(k) or 0.0 for k in COLLISION_KEYS)
 
     def route_ds(self) -> dict[str, float]:
         """Mean DS per route id over its repetitions."""

@@ -11,18 +11,11 @@ import base64
 import io
 from collections.abc import Sequence
 
+from cogtf_bench.infractions import INFRACTIONS
 from cogtf_bench.report.data import LEADERBOARD_SETS, ReportData
 
-# (infraction key, legend label) stacked in the breakdown, as the leaderboard names them.
-BREAKDOWN = (
-    ("collisions_pedestrian", "collision: pedestrian"),
-    ("collisions_vehicle", "collision: vehicle"),
-    ("collisions_layout", "collision: layout"),
-    ("red_light", "red light"),
-    ("route_dev", "off-route"),
-    ("route_timeout", "timeout"),
-    ("vehicle_blocked", "blocked"),
-)
+# (infraction key, legend label) stacked in the breakdown: the infractions with a legend.
+BREAKDOWN = tuple((i.key, i.legend) for i in INFRACTIONS if i.legend is not None)
 SET_TITLES = {"town05_short": "Town05 Short", "town05_long": "Town05 Long"}
 
 

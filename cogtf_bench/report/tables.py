@@ -16,6 +16,7 @@ import io
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
+from cogtf_bench.infractions import RED_LIGHT
 from cogtf_bench.report.data import (
     BASELINE_KEY,
     LONG,
@@ -101,8 +102,8 @@ def leaderboard_rows(data: ReportData) -> list[Row]:
                 numbers[f"{prefix}_{name}_mean"] = pair[0] if pair else None
                 numbers[f"{prefix}_{name}_std"] = pair[1] if pair else None
             numbers[f"{prefix}_runs"] = float(summary.runs) if summary else None
-        red = short.per_route("red_light") if short else None
-        red_km = short.per_km("red_light") if short else None
+        red = short.per_route(RED_LIGHT) if short else None
+        red_km = short.per_km(RED_LIGHT) if short else None
         cells["red_lights"] = (
             Cell(f"{red:.2f} ({red_km:.3f})", round(red, 2)) if red is not None else Cell(DASH)
         )
