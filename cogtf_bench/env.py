@@ -16,7 +16,7 @@ demand.
 ``route_id``, ``route_completion`` (%), and ``privileged`` — ground truth that the expert, data
 collection and scoring may use and a learned agent never may: ego pose, the traffic light
 governing the ego's lane ahead, nearby actors (an
-:class:`~cogtf_bench.world.simulation.ActorSnapshot`, world frame), route progress. When the episode ends ``info``
+:class:`~cogtf_bench.world.actors.ActorSnapshot`, world frame), route progress. When the episode ends ``info``
 holds ``route_record``: the leaderboard 1.0 route record with its three scores.
 
 Episodes terminate when the route is completed and truncate on the leaderboard's early ends
@@ -47,11 +47,12 @@ from cogtf_bench.env_core import (
 from cogtf_bench.planning.dense_route import DenseRoute, plan_route
 from cogtf_bench.planning.route_files import load_route_set, load_scenarios
 from cogtf_bench.sensors.scene import StaticScene
+from cogtf_bench.world.actors import ActorSnapshot, SimulationError
 from cogtf_bench.world.body import SumoEgoBody
 from cogtf_bench.world.layout import StaticLayout
 from cogtf_bench.world.road_network import RoadNetwork
 from cogtf_bench.world.scenarios import ScenarioPlayer, scenario_definitions
-from cogtf_bench.world.simulation import ActorSnapshot, SimulationError, SumoSimulation
+from cogtf_bench.world.simulation import SumoSimulation
 from cogtf_bench.world.sumo_route_map import SumoRouteMap
 from cogtf_bench.world.town_spec import load_town_spec
 from cogtf_bench.world.traffic import BackgroundTraffic, TrafficConfig

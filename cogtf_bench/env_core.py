@@ -44,14 +44,9 @@ from cogtf_bench.planning.dense_route import DenseRoute
 from cogtf_bench.planning.road_option import RoadOption
 from cogtf_bench.sensors.suite import SensorsConfig, SensorSuite, choose_weather
 from cogtf_bench.sensors.top_down import StaticObjects, TopDownScene, render_top_down
+from cogtf_bench.world.actors import KIND_PEDESTRIAN, KIND_STATIC, ActorSnapshot, SimulationError
 from cogtf_bench.world.contact import CONTACT_RANGE
 from cogtf_bench.world.ego import EgoState, EgoVehicleConfig, KinematicBicycle
-from cogtf_bench.world.simulation import (
-    KIND_PEDESTRIAN,
-    KIND_STATIC,
-    ActorSnapshot,
-    SimulationError,
-)
 
 INFRACTION_REWARD = -10.0
 EARLY_END_REWARD = -50.0

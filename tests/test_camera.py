@@ -30,7 +30,7 @@ from cogtf_bench.sensors.scene import (
     dynamic_boxes,
 )
 from cogtf_bench.sensors.weather import TRAINING_WEATHERS, weather_preset
-from cogtf_bench.world.simulation import KIND_BICYCLE, KIND_PEDESTRIAN, ActorSnapshot
+from cogtf_bench.world.actors import KIND_BICYCLE, KIND_PEDESTRIAN, ActorSnapshot
 
 TOWN = str(Path(__file__).resolve().parents[1] / "envs" / "Town05")
 

@@ -272,7 +272,7 @@ def test_leaves_a_vehicle_closing_from_behind_to_brake_for_it(straight_env):
     """Town05 Long 9, seed 1: veh303, closing from behind at 2.3 m/s and accelerating, was
     extrapolated through the ego into its path and braked it on its yellow passage (a red by
     the tail). A follower is SUMO's to brake; the same car ahead, or oncoming, still stops it."""
-    from cogtf_bench.world.simulation import KIND_VEHICLE, ActorSnapshot
+    from cogtf_bench.world.actors import KIND_VEHICLE, ActorSnapshot
 
     env = straight_env
     agent, _, _ = start(env)

@@ -24,7 +24,7 @@ from cogtf_bench.planning.road_option import RoadOption
 from cogtf_bench.sensors.camera import Camera, CameraConfig
 from cogtf_bench.sensors.lidar import Lidar, LidarConfig
 from cogtf_bench.sensors.scene import CAR, StaticScene, dynamic_boxes
-from cogtf_bench.world.simulation import KIND_VEHICLE, ActorSnapshot
+from cogtf_bench.world.actors import KIND_VEHICLE, ActorSnapshot
 
 INTERSECTION = "CogTF-HighwayIntersection-v0"
 ROUNDABOUT = "CogTF-HighwayRoundabout-v0"

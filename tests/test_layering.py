@@ -128,3 +128,25 @@ def test_the_leaderboard_rules_read_no_simulator_and_no_road_network(module) -> 
     assert not [m for m in imports if m.split(".")[0] in SIMULATOR_MODULES], imports
     world = {m for m in imports if m.startswith("cogtf_bench.world")}
     assert world <= {"cogtf_bench.world.route_map"}, world
+
+
+SUMO_ADAPTER = "cogtf_bench.world.simulation"
+
+
+@pytest.mark.parametrize("package", ["sensors", "highway"])
+def test_sensors_and_the_highway_backend_do_not_import_the_sumo_adapter(package) -> None:
+    # The types they share with it (ActorSnapshot, SimulationError, the actor kinds and vehicle
+    # types) live in world/actors.py; world/simulation.py is SUMO's boundary only.
+    for path in sorted((PACKAGE / package).rglob("*.py")):
+        assert SUMO_ADAPTER not in _all_imports(path), path
+    for name in ("contact", "ego", "actors"):  # the world modules the highway backend uses
+        assert SUMO_ADAPTER not in _all_imports(PACKAGE / "world" / f"{name}.py"), name
+
+
+def test_the_shared_types_keep_their_old_import_path() -> None:
+    from cogtf_bench.world import actors, simulation
+
+    for name in ("ActorSnapshot", "SimulationError", "KIND_VEHICLE", "KIND_PEDESTRIAN",
+                 "KIND_BICYCLE", "KIND_STATIC", "VEHICLE_TYPES", "VEHICLE_TYPE_BY_NAME",
+                 "VehicleTypeSpec", "PEDESTRIAN_LENGTH", "PEDESTRIAN_WIDTH", "PEDESTRIAN_HEIGHT"):  # fmt: skip
+        assert getattr(simulation, name) is getattr(actors, name), name

@@ -21,7 +21,7 @@ from cogtf_bench.sensors.scene import (
     StaticScene,
     dynamic_boxes,
 )
-from cogtf_bench.world.simulation import KIND_PEDESTRIAN, KIND_VEHICLE, ActorSnapshot
+from cogtf_bench.world.actors import KIND_PEDESTRIAN, KIND_VEHICLE, ActorSnapshot
 
 CONFIG = LidarConfig()
 BIN = 1.0 / CONFIG.bev_pixels_per_m

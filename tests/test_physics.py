@@ -8,9 +8,9 @@ import pytest
 
 from cogtf_bench.env import CogTFEnv
 from cogtf_bench.geometry import boxes_overlap
+from cogtf_bench.world.actors import ActorSnapshot
 from cogtf_bench.world.contact import SKIN, EgoContact, penetration
 from cogtf_bench.world.ego import EgoState
-from cogtf_bench.world.simulation import ActorSnapshot
 
 QUIET = {
     "traffic": {"vehicles": 0, "pedestrians": 0},

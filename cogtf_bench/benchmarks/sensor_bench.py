@@ -28,12 +28,7 @@ from cogtf_bench.sensors.camera import Camera, CameraConfig
 from cogtf_bench.sensors.lidar import Lidar, LidarConfig, bev_histogram
 from cogtf_bench.sensors.scene import StaticScene, dynamic_boxes, standing_actors
 from cogtf_bench.sensors.weather import Weather
-from cogtf_bench.world.simulation import (
-    KIND_BICYCLE,
-    KIND_PEDESTRIAN,
-    KIND_VEHICLE,
-    VEHICLE_TYPES,
-)
+from cogtf_bench.world.actors import KIND_BICYCLE, KIND_PEDESTRIAN, KIND_VEHICLE, VEHICLE_TYPES
 
 CAMERA_PARTS = ("ground", "cull", "boxes", "colour", "weather", "lights")
 SENSOR_PARTS = ("actor boxes", "camera rgb + semantic + TL boxes", "lidar BEV histogram")

@@ -39,8 +39,8 @@ from cogtf_bench.configuration import ConfigError, from_mapping, load_yaml
 from cogtf_bench.control.waypoint_pid import WindowPID
 from cogtf_bench.planning.dense_route import DenseRoute
 from cogtf_bench.planning.road_option import RoadOption
+from cogtf_bench.world.actors import KIND_PEDESTRIAN, ActorSnapshot
 from cogtf_bench.world.ego import EgoVehicleConfig
-from cogtf_bench.world.simulation import KIND_PEDESTRIAN, ActorSnapshot
 
 DT = 0.05  # s per simulation step (20 Hz, docs/design.md §3)
 YELLOW_SIGNALS = frozenset("yY")

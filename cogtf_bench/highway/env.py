@@ -43,7 +43,7 @@ from cogtf_bench.highway.routes import (
 from cogtf_bench.highway.scene import HighwayScene, RoadsideObjects
 from cogtf_bench.highway.traffic import HighwayEgoBody, HighwayWorld, highway_keys
 from cogtf_bench.planning.dense_route import DenseRoute
-from cogtf_bench.world.simulation import ActorSnapshot
+from cogtf_bench.world.actors import ActorSnapshot
 
 SIMULATOR = "highway-env"
 

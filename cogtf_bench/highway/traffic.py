@@ -23,9 +23,9 @@ from highway_env.vehicle.kinematics import Vehicle
 from cogtf_bench.highway.frames import heading_to_yaw, to_highway, to_world, yaw_to_heading
 from cogtf_bench.highway.roundabout import RoundaboutRules
 from cogtf_bench.highway.routes import ROUNDABOUT_ARMS
+from cogtf_bench.world.actors import KIND_VEHICLE, VEHICLE_TYPE_BY_NAME, ActorSnapshot
 from cogtf_bench.world.contact import EgoContact
 from cogtf_bench.world.ego import EgoState
-from cogtf_bench.world.simulation import KIND_VEHICLE, VEHICLE_TYPE_BY_NAME, ActorSnapshot
 
 SCENARIO_CLASSES = {"intersection": ContinuousIntersectionEnv, "roundabout": RoundaboutEnv}
 # highway-env vehicles have no height: they are cars, rendered as our "car_sedan" type (its

@@ -21,12 +21,7 @@ from cogtf_bench.resources import envs_dir
 from cogtf_bench.sensors.camera import Camera, CameraConfig, semantic_palette
 from cogtf_bench.sensors.scene import LAMP_RED, StaticScene, dynamic_boxes, standing_actors
 from cogtf_bench.sensors.weather import weather_preset
-from cogtf_bench.world.simulation import (
-    KIND_BICYCLE,
-    KIND_PEDESTRIAN,
-    KIND_VEHICLE,
-    ActorSnapshot,
-)
+from cogtf_bench.world.actors import KIND_BICYCLE, KIND_PEDESTRIAN, KIND_VEHICLE, ActorSnapshot
 
 EXAMPLE_WEATHERS = {
     "camera_day.png": "ClearNoon",

@@ -23,9 +23,7 @@ import cv2
 import numpy as np
 
 from cogtf_bench.geometry import buffer_polyline, offset_polyline
-from cogtf_bench.world.layout import StaticLayout
-from cogtf_bench.world.road_network import RoadNetwork
-from cogtf_bench.world.simulation import (
+from cogtf_bench.world.actors import (
     KIND_BICYCLE,
     KIND_PEDESTRIAN,
     PEDESTRIAN_HEIGHT,
@@ -34,6 +32,8 @@ from cogtf_bench.world.simulation import (
     VEHICLE_TYPE_BY_NAME,
     ActorSnapshot,
 )
+from cogtf_bench.world.layout import StaticLayout
+from cogtf_bench.world.road_network import RoadNetwork
 
 # Cityscapes train ids (docs/design.md §3); 255 = ignore.
 ROAD, SIDEWALK, BUILDING, WALL, FENCE, POLE, TRAFFIC_LIGHT, TRAFFIC_SIGN = 0, 1, 2, 3, 4, 5, 6, 7

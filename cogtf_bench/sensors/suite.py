@@ -25,8 +25,8 @@ from cogtf_bench.sensors.weather import (
     random_training_weather,
     weather_preset,
 )
+from cogtf_bench.world.actors import ActorSnapshot
 from cogtf_bench.world.ego import EgoState
-from cogtf_bench.world.simulation import ActorSnapshot
 
 SENSOR_OUTPUTS = ("rgb", "lidar", "semantic", "depth", "traffic_light_boxes", "lidar_points")
 RANDOM_WEATHER = "random"

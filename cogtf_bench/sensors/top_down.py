@@ -15,8 +15,8 @@ import numpy as np
 
 from cogtf_bench.geometry import Box, box_corners
 from cogtf_bench.planning.dense_route import DenseRoute
+from cogtf_bench.world.actors import KIND_PEDESTRIAN, ActorSnapshot
 from cogtf_bench.world.ego import EgoState, EgoVehicleConfig
-from cogtf_bench.world.simulation import KIND_PEDESTRIAN, ActorSnapshot
 
 # Colours of the ground materials (terrain, road, sidewalk, white, yellow, crosswalk, stop line).
 MATERIAL_COLOURS = np.array(

@@ -11,18 +11,14 @@ covers) to one simulation, so that an environment calls three methods per step::
 
 from __future__ import annotations
 
+from cogtf_bench.world.actors import KIND_PEDESTRIAN, ActorSnapshot, SimulationError
 from cogtf_bench.world.contact import ContactHolds, EgoContact
 from cogtf_bench.world.ego import EgoState, EgoVehicleConfig
 from cogtf_bench.world.layout import StaticLayout
 from cogtf_bench.world.occupancy import LaneOccupancy
 from cogtf_bench.world.road_network import RoadNetwork
 from cogtf_bench.world.scenarios import ScenarioPlayer
-from cogtf_bench.world.simulation import (
-    KIND_PEDESTRIAN,
-    ActorSnapshot,
-    SimulationError,
-    SumoSimulation,
-)
+from cogtf_bench.world.simulation import SumoSimulation
 
 
 class SumoEgoBody:

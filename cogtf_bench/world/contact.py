@@ -29,8 +29,8 @@ from collections.abc import Callable, Sequence
 import numpy as np
 
 from cogtf_bench.geometry import Box, boxes_overlap_many
+from cogtf_bench.world.actors import KIND_PEDESTRIAN, ActorSnapshot
 from cogtf_bench.world.ego import EgoState
-from cogtf_bench.world.simulation import KIND_PEDESTRIAN, ActorSnapshot
 
 SKIN = 0.05  # m: how far the ego's box may rest inside what it touches
 MAX_PUSH = 0.5  # m per step: a push-out never teleports the ego

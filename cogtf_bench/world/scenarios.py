@@ -21,8 +21,9 @@ from typing import Any
 
 import numpy as np
 
+from cogtf_bench.world.actors import KIND_STATIC, ActorSnapshot
 from cogtf_bench.world.road_network import RoadNetwork
-from cogtf_bench.world.simulation import HIDDEN_PREFIX, KIND_STATIC, ActorSnapshot, SumoSimulation
+from cogtf_bench.world.simulation import HIDDEN_PREFIX, SumoSimulation
 
 # SUMO speed mode 7 + 32: keep safe gaps and physical limits but ignore right of way and red
 # lights, also inside the junction (without bit 32 an S7 runner turning into the ego's exit

@@ -15,8 +15,9 @@ import numpy as np
 
 from cogtf_bench.configuration import ConfigError
 from cogtf_bench.geometry import polyline_resample
+from cogtf_bench.world.actors import VEHICLE_TYPES
 from cogtf_bench.world.road_network import RoadNetwork
-from cogtf_bench.world.simulation import VEHICLE_TYPES, SumoSimulation
+from cogtf_bench.world.simulation import SumoSimulation
 
 
 @dataclass(frozen=True)
