@@ -25,53 +25,63 @@ Frames and units: world frame x/y in metres (docs/conventions.md), time in simul
 the route started, speed in m/s. Messages use the leaderboard's wording, coordinates rounded to
 3 decimals, z always 0.0 (the stand-in towns are flat).
 
-:class:`RedLightGeometry` and :func:`lane_position` compute, from the SUMO road network, the facts
-CARLA's map queries give those criteria. Where this file departs from scenario_runner the
-docstring says so; docs/conventions.md lists every departure with its reason. The monitors'
-per-step path uses plain floats and lists (no numpy).
+The rules are pure: no simulator and no road network is read here. The facts CARLA's map queries
+give those criteria (where the ego is on the road network, which stop lines its tail crosses,
+whether two lanes carry one direction on) come through the small
+:class:`~cogtf_bench.world.route_map.RouteMap` interface, answered for the SUMO towns by
+:class:`~cogtf_bench.world.sumo_route_map.SumoRouteMap` and in the tests by fake maps. The
+infraction keys are declared in :mod:`cogtf_bench.infractions`. Where this file departs from
+scenario_runner the docstring says so; docs/conventions.md lists every departure with its
+reason. The monitors' per-step path uses plain floats and lists (no numpy).
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
 
 from cogtf_bench import scoring
 from cogtf_bench.configuration import ConfigError
-from cogtf_bench.geometry import segments_intersect
-from cogtf_bench.world.road_network import JUNCTION, RoadNetwork
+from cogtf_bench.infractions import (
+    COLLISIONS_LAYOUT,
+    COLLISIONS_PEDESTRIAN,
+    COLLISIONS_VEHICLE,
+    OUTSIDE_ROUTE_LANES,
+    RED_LIGHT,
+    ROUTE_COMPLETED,
+    ROUTE_DEV,
+    ROUTE_TIMEOUT,
+    STOP_INFRACTION,
+    VEHICLE_BLOCKED,
+)
+from cogtf_bench.world.route_map import RED_STATES, Crossing, LanePosition, RouteMap
 
-# Leaderboard infraction keys (the record's "infractions" dict), plus the completion event.
-COLLISIONS_LAYOUT = "collisions_layout"
-COLLISIONS_PEDESTRIAN = "collisions_pedestrian"
-COLLISIONS_VEHICLE = "collisions_vehicle"
-RED_LIGHT = "red_light"
-STOP_INFRACTION = "stop_infraction"
-OUTSIDE_ROUTE_LANES = "outside_route_lanes"
-ROUTE_DEV = "route_dev"
-ROUTE_TIMEOUT = "route_timeout"
-VEHICLE_BLOCKED = "vehicle_blocked"
-ROUTE_COMPLETED = "route_completed"
+__all__ = [  # the names the environments use (the keys re-exported from infractions)
+    "COLLISIONS_LAYOUT", "COLLISIONS_PEDESTRIAN", "COLLISIONS_VEHICLE", "OUTSIDE_ROUTE_LANES",
+    "RED_LIGHT", "ROUTE_COMPLETED", "ROUTE_DEV", "ROUTE_TIMEOUT", "STOP_INFRACTION",
+    "VEHICLE_BLOCKED", "RED_STATES", "Crossing", "LanePosition", "RouteMap", "RouteCriteria",
+    "CriteriaConfig", "CriteriaEvent",
+]  # fmt: skip
 
 # Contact kinds the env reports -> infraction key. "vehicle" covers cars, trucks, bicycles and
 # motorcycles (CARLA's "vehicle.*" blueprints); "layout" covers buildings, poles, props and parked
-# cars that are part of the static layout (CARLA's "static.*"/"traffic.*").
+# cars that are part of the static layout (CARLA's map objects, "static.*"/"traffic.*", id 0);
+# "static" a scenario's prop actor (S3's blocker: CARLA spawns a "static.prop.*" actor, with an
+# id of its own, so it is remembered like a vehicle).
 COLLISION_KINDS = {
     "vehicle": COLLISIONS_VEHICLE,
     "pedestrian": COLLISIONS_PEDESTRIAN,
     "layout": COLLISIONS_LAYOUT,
+    "static": COLLISIONS_LAYOUT,
 }
 
-# SUMO link states that mean "red" for the ego: 'r' red and 'u' red-yellow (SUMO's "about to
-# turn green": vehicles must still stop). 'y'/'Y' yellow is not an infraction (CARLA only
-# penalises TrafficLightState.Red); 'G'/'g' green, 's' green-with-stop, 'o'/'O' off are not red.
-RED_STATES = frozenset("ru")
 # A red-light *encounter* (not a leaderboard criterion, docs/conventions.md): the governing link
 # shows red, red-yellow or yellow ('y', 'Y') while the ego is near its stop line.
 ENCOUNTER_STATES = frozenset("ruyY")
+UNREMEMBERED_KINDS = frozenset({"layout"})  # CARLA's id 0: CollisionTest never keeps it
 
 # The status strings live in scoring (the record format); re-exported for the environment.
 STATUS_COMPLETED = scoring.STATUS_COMPLETED
@@ -92,7 +102,6 @@ END_STATUS = {
 }
 
 Contact = tuple[str, str, float, float]  # (other_id, kind, x, y): an actor overlapping the ego
-Crossing = tuple[str, str, str, float, float]  # (light_id, lane_id, state_char, x, y)
 StopViolation = tuple[str, float, float]  # (stop_id, x, y): the env decided the ego ran it
 
 
@@ -212,149 +221,6 @@ class CriteriaConfig:
 
 
 # --------------------------------------------------------------------------------------------
-# Facts from the road network, computed as CARLA's map queries would give them.
-# --------------------------------------------------------------------------------------------
-
-
-@dataclass(frozen=True, slots=True)
-class LanePosition:
-    """Where the ego's centre is on the road network, as ``OutsideRouteLanesTest`` reads it from
-    ``map.get_waypoint(location, project_to_road=True)``.
-
-    ``lane_id`` is the nearest driving lane ("" inside a junction), ``lane_yaw`` its direction
-    at the projection (radians CCW from +x), ``outside`` whether the centre is farther than
-    ``lane_width / 2 + allowance`` from that lane's centre line.
-    """
-
-    lane_id: str
-    is_junction: bool
-    lane_yaw: float
-    outside: bool
-
-
-def _project(shape: np.ndarray, x: float, y: float) -> tuple[float, float]:
-    """(distance from (x, y) to the polyline ``shape``, heading of its nearest segment)."""
-    best, yaw = math.inf, 0.0
-    for (ax, ay), (bx, by) in zip(shape[:-1].tolist(), shape[1:].tolist(), strict=True):
-        dx, dy = bx - ax, by - ay
-        length2 = dx * dx + dy * dy
-        if length2 == 0.0:
-            continue
-        u = min(1.0, max(0.0, ((x - ax) * dx + (y - ay) * dy) / length2))
-        d = math.hypot(ax + u * dx - x, ay + u * dy - y)
-        if d < best:
-            best, yaw = d, math.atan2(dy, dx)
-    return best, yaw
-
-
-def lane_position(network: RoadNetwork, x: float, y: float, allowed_m: float = 1.3) -> LanePosition:
-    """The ego centre's :class:`LanePosition` (world metres). On a lane or inside a junction the
-    raster answers at once; off the road the nearest normal lane is searched, and a point within
-    ``allowed_m`` of a junction's area counts as at that junction (SUMO's internal lanes leave
-    parts of the junction area uncovered, CARLA's junction lanes do not)."""
-    index = network.lane_at(x, y)
-    if index == JUNCTION:
-        return LanePosition("", True, 0.0, False)
-    if index >= 0:
-        lane = network.lanes[index]
-        return LanePosition(lane.id, False, _project(lane.shape, x, y)[1], False)
-    index, _, _ = network.nearest_lane(x, y)
-    lane = network.lanes[index]
-    distance, yaw = _project(lane.shape, x, y)
-    if distance > 0.5 * lane.width + allowed_m:
-        for k in range(8):
-            a = k * math.pi / 4
-            if (
-                network.lane_at(x + allowed_m * math.cos(a), y + allowed_m * math.sin(a))
-                == JUNCTION
-            ):
-                return LanePosition("", True, 0.0, False)
-        return LanePosition(lane.id, False, yaw, True)
-    return LanePosition(lane.id, False, yaw, False)
-
-
-class RedLightGeometry:
-    """``RunningRedLightTest``'s geometry on a SUMO network: which lights the ego's tail crosses.
-
-    A light is one approach of a traffic-light junction: the stop lines of one incoming edge,
-    its trigger the mean of their centres (id ``"<tls_id>:<edge_id>"``). Per step, as the
-    leaderboard: the tail segment runs from ``-0.8 * half_length`` to ``-(half_length + 1 m)``
-    behind the ego's centre along its heading; a light is examined when its trigger is within
-    ``distance_m`` (15 m) of the centre; its lane counts when the tail's far point is in that
-    lane (nearest driving lane when off the road) and the ego heads along it (positive dot
-    product); the tail then crosses the lane's stop line, 0.8 of the lane width centred on the
-    lane end across it. Red or not is :class:`RedLightMonitor`'s call.
-    """
-
-    def __init__(self, network: RoadNetwork, distance_m: float = 15.0):
-        self.network = network
-        self.distance_m = distance_m
-        groups: dict[tuple[str, str], list] = {}
-        for line in network.stop_lines:
-            edge = network.lane(line.lane_id).edge_id
-            groups.setdefault((line.tls_id, edge), []).append(line)
-        self._light_of: dict[str, tuple[str, float, float]] = {}
-        offset = 0.0
-        for (tls_id, edge), lines in groups.items():
-            cx = sum(line.centre[0] for line in lines) / len(lines)
-            cy = sum(line.centre[1] for line in lines) / len(lines)
-            for line in lines:
-                self._light_of[line.lane_id] = (f"{tls_id}:{edge}", cx, cy)
-                offset = max(offset, math.hypot(line.centre[0] - cx, line.centre[1] - cy))
-        self._reach = distance_m + offset
-
-    def light_of(self, lane_id: str) -> tuple[str, float, float]:
-        """(light id, trigger x, trigger y) of the approach a governed lane belongs to."""
-        return self._light_of[lane_id]
-
-    def crossings(
-        self,
-        x: float,
-        y: float,
-        yaw: float,
-        half_length: float,
-        signals: Callable[[str], str],
-        route_links: Mapping[str, int],
-    ) -> list[Crossing]:
-        """``(light_id, lane_id, signal, trigger_x, trigger_y)`` for each light whose stop line
-        the tail crosses at this step. ``signals(tls_id)`` is the junction's SUMO state string;
-        ``signal`` the char of the link the route takes from that lane (``route_links``), or,
-        off the route, red only when every link of the lane is red."""
-        lines = self.network.stop_lines_near(x, y, self._reach)
-        if not lines:
-            return []
-        c, s = math.cos(yaw), math.sin(yaw)
-        close = (x - 0.8 * half_length * c, y - 0.8 * half_length * s)
-        far = (x - (half_length + 1.0) * c, y - (half_length + 1.0) * s)
-        tail_lane: str | None = None
-        found: list[Crossing] = []
-        for line in lines:
-            light_id, lx, ly = self._light_of[line.lane_id]
-            if (lx - x) ** 2 + (ly - y) ** 2 > self.distance_m**2:
-                continue
-            if c * math.cos(line.yaw) + s * math.sin(line.yaw) <= 0.0:
-                continue
-            if tail_lane is None:
-                tail_lane = lane_position(self.network, far[0], far[1]).lane_id
-            if tail_lane != line.lane_id:
-                continue
-            (ax, ay), (bx, by) = line.p0, line.p1
-            mx, my = 0.5 * (ax + bx), 0.5 * (ay + by)
-            hx, hy = 0.4 * (bx - ax), 0.4 * (by - ay)  # 0.4 lane widths each side of the centre
-            if not segments_intersect(close, far, (mx - hx, my - hy), (mx + hx, my + hy)):
-                continue
-            state = signals(line.tls_id)
-            link = route_links.get(line.lane_id)
-            if link is not None:
-                signal = state[link]
-            else:
-                chars = [state[i] for i in line.link_indices]
-                signal = next((ch for ch in chars if ch not in RED_STATES), chars[0])
-            found.append((light_id, line.lane_id, signal, lx, ly))
-        return found
-
-
-# --------------------------------------------------------------------------------------------
 # Individual monitors. Each ``step`` appends its new events to ``events`` and returns it.
 # --------------------------------------------------------------------------------------------
 
@@ -370,10 +236,11 @@ class CollisionMonitor:
        since the last registered collision (of any kind: a layout hit restarts that clock);
     3. each contact, in the order given: ignored if its actor id equals the last remembered id,
        or if the ego is within ``min_area`` (3 m, inclusive) of a registered location; otherwise
-       it is a collision and the ego location is registered. Its id is remembered only for
-       vehicles and pedestrians: CARLA's map objects all have id 0, which ``CollisionTest``
+       it is a collision and the ego location is registered. Its id is remembered except for
+       "layout" (map objects): CARLA's map objects all have id 0, which ``CollisionTest``
        never remembers, so layout hits are de-duplicated by the distance rule alone and do not
-       displace the vehicle or pedestrian met before.
+       displace the vehicle or pedestrian met before; a scenario's "static" prop is an actor
+       with an id, remembered as a vehicle's (its collision is still a layout one).
 
     As in CARLA, the *ego* location is registered and compared, not the contact point, so two
     contacts in the same step count once (the second is within 0 m of the first's location).
@@ -425,7 +292,7 @@ class CollisionMonitor:
                 continue
             self.registered.append((x, y))
             self.last_time = t
-            if key != COLLISIONS_LAYOUT:
+            if kind not in UNREMEMBERED_KINDS:
                 self.last_id = other_id
             self.count += 1
             message = (
@@ -437,7 +304,7 @@ class CollisionMonitor:
 
 class RedLightMonitor:
     """scenario_runner ``RunningRedLightTest``'s counting, fed the crossings of
-    :class:`RedLightGeometry` (which does its geometry).
+    the map (:meth:`RouteMap.stop_line_crossings`, which does its geometry).
 
     A crossing counts when the signal of the lane the ego's tail is in is red: SUMO's ``'r'``,
     or ``'u'`` (red-yellow, SUMO's last red second before green; CARLA's cycle has no such state
@@ -639,7 +506,11 @@ class OutsideLanesMonitor:
     and on a *wrong lane* by the leaderboard's toggle (:meth:`_wrong_lane`): entering a lane
     from a junction against its direction (more than 120° off), or a lane change whose lane
     direction jumps by 150°-210° (toggles: going onto the opposite lane and coming back).
-    Junction interiors are never wrong. Either makes the step's route progress count as outside.
+    Junction interiors are never wrong. A SUMO node that only joins two roads
+    (``LanePosition.joins_roads``) is CARLA's plain road change, not a junction: the state
+    stands inside it, and the lane after it is judged against the lane before it: carrying the
+    same direction on (``continues``) resets the state, coming out on the other direction's
+    lanes toggles it. Either makes the step's route progress count as outside.
 
     The distances are the leaderboard's: an own index over the dense route, advanced over the
     next ``window`` (3) points whose ``dot(ego - point, direction) > 0``, adding the straight
@@ -653,9 +524,17 @@ class OutsideLanesMonitor:
     MAX_VEHICLE_ANGLE = 120.0  # degrees between the ego's yaw and the lane entered from a junction
     MAX_WAYPOINT_ANGLE = 150.0  # degrees of lane-direction change that toggles "wrong lane"
 
-    def __init__(self, route: RouteProgress, window: int = 3):
+    def __init__(
+        self,
+        route: RouteProgress,
+        window: int = 3,
+        continues: Callable[[str, str], bool] | None = None,
+    ):
         self._route = route  # shares the point and direction lists
         self._window = window
+        # Whether two lanes carry one direction on across a node that joins two roads (the map's
+        # answer); None: such nodes are judged by the lane directions' angle alone.
+        self._continues = continues
         self.index = 0
         self.total_m = 0.0
         self.outside_m = 0.0
@@ -664,6 +543,7 @@ class OutsideLanesMonitor:
         self.wrong_lane_active = False
         self._last_lane: str | None = None
         self._previous: LanePosition | None = None
+        self._through_join = False
 
     @property
     def percentage(self) -> float:
@@ -671,6 +551,11 @@ class OutsideLanesMonitor:
 
     def _wrong_lane(self, position: LanePosition, yaw: float) -> None:
         previous = self._previous or position  # the leaderboard starts from the ego's waypoint
+        if position.is_junction and position.joins_roads:
+            # CARLA's map has no junction at a mere change of road: the state stands, and the
+            # lane after the node is judged against the lane before it.
+            self._through_join = self._previous is not None and not previous.is_junction
+            return
         if position.is_junction:
             self.wrong_lane_active = False
         elif position.lane_id != self._last_lane:
@@ -678,6 +563,13 @@ class OutsideLanesMonitor:
                 angle = math.degrees(position.lane_yaw - yaw) % 360.0
                 limit = self.MAX_VEHICLE_ANGLE
                 self.wrong_lane_active = not (angle < limit or angle > 360.0 - limit)
+            elif self._through_join and self._continues is not None:
+                # A road change: the lane directions are continuous unless the ego came out on
+                # the other direction's lanes (CARLA: a 150-210 degree jump, which toggles).
+                if self._continues(previous.lane_id, position.lane_id):
+                    self.wrong_lane_active = False
+                else:
+                    self.wrong_lane_active = not self.wrong_lane_active
             else:
                 angle = math.degrees(previous.lane_yaw - position.lane_yaw) % 360.0
                 limit = self.MAX_WAYPOINT_ANGLE
@@ -685,6 +577,7 @@ class OutsideLanesMonitor:
                     self.wrong_lane_active = not self.wrong_lane_active
                 else:
                     self.wrong_lane_active = False
+        self._through_join = False
         self._last_lane = position.lane_id
         self._previous = position
 
@@ -830,6 +723,10 @@ class RouteCriteria:
     route's keypoints, :func:`scoring.keypoint_route_length`; default the dense length). The
     timeout uses the dense length: :func:`route_timeout_s`.
 
+    ``route_map``: the map the wrong-lane rule asks whether two lanes carry one direction on
+    across a node that only joins two roads (:meth:`RouteMap.lanes_continue`; None: judged by
+    the lane directions' angle, :class:`OutsideLanesMonitor`).
+
     Call :meth:`step` once per simulation step; when the env stops a route that no criterion
     ended, call :meth:`finish` for the end-of-route event; :meth:`record` gives the record.
     """
@@ -840,6 +737,7 @@ class RouteCriteria:
         cumulative: np.ndarray,
         route_length: float | None = None,
         config: CriteriaConfig | None = None,
+        route_map: RouteMap | None = None,
     ):
         self.config = config = config or CriteriaConfig()
         config.validate()
@@ -857,7 +755,8 @@ class RouteCriteria:
         self.red_lights = RedLightMonitor()
         self.encounters = RedLightEncounterMonitor(config.encounter_distance_m)
         self.stop_signs = StopSignMonitor()
-        self.outside_lanes = OutsideLanesMonitor(self.progress, config.outside_window)
+        continues = route_map.lanes_continue if route_map is not None else None
+        self.outside_lanes = OutsideLanesMonitor(self.progress, config.outside_window, continues)
         self.in_route = InRouteMonitor(
             self.progress,
             config.deviation_window,
@@ -903,9 +802,10 @@ class RouteCriteria:
             outside_lanes: the ego centre's :class:`LanePosition` (:func:`lane_position`), or
                 a bool saying whether it is outside its route lanes at this step.
             contacts: ``(other_id, kind, x, y)`` for every actor overlapping the ego at this step,
-                kind in ``"vehicle" | "pedestrian" | "layout"``, x/y the contact point.
+                kind in ``"vehicle" | "pedestrian" | "layout" | "static"``, x/y the contact
+                point.
             red_light_crossings: ``(light_id, lane_id, state_char, x, y)`` for each light whose
-                stop line the ego's tail crosses at this step (:class:`RedLightGeometry`).
+                stop line the ego's tail crosses at this step (:meth:`RouteMap.stop_line_crossings`).
             stop_violations: ``(stop_id, x, y)`` for each stop sign the env decided was run.
             yaw: ego heading, radians CCW from +x (for the wrong-lane rule).
 

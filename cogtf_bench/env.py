@@ -16,7 +16,7 @@ demand.
 ``route_id``, ``route_completion`` (%), and ``privileged`` — ground truth that the expert, data
 collection and scoring may use and a learned agent never may: ego pose, the traffic light
 governing the ego's lane ahead, nearby actors (an
-:class:`~cogtf_bench.world.simulation.ActorSnapshot`, world frame), route progress. When the episode ends ``info``
+:class:`~cogtf_bench.world.actors.ActorSnapshot`, world frame), route progress. When the episode ends ``info``
 holds ``route_record``: the leaderboard 1.0 route record with its three scores.
 
 Episodes terminate when the route is completed and truncate on the leaderboard's early ends
@@ -47,11 +47,13 @@ from cogtf_bench.env_core import (
 from cogtf_bench.planning.dense_route import DenseRoute, plan_route
 from cogtf_bench.planning.route_files import load_route_set, load_scenarios
 from cogtf_bench.sensors.scene import StaticScene
+from cogtf_bench.world.actors import ActorSnapshot, SimulationError
 from cogtf_bench.world.body import SumoEgoBody
 from cogtf_bench.world.layout import StaticLayout
 from cogtf_bench.world.road_network import RoadNetwork
 from cogtf_bench.world.scenarios import ScenarioPlayer, scenario_definitions
-from cogtf_bench.world.simulation import ActorSnapshot, SimulationError, SumoSimulation
+from cogtf_bench.world.simulation import SumoSimulation
+from cogtf_bench.world.sumo_route_map import SumoRouteMap
 from cogtf_bench.world.town_spec import load_town_spec
 from cogtf_bench.world.traffic import BackgroundTraffic, TrafficConfig
 
@@ -103,7 +105,7 @@ class CogTFEnv(RouteDrivingEnv):
         self.sim = SumoSimulation(cfg.net_path, cfg.step_length, cfg.backend, cfg.context_radius,
                                   tuple(cfg.sumo_args))  # fmt: skip
         self._time_offset = 0.0
-        self._red_lights = crit.RedLightGeometry(self.network, cfg.criteria.red_light_distance_m)
+        self.route_map = SumoRouteMap(self.network, cfg.criteria.red_light_distance_m)
 
     # ------------------------------------------------------------------------------- world
     def _plan_route(self, route_id: str) -> DenseRoute:
@@ -174,20 +176,19 @@ class CogTFEnv(RouteDrivingEnv):
 
     def _outside_route_lanes(self) -> crit.LanePosition:
         ego = self.ego
-        return crit.lane_position(
-            self.network, ego.x, ego.y, self.config.criteria.outside_allowed_m
-        )
+        return self.route_map.lane_position(ego.x, ego.y, self.config.criteria.outside_allowed_m)
 
     def _stop_line_crossings(self) -> list[crit.Crossing]:
         ego = self.ego
-        return self._red_lights.crossings(ego.x, ego.y, ego.yaw, 0.5 * self.config.ego.length,
-                                          self.sim.traffic_light_state, self._route_link)  # fmt: skip
+        return self.route_map.stop_line_crossings(ego.x, ego.y, ego.yaw, 0.5 * self.config.ego.length,
+                                                  self.sim.traffic_light_state, self._route_link)  # fmt: skip
 
     def _make_criteria(self, route: DenseRoute) -> crit.RouteCriteria:
         # The leaderboard's route length is the keypoint polyline (compute_route_length).
         keypoints = self._route_by_id[self.route_id].keypoints
         return crit.RouteCriteria(route.points, route.cumulative, config=self.config.criteria,
-                                  route_length=crit.keypoint_route_length(keypoints))  # fmt: skip
+                                  route_length=crit.keypoint_route_length(keypoints),
+                                  route_map=self.route_map)  # fmt: skip
 
     def _traffic_light_ahead(self) -> dict[str, Any]:
         route = self.route
