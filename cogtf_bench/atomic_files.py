@@ -4,18 +4,25 @@ from __future__ import annotations
 
 import json
 import os
+from collections.abc import Callable
 from pathlib import Path
-from typing import Any
+from typing import IO, Any
 
 
 def write_bytes_atomic(path: str | os.PathLike, data: bytes) -> Path:
     """Write ``data`` to ``path`` via ``<path>.tmp-<pid>`` and an atomic rename."""
+    return write_stream_atomic(path, lambda handle: handle.write(data))
+
+
+def write_stream_atomic(path: str | os.PathLike, write: Callable[[IO[bytes]], object]) -> Path:
+    """``write(handle)`` into ``<path>.tmp-<pid>``, then an atomic rename: for payloads too big
+    to hold a second time in memory as bytes (a decoded dataset of tens of GiB)."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(f"{path.name}.tmp-{os.getpid()}")
     try:
         with open(tmp, "wb") as handle:
-            handle.write(data)
+            write(handle)
             handle.flush()
             os.fsync(handle.fileno())
         os.replace(tmp, path)

@@ -26,7 +26,8 @@ paper:  # the full study: all routes, 3 repetitions (a GPU box for training)
   data: data/paper
   runs: runs/paper
   results: results/paper
-  workers: 8
+  workers: auto              # collection and evaluation: one process per CPU core
+  train_concurrent: 4        # trainings sharing the GPU at once (batch 10 alone leaves it idle); unmeasured on a GPU
   seeds: 3                   # training seeds per learned row: mean ± std over seeds in the report
   agents: [expert, cilrs, aim, transfuser, early_fusion_tl, late_fusion_tl, early_fusion_ss,
            all_fusion_ss, aux_head_tl, aux_head_ss, aux_head_tl_ss, cogtf]
@@ -36,3 +37,23 @@ paper:  # the full study: all routes, 3 repetitions (a GPU box for training)
   transfer:
     - {route_set: highway_intersection, env: CogTF-HighwayIntersection-v0, repetitions: 3}
     - {route_set: highway_roundabout, env: CogTF-HighwayRoundabout-v0, repetitions: 3}
+
+paper-smoke:  # every stage of paper at paper sizes (models, 256 px inputs, settings) at a tiny scale:
+  # three recorded routes, a few training steps per network, one route per set cut at 4 s of
+  # simulated time. The paper path under test on a CPU (tests/test_paper_smoke.py, minutes).
+  collection: paper-smoke
+  model_profile: paper       # agents/*.yaml paper sizes
+  training: paper-smoke      # agents/shared/training.yaml: the paper's options, two steps a job
+  data: data/paper-smoke
+  runs: runs/paper-smoke
+  results: results/paper-smoke
+  workers: auto
+  train_concurrent: 2        # the concurrent-training path (training/concurrent.py)
+  seeds: 1
+  agents: [expert, cilrs, aim, cogtf]
+  evaluations:
+    - {route_set: town05_short, env: CogTF-Town05Short-v0, routes: ["0"], repetitions: 1, max_seconds: 4.0}
+    - {route_set: town05_long, env: CogTF-Town05Long-v0, routes: ["0"], repetitions: 1, max_seconds: 4.0}
+  transfer:
+    - {route_set: highway_intersection, env: CogTF-HighwayIntersection-v0, routes: [south_left], repetitions: 1, max_seconds: 4.0}
+  transfer_agents: [expert, cogtf]

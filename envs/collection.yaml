@@ -57,3 +57,15 @@ paper:  # ≈150k frames over 7 training towns x 14 weathers (TransFuser's datas
   steer_noise_std: 0.1
   noise_period: 12.0
   noise_duration: 1.0
+
+paper-smoke:  # the paper profile's recording (256 px, steer noise) on three routes: the smoke test's data
+  route_sets:
+    - {town: Town01, route_set: town01_tiny, routes: 2}
+    - {town: Town05, route_set: town05_short, routes: 1, split: val}
+  weathers: [ClearNoon, WetSunset]
+  weathers_per_route: 1
+  seeds: [0]
+  steer_noise_std: 0.1
+  noise_period: 12.0
+  noise_duration: 1.0
+  traffic: {vehicles: 10, pedestrians: 5}

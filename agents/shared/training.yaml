@@ -50,8 +50,15 @@ paper:  # the paper's settings (Adam, lr 1e-4, batch 10); a GPU job
     batch_size: 10
     optimizer: adam
     lr: 1.0e-4
-    workers: 8
-    amp: true
+    workers: 2           # per training; the study runs train_concurrent (4) of them at once
+    amp: true            # bfloat16 autocast where the GPU has it (H100/H200), else float16
+    channels_last: true
+    in_memory: true      # decoded once, uint8 (rgb, LiDAR counts, semantics): ≈ 390 kB/frame
+    decode_all: true     # one copy every row reads (≈ 45 GiB for the ≈ 125k-frame collection)
+    decoded_dir: /dev/shm/cogtf-decoded   # in RAM, mapped by every concurrent training; off the 64 GB disk
+    memory_gib: 80
+    slim_best: true      # best.pt without the Adam state
+    keep_last: false     # last.pt (resume) removed when the run finishes
     log_every: 100
   ss:
     epochs: 40
@@ -79,3 +86,23 @@ paper:  # the paper's settings (Adam, lr 1e-4, batch 10); a GPU job
     weight_decay: 1.0e-4
     scheduler: cosine
     workers: 8
+
+paper-smoke:  # the paper's options at a tiny scale (two steps a job): envs/benchmark.yaml paper-smoke
+  model:
+    epochs: 1
+    max_steps_per_epoch: 2
+    max_val_batches: 1
+    batch_size: 2
+    optimizer: adam
+    lr: 1.0e-4
+    workers: 1           # a loader process, as the paper profile has
+    amp: true
+    channels_last: true
+    in_memory: true
+    decode_all: true
+    slim_best: true
+    keep_last: false
+    log_every: 1
+  ss: {epochs: 1, max_steps_per_epoch: 2, max_val_batches: 1, batch_size: 2, optimizer: adamw, lr: 1.0e-3, image_size: 256, workers: 0}
+  tl: {epochs: 1, max_steps_per_epoch: 2, max_val_batches: 1, batch_size: 2, optimizer: adamw, lr: 1.0e-3, image_size: 256, workers: 0}
+  encoder: {epochs: 1, max_steps_per_epoch: 2, max_val_batches: 1, batch_size: 2, optimizer: adamw, lr: 1.0e-3, workers: 0}

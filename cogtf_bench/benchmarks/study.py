@@ -19,11 +19,13 @@ a documented subset of the routes) and ``paper`` (all routes, 3 repetitions).
 
 from __future__ import annotations
 
+import os
 import platform
 import time
 from dataclasses import dataclass, field
 from datetime import date
 from pathlib import Path
+from typing import Literal
 
 from cogtf_bench.atomic_files import write_text_atomic
 from cogtf_bench.configuration import ConfigError, from_mapping, load_yaml, profile_section
@@ -36,12 +38,15 @@ BENCHMARK_FILE = "benchmark.yaml"
 
 @dataclass(frozen=True)
 class EvaluationSpec:
-    """One route set the agents are evaluated on; ``routes`` None means all of them."""
+    """One route set the agents are evaluated on; ``routes`` None means all of them;
+    ``max_seconds``: end each route after this much simulated time (None: drive it whole; the
+    paper-smoke profile's truncated routes)."""
 
     route_set: str
     env: str
     routes: list[str] | None = None
     repetitions: int = 1
+    max_seconds: float | None = None
 
 
 @dataclass(frozen=True)
@@ -49,8 +54,12 @@ class StudyProfile:
     """What ``make benchmark`` runs (envs/benchmark.yaml).
 
     collection: data-collection profile (envs/collection.yaml). model_profile: model and training
-    sizes (``quick`` or ``paper``). data, runs, results: output folders (relative to the
-    working directory). workers: parallel processes for collection and evaluation. agents: rows
+    sizes (``quick`` or ``paper``). training: the agents/shared/training.yaml profile (None: the
+    model profile's; ``paper-smoke``: a few steps at paper sizes). data, runs, results: output
+    folders (relative to the working directory). workers: parallel processes for collection and
+    evaluation (``auto``: one per CPU core of this machine). train_concurrent: trainings run at
+    once on the one device, each in its own process with the cores shared
+    (training/concurrent.py; 1: one after another in this process). agents: rows
     (agents/ file stems; model rows are trained, others only evaluated). evaluations: route
     sets on Town05; transfer: route sets of other simulators (their own table), driven by
     ``transfer_agents``. seeds: training seeds per learned row (quick 1, paper 3): seed 0 trains
@@ -64,7 +73,9 @@ class StudyProfile:
     data: str
     runs: str
     results: str
-    workers: int = 2
+    workers: int | Literal["auto"] = 2
+    training: str | None = None
+    train_concurrent: int = 1
     agents: list[str] = field(default_factory=list)
     evaluations: list[EvaluationSpec] = field(default_factory=list)
     transfer: list[EvaluationSpec] = field(default_factory=list)
@@ -74,10 +85,27 @@ class StudyProfile:
     def validate(self) -> None:
         if self.model_profile not in ("quick", "paper"):
             raise ConfigError(f"model_profile must be quick or paper, got {self.model_profile!r}")
-        if self.workers < 1:
-            raise ConfigError("workers must be >= 1")
+        if self.workers != "auto" and self.workers < 1:
+            raise ConfigError("workers must be >= 1 or auto")
+        if self.train_concurrent < 1:
+            raise ConfigError(f"train_concurrent must be >= 1, got {self.train_concurrent}")
         if self.seeds < 1:
             raise ConfigError(f"seeds must be >= 1, got {self.seeds}")
+
+
+def resolve_workers(workers: int | str) -> int:
+    """``auto`` → this machine's CPU cores; a number stays."""
+    return (os.cpu_count() or 1) if workers == "auto" else int(workers)
+
+
+def training_configs(profile: StudyProfile) -> dict[str, object]:
+    """``{job: TrainingConfig}`` of the profile's ``training`` section, or ``{}`` (each job then
+    reads the model profile's own section, as before ``training`` existed)."""
+    from cogtf_bench.training.config import JOBS, load_training_config
+
+    if profile.training is None:
+        return {}
+    return {job: load_training_config(profile.training, job) for job in JOBS}
 
 
 def load_study_profile(name: str) -> StudyProfile:
@@ -114,7 +142,8 @@ def seed_tasks(profile: StudyProfile, checkpoints: dict[tuple[str, int], str], r
 
     return [
         EvaluationTask(name, seed_results_path(results, name, e.route_set, seed), e.env,
-                       e.route_set, e.repetitions, checkpoint=path, routes=e.routes)
+                       e.route_set, e.repetitions, checkpoint=path, routes=e.routes,
+                       max_seconds=e.max_seconds)
         for (name, seed), path in sorted(checkpoints.items()) if seed > 0
         for e in profile.evaluations
     ]  # fmt: skip
@@ -132,7 +161,7 @@ def run_study(
     from cogtf_bench.agent_config import load_agent_spec
 
     profile = load_study_profile(profile_name)
-    workers = profile.workers if workers is None else workers
+    workers = resolve_workers(profile.workers if workers is None else workers)
     data, runs, results = Path(profile.data), Path(profile.runs), Path(profile.results)
     started = time.perf_counter()
     print(
@@ -192,15 +221,20 @@ def _stage_aux(profile, data: Path, runs: Path, results: Path) -> Path:
 
     aux_dir = runs / "aux"
     (results / "aux_metrics").mkdir(parents=True, exist_ok=True)
+    configs = training_configs(profile)
     for kind in ("ss", "tl"):
-        result = train_aux(kind, data, aux_dir / kind, profile=profile.model_profile)
+        result = train_aux(kind, data, aux_dir / kind, profile=profile.model_profile,
+                           training_config=configs.get(kind))  # fmt: skip
         metrics = Path(result.out_dir) / "metrics.json"
         if metrics.is_file():  # the report's auxiliary-network table reads these
             write_text_atomic(
                 results / "aux_metrics" / f"{kind}.json", metrics.read_text(encoding="utf-8")
             )
     image_init, _ = pretrain_image_encoder(
-        data, aux_dir / "image_encoder", profile=profile.model_profile
+        data,
+        aux_dir / "image_encoder",
+        profile=profile.model_profile,
+        training_config=configs.get("encoder"),
     )
     stage.done()
     return image_init
@@ -208,22 +242,48 @@ def _stage_aux(profile, data: Path, runs: Path, results: Path) -> Path:
 
 def _stage_train(profile, specs, data: Path, runs: Path, image_init) -> dict[tuple[str, int], str]:
     """Stage 4: every model row at every seed; returns ``(row, seed) → best.pt``."""
-    from cogtf_bench.training import train
+    from cogtf_bench.training.concurrent import (
+        TrainJob,
+        threads_for,
+        train_concurrently,
+        with_threads,
+    )
 
     model_rows = [name for name, spec in specs.items() if spec.is_model]
     stage = _Stage(
         4, _STAGES, f"agents: training {len(model_rows)} model rows × {profile.seeds} seed(s)"
     )
+    config = training_configs(profile).get("model")
+    keys = [(name, seed) for seed in range(profile.seeds) for name in model_rows]
+    jobs = [TrainJob(name, str(data), str(seed_run_dir(runs, name, seed)),
+                     {"profile": profile.model_profile, "aux_dir": runs / "aux", "seed": seed,
+                      "image_init": image_init, "training_config": config})
+            for name, seed in keys]  # fmt: skip
+    if profile.train_concurrent > 1:
+        threads = threads_for(profile.train_concurrent)
+        print(f"   {profile.train_concurrent} trainings at once, {threads} CPU thread(s) each",
+              flush=True)  # fmt: skip
+        best = train_concurrently(
+            [with_threads(j, threads) for j in jobs], profile.train_concurrent
+        )
+        stage.done()
+        return dict(zip(keys, best, strict=True))
+    checkpoints = _train_one_by_one(jobs, keys, specs, stage.start)
+    stage.done()
+    return checkpoints
+
+
+def _train_one_by_one(jobs, keys, specs, start: float) -> dict[tuple[str, int], str]:
+    """The trainings one after another in this process (``train_concurrent: 1``)."""
+    from cogtf_bench.training import train
+
     checkpoints: dict[tuple[str, int], str] = {}
-    jobs = [(name, seed) for seed in range(profile.seeds) for name in model_rows]
-    for number, (name, seed) in enumerate(jobs, start=1):
-        done_so_far = eta(number - 1, len(jobs), time.perf_counter() - stage.start)
+    for number, (job, (name, seed)) in enumerate(zip(jobs, keys, strict=True), start=1):
+        done_so_far = eta(number - 1, len(jobs), time.perf_counter() - start)
         print(f"   ({number}/{len(jobs)}) {specs[name].name}, seed {seed} (stage {done_so_far})",
               flush=True)  # fmt: skip
-        result = train(name, data, seed_run_dir(runs, name, seed), profile=profile.model_profile,
-                       aux_dir=runs / "aux", seed=seed, image_init=image_init)  # fmt: skip
+        result = train(job.agent, data_root=job.data_root, out_dir=job.out_dir, **job.options)
         checkpoints[(name, seed)] = str(result.best)
-    stage.done()
     return checkpoints
 
 
@@ -238,7 +298,8 @@ def _stage_evaluate(profile, checkpoints, results: Path, workers: int, executor:
     tasks = [
         EvaluationTask(name, results / f"{name}__{evaluation.route_set}.json", evaluation.env,
                        evaluation.route_set, evaluation.repetitions,
-                       checkpoint=checkpoints.get((name, 0)), routes=evaluation.routes)
+                       checkpoint=checkpoints.get((name, 0)), routes=evaluation.routes,
+                       max_seconds=evaluation.max_seconds)
         for evaluation, agents in [*((e, profile.agents) for e in profile.evaluations),
                                    *((e, profile.transfer_agents) for e in profile.transfer)]
         for name in agents

@@ -21,7 +21,6 @@ One sample per recorded frame that has four future frames in its run. A sample i
 from __future__ import annotations
 
 import hashlib
-import io
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -31,7 +30,7 @@ import numpy as np
 import torch
 from torch.utils.data import Dataset, default_collate
 
-from cogtf_bench.atomic_files import write_bytes_atomic
+from cogtf_bench.atomic_files import write_stream_atomic
 from cogtf_bench.data.collection import frame_targets, read_measurements
 from cogtf_bench.data.format import MANIFEST, DatasetError, read_manifest
 from cogtf_bench.labels import TL_STATES
@@ -221,22 +220,28 @@ def collate(samples: list[dict[str, torch.Tensor]]) -> dict[str, Any]:
 
 class InMemoryDataset(Dataset):
     """Every sample of a dataset decoded once and held in memory (``rgb`` and ``semantics`` as
-    uint8, the rest as the source gives them), so a training step no longer decodes PNGs and
-    resizes. Samples are identical to the source's (``semantics`` comes back as int64).
+    uint8, ``lidar`` as its uint8 counts where every frame's histogram is exactly
+    :func:`lidar_from_counts` of them — the recorded 256² BEV, not a resized one — the rest as
+    the source gives them), so a training step no longer decodes PNGs and resizes. Samples are
+    identical to the source's (``semantics`` comes back as int64, ``lidar`` as float32).
 
-    Memory at quick size (128 px, LiDAR 128², with semantics): ≈ 200 kB per frame, ≈ 1 GB for
-    the quick collection's 4.8k frames; ``max_bytes`` refuses a dataset that would not fit.
+    Memory at quick size (128 px, LiDAR 128² float32, with semantics): ≈ 200 kB per frame, ≈ 1 GB
+    for the quick collection's 4.8k frames; at paper size (256 px, LiDAR counts 2 × 256² uint8):
+    ≈ 330 kB per frame (≈ 390 kB with semantics). ``max_bytes`` refuses a dataset that would not
+    fit (``memory_gib`` in agents/shared/training.yaml).
     """
 
     def __init__(self, source: Dataset, max_bytes: int = 8 * 2**30) -> None:
         first = source[0]
         self.variable = {k: [] for k in first if k in VARIABLE_LENGTH_KEYS}
+        self.lidar_counts = "lidar" in first and _counts_of(first["lidar"]) is not None
         per_frame = sum(v.numel() * self._dtype(k, v).itemsize for k, v in first.items()
                         if k not in self.variable)  # fmt: skip
         if per_frame * len(source) > max_bytes:
             raise DatasetError(
                 f"holding {len(source)} frames in memory needs ≈ {per_frame * len(source) / 2**30:.1f}"
-                f" GiB (limit {max_bytes / 2**30:.1f} GiB); set in_memory: false in agents/shared/training.yaml"
+                f" GiB (limit {max_bytes / 2**30:.1f} GiB); raise memory_gib or set in_memory: false"
+                " in agents/shared/training.yaml"
             )
         self.fixed = {k: torch.empty((len(source), *v.shape), dtype=self._dtype(k, v))
                       for k, v in first.items() if k not in self.variable}  # fmt: skip
@@ -245,23 +250,36 @@ class InMemoryDataset(Dataset):
             for key, value in sample.items():
                 if key in self.variable:
                     self.variable[key].append(value)
+                elif key == "lidar" and self.lidar_counts:
+                    self._store_lidar(i, value)
                 else:
                     self.fixed[key][i] = value
         self.length = len(source)
 
-    @staticmethod
-    def _dtype(key: str, value: torch.Tensor) -> torch.dtype:
-        # Class ids (0-18, 255 ignore) fit a byte: an eighth of int64's memory.
-        return torch.uint8 if key == "semantics" else value.dtype
+    def _store_lidar(self, i: int, value: torch.Tensor) -> None:
+        counts = _counts_of(value)
+        if counts is None:  # not counts after all (a resized BEV): float32 from here on
+            self.fixed["lidar"] = lidar_from_counts(self.fixed["lidar"])
+            self.lidar_counts = False
+            self.fixed["lidar"][i] = value
+        else:
+            self.fixed["lidar"][i] = counts
+
+    def _dtype(self, key: str, value: torch.Tensor) -> torch.dtype:
+        # Class ids (0-18, 255 ignore) and LiDAR counts (0-255) fit a byte.
+        if key == "semantics" or (key == "lidar" and self.lidar_counts):
+            return torch.uint8
+        return value.dtype
 
     def __len__(self) -> int:
         return self.length
 
     def save(self, path: Path) -> Path:
         """Write the decoded tensors to ``path`` atomically (a ``torch.save`` dict)."""
-        buffer = io.BytesIO()
-        torch.save({"fixed": self.fixed, "variable": self.variable, "length": self.length}, buffer)
-        return write_bytes_atomic(path, buffer.getbuffer())
+        payload = {"fixed": self.fixed, "variable": self.variable, "length": self.length,
+                   "lidar_counts": self.lidar_counts}  # fmt: skip
+        # Streamed to the file: a paper-size split (tens of GiB) is not held twice in memory.
+        return write_stream_atomic(path, lambda handle: torch.save(payload, handle))
 
     @classmethod
     def load(cls, path: Path) -> InMemoryDataset:
@@ -270,22 +288,60 @@ class InMemoryDataset(Dataset):
         data = cls.__new__(cls)
         data.fixed, data.variable, data.length = (
             payload["fixed"], payload["variable"], int(payload["length"]))  # fmt: skip
+        data.lidar_counts = bool(payload.get("lidar_counts", False))  # older files: float32
         return data
 
     def __getitem__(self, item: int) -> dict[str, torch.Tensor]:
         out = {k: v[item] for k, v in self.fixed.items()}
         if "semantics" in out:
             out["semantics"] = out["semantics"].long()
+        if self.lidar_counts and "lidar" in out:
+            out["lidar"] = lidar_from_counts(out["lidar"])
         out.update({k: v[item] for k, v in self.variable.items()})
         return out
 
 
-def decoded_dataset(source: DrivingDataset, log=print) -> InMemoryDataset:
+def lidar_from_counts(counts: torch.Tensor) -> torch.Tensor:
+    """The BEV histogram of recorded uint8 counts: counts / 5 as float32, as
+    :class:`DrivingDataset` reads it from the ``.npz``."""
+    return torch.from_numpy(counts.numpy().astype(np.float32) / 5.0)
+
+
+def _counts_of(lidar: torch.Tensor) -> torch.Tensor | None:
+    """The uint8 counts ``lidar`` is exactly :func:`lidar_from_counts` of, or None."""
+    counts = torch.round(lidar * 5.0)
+    if counts.min() < 0 or counts.max() > 255:
+        return None
+    counts = counts.to(torch.uint8)
+    return counts if torch.equal(lidar_from_counts(counts), lidar) else None
+
+
+class KeySubset(Dataset):
+    """The samples of ``source`` with only ``keys``: a row's view of a dataset decoded with every
+    key (``decode_all``), identical to the row's own dataset since each key is decoded on its
+    own (:meth:`DrivingDataset.__getitem__`)."""
+
+    def __init__(self, source: Dataset, keys: tuple[str, ...]) -> None:
+        self.source, self.keys = source, keys
+
+    def __len__(self) -> int:
+        return len(self.source)
+
+    def __getitem__(self, item: int) -> dict[str, torch.Tensor]:
+        sample = self.source[item]
+        return {k: sample[k] for k in self.keys if k in sample}
+
+
+def decoded_dataset(
+    source: DrivingDataset, log=print, max_bytes: int = 8 * 2**30, folder: Path | None = None
+) -> InMemoryDataset:
     """``source`` decoded into memory once per collection and decoding options: the first call
-    writes ``<root>/.decoded/<key>.pt``, later calls (the study's other rows, a resumed run) load
-    it in seconds instead of decoding every PNG again. A new or re-collected manifest changes
-    the key; an unreadable cache file is decoded anew and replaced."""
-    path = source.root / DECODED_DIR / f"{source.decode_key()}.pt"
+    writes ``<folder>/<key>.pt`` (default folder ``<root>/.decoded``; e.g. ``/dev/shm/...``: RAM
+    that every concurrent training maps, no disk), later calls (the study's other rows, a
+    resumed run) load it memory-mapped in seconds instead of decoding every PNG again. A new or
+    re-collected manifest changes the key; an unreadable cache file is decoded anew and
+    replaced."""
+    path = Path(folder or source.root / DECODED_DIR) / f"{source.decode_key()}.pt"
     if path.is_file():
         try:
             data = InMemoryDataset.load(path)
@@ -294,7 +350,7 @@ def decoded_dataset(source: DrivingDataset, log=print) -> InMemoryDataset:
         except (OSError, RuntimeError, KeyError, EOFError, ValueError):
             pass
         log(f"{path} does not match the dataset: decoding it again")
-    data = InMemoryDataset(source)
+    data = InMemoryDataset(source, max_bytes)
     try:
         data.save(path)
     except OSError as error:  # a read-only or full disk: train anyway, without the cache

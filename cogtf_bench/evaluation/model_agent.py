@@ -31,6 +31,15 @@ SENSORS_BY_ARCHITECTURE = {
 }
 
 
+def resolve_agent_device(name: str) -> str:
+    """``auto`` → ``cuda`` when torch sees a GPU, else ``cpu``; ``cpu`` / ``cuda`` stay."""
+    if name not in ("auto", "cpu", "cuda"):
+        raise ConfigError(f"device {name!r} is not one of 'auto', 'cpu', 'cuda'")
+    if name == "auto":
+        return "cuda" if torch.cuda.is_available() else "cpu"
+    return name
+
+
 def load_checkpoint(path: str | Path, device: str | torch.device = "cpu") -> dict[str, Any]:
     """A checkpoint written by the trainer; :class:`ConfigError` naming the file and the fix
     when it is missing, empty, truncated or not a trainer checkpoint."""
@@ -107,7 +116,8 @@ class ModelAgent(Agent):
 
     Args:
         checkpoint: path of a trainer checkpoint (required).
-        device: ``cpu``, ``cuda`` or ``auto``.
+        device: ``auto`` (default: CUDA when torch sees a GPU, else the CPU; the batch-1 network
+            step then runs on the GPU), ``cpu`` or ``cuda``.
         threads: torch CPU threads (None: torch's default).
         optimize: run the traced, frozen inference graph (eager if tracing fails).
         inference_every: run the network every this many steps and repeat the last control in
@@ -126,7 +136,7 @@ class ModelAgent(Agent):
     def __init__(
         self,
         checkpoint: str | Path | None = None,
-        device: str = "cpu",
+        device: str = "auto",
         threads: int | None = None,
         optimize: bool = True,
         inference_every: int = 2,
@@ -141,8 +151,7 @@ class ModelAgent(Agent):
             raise ConfigError(
                 "a learned agent needs a checkpoint: pass --checkpoint (train one with `cogtf-bench train`)"
             )
-        if device == "auto":
-            device = "cuda" if torch.cuda.is_available() else "cpu"
+        device = resolve_agent_device(device)
         if threads is not None:
             torch.set_num_threads(threads)
         self.device = torch.device(device)

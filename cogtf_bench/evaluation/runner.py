@@ -60,6 +60,8 @@ class EvaluationJob:
     weather: str
     env_overrides: tuple[tuple[str, Any], ...] = ()
     threads: int = 1  # torch CPU threads of the agent (the machine's cores shared by the workers)
+    device: str = "auto"  # a learned agent's network: CUDA when there is a GPU, else the CPU
+    max_seconds: float | None = None  # end the route after this much simulated time (smoke runs)
     task: int = 0  # which EvaluationTask of an evaluate_many call it belongs to
 
 
@@ -75,7 +77,8 @@ def _build_env_and_agent(job: EvaluationJob):
     import cogtf_bench  # noqa: F401  (registers the ids in a spawned worker)
 
     spec = load_agent_spec(job.agent)
-    agent = build_agent(spec, checkpoint=job.checkpoint, profile=job.profile, threads=job.threads)
+    agent = build_agent(spec, checkpoint=job.checkpoint, profile=job.profile, threads=job.threads,
+                        device=job.device)  # fmt: skip
     sensors = [k for k in validate_sensors(agent) if k in SENSOR_OBSERVATIONS]
     overrides = {
         "route_set": job.route_set,
@@ -101,7 +104,7 @@ def evaluate_route(job: EvaluationJob) -> dict[str, Any]:
     wall = time.perf_counter()
     try:
         result = run_episode(env, agent, job.route_id, job.seed, weather=job.weather,
-                             catch_agent_errors=True)  # fmt: skip
+                             max_seconds=job.max_seconds, catch_agent_errors=True)  # fmt: skip
     except Exception as error:  # the reset: the simulation could not start the route
         close_worker()
         return _failed_record(
@@ -248,6 +251,7 @@ class EvaluationTask:
     checkpoint: str | None = None
     routes: list[str] | None = None
     env_overrides: dict[str, Any] | None = None
+    max_seconds: float | None = None  # truncate every route at this simulated time (None: whole)
 
 
 def evaluate(
@@ -309,7 +313,8 @@ def evaluate_many(
         log(
             f"evaluate {spec.name} on {route_set}: {len(jobs)} route runs, {len(jobs) - len(todo)} already in {out}"
         )
-        pending.extend(dataclasses.replace(job, task=number) for job in todo)
+        pending.extend(dataclasses.replace(job, task=number, max_seconds=task.max_seconds)
+                       for job in todo)  # fmt: skip
         states.append((spec, out, results, len(jobs)))
     # Jobs of one agent stay together, so a worker mostly reuses its environment and model.
     workers = min(workers, max(len(pending), 1))

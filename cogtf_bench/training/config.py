@@ -23,7 +23,7 @@ from cogtf_bench.configuration import ConfigError, from_mapping, load_yaml, prof
 
 TRAINING_FILE = "shared/training.yaml"  # in agents/, beside the model rows' shared bases
 OLD_TRAINING_FILE = "training.yaml"  # agents/training.yaml until the move
-PROFILES = ("quick", "paper")
+PROFILES = ("quick", "paper", "paper-smoke")  # paper-smoke: tiny steps at paper sizes
 JOBS = ("model", "ss", "tl", "encoder")
 
 
@@ -40,11 +40,25 @@ class TrainingConfig:
     grad_clip: max global gradient norm (0: off).
     workers: DataLoader worker processes (0: load in the main process).
     threads: torch CPU threads (0: torch's default).
-    amp: mixed precision (float16 autocast + GradScaler) when on CUDA; ignored on CPU.
+    amp: mixed precision when on CUDA: bfloat16 autocast where the GPU supports it
+        (``torch.cuda.is_bf16_supported()``), else float16 + GradScaler; ignored on CPU.
     bf16: bfloat16 autocast on the CPU (AMX-BF16); ignored on CUDA (``amp`` applies there).
     in_memory: decode the dataset once into memory (data.dataset.InMemoryDataset) instead of
         reading PNGs every step; driving models only.
     channels_last: model and image/LiDAR batches in NHWC memory order; driving models only.
+    memory_gib: the most a decoded (``in_memory``) split may hold, GiB; a bigger one is refused
+        naming this setting (the paper collection's train split: ≈ 40 GiB with its LiDAR
+        counts kept as uint8, data.dataset.InMemoryDataset).
+    decode_all: with ``in_memory``, decode one copy of each split with every key (rgb, LiDAR
+        counts, semantics) at the row's image size, which every row (AIM, CILRS, each variant)
+        reads its keys from: one ≈ 390 kB/frame copy at paper size instead of one per set of keys.
+    decoded_dir: where the decoded copies are kept (None: ``<data>/.decoded``); ``/dev/shm/...``
+        keeps them in RAM, shared by every concurrent training, off the disk.
+    slim_best: best.pt without the optimiser, scheduler, scaler and RNG state (the weights,
+        config and metadata an evaluation loads: a quarter of the bytes with Adam).
+    keep_last: keep last.pt (model + optimiser + epoch + RNG state: what a resume needs) after
+        the run finishes; False removes it then and writes ``finished.json`` instead, so a
+        rerun sees the run as done.
     idle_keep_every: driving models only: of the frames where the ego stands still now and over
         the whole 2 s waypoint horizon (a red light, a queue), keep one in this many, in both
         splits (1: all). Small collections are ≈ 40 % such frames, and a speed-conditioned model
@@ -72,6 +86,11 @@ class TrainingConfig:
     bf16: bool = False
     in_memory: bool = False
     channels_last: bool = False
+    memory_gib: float = 8.0
+    decode_all: bool = False
+    decoded_dir: str | None = None
+    slim_best: bool = False
+    keep_last: bool = True
     idle_keep_every: int = 1
     max_steps_per_epoch: int = 0
     max_val_batches: int = 0
@@ -86,6 +105,8 @@ class TrainingConfig:
         for name in ("workers", "threads", "max_steps_per_epoch", "max_val_batches"):
             if getattr(self, name) < 0:
                 raise ConfigError(f"{name} must be >= 0, got {getattr(self, name)}")
+        if self.memory_gib <= 0:
+            raise ConfigError(f"memory_gib must be > 0, got {self.memory_gib}")
         if self.lr <= 0:
             raise ConfigError(f"lr must be > 0, got {self.lr}")
         if self.weight_decay < 0 or self.grad_clip < 0 or self.detail_weight < 0:

@@ -7,6 +7,9 @@ the ``tensorboard`` package is importable), plain progress lines, and a checkpoi
 - ``<out_dir>/last.pt`` after every epoch, ``<out_dir>/best.pt`` when the validation metric
   ``Task.select`` (default the loss; the waypoint L1 ``wp`` for waypoint models, as both released
   codes choose) is the lowest so far, both written atomically;
+- with ``slim_best``, best.pt leaves out the optimiser, scheduler, scaler and RNG states; with
+  ``keep_last: false``, last.pt is removed when the run finishes and ``finished.json`` (the
+  result: epochs, steps, best value, history, identity) says it is done;
 - ``<out_dir>/metrics.csv``: one row per epoch (rewritten atomically from the checkpoint's history,
   so a resumed run's CSV has no duplicate or missing rows).
 
@@ -40,6 +43,7 @@ from __future__ import annotations
 
 import csv
 import io
+import json
 import math
 import os
 import time
@@ -61,6 +65,7 @@ from cogtf_bench.training.checkpoint import (
     environment_info,
     load_training_checkpoint,
     rng_states,
+    save_checkpoint,
     seed_worker,
     set_rng_states,
 )
@@ -69,6 +74,7 @@ from cogtf_bench.training.sync_batchnorm import sync_batchnorm
 
 CHECKPOINT_FORMAT = "cogtf-checkpoint/1"
 LAST, BEST, METRICS_CSV = "last.pt", "best.pt", "metrics.csv"
+FINISHED = "finished.json"  # a finished run's summary where last.pt is not kept (keep_last)
 
 
 class Meter:
@@ -277,10 +283,12 @@ def _global_sums(
 
 
 def autocast_settings(config: TrainingConfig, device: torch.device) -> tuple[torch.dtype, bool]:
-    """(dtype, enabled) of the training autocast: float16 on CUDA with ``amp``, bfloat16 on the
-    CPU with ``bf16``; off otherwise."""
+    """(dtype, enabled) of the training autocast: on CUDA with ``amp`` bfloat16 where the GPU
+    supports it (no loss scaling needed), else float16; bfloat16 on the CPU with ``bf16``; off
+    otherwise."""
     if device.type == "cuda":
-        return torch.float16, config.amp
+        bf16 = torch.cuda.is_bf16_supported()
+        return (torch.bfloat16 if bf16 else torch.float16), config.amp
     return torch.bfloat16, config.bf16 and device.type == "cpu"
 
 
@@ -372,6 +380,8 @@ class _Run:
 
 
 def _fit(task, config, out_dir, device, resume, seed, log) -> TrainResult:
+    if resume and (done := _finished_result(task, config, Path(out_dir), device, log)):
+        return done
     run = _prepare(task, config, Path(out_dir), device, seed, log)
     if run.use_amp:  # say it: the precision changes the numbers a run gives
         run.say(f"[{task.name}] {str(run.amp_dtype).removeprefix('torch.')} autocast on "
@@ -406,6 +416,7 @@ def _fit(task, config, out_dir, device, resume, seed, log) -> TrainResult:
             task.check(run.model)
     if run.writer is not None:
         run.writer.close()
+    _finish_run(run)
     return _result(run)
 
 
@@ -534,10 +545,13 @@ def _finish_epoch(run: _Run, epoch: int, row: dict[str, Any], samples: int,
                           f"best.pt by (terms: {', '.join(sorted(val))})")  # fmt: skip
     is_best = val[task.select] < run.best_val
     run.best_val = min(run.best_val, val[task.select])
+    checkpoint = _checkpoint(run, epoch, val)
     buffer = io.BytesIO()
-    torch.save(_checkpoint(run, epoch, val), buffer)  # serialised once: last.pt (and best.pt)
+    torch.save(checkpoint, buffer)  # serialised once: last.pt (and best.pt unless slim)
     write_bytes_atomic(run.last_path, buffer.getvalue())
-    if is_best:
+    if is_best and run.config.slim_best:
+        save_checkpoint(run.out_dir / BEST, slim_checkpoint(checkpoint))
+    elif is_best:
         write_bytes_atomic(run.out_dir / BEST, buffer.getvalue())
     write_csv(run.out_dir / METRICS_CSV, run.history)
     if run.writer is not None:
@@ -577,6 +591,46 @@ def _checkpoint(run: _Run, epoch: int, val: dict[str, Any]) -> dict[str, Any]:
             "val": val,
         },
     }
+
+
+RESUME_ONLY_KEYS = ("optimizer", "scheduler", "scaler", "rng")
+
+
+def slim_checkpoint(checkpoint: dict[str, Any]) -> dict[str, Any]:
+    """``checkpoint`` without what only a resume needs (``RESUME_ONLY_KEYS``): what best.pt
+    holds with ``slim_best`` — weights, identity, config, metadata and history."""
+    return {k: v for k, v in checkpoint.items() if k not in RESUME_ONLY_KEYS}
+
+
+def _finish_run(run: _Run) -> None:
+    """With ``keep_last: false``: write finished.json (what a rerun reports) and remove last.pt."""
+    if run.config.keep_last or not run.main or not run.last_path.is_file():
+        return
+    done = {"epochs": run.config.epochs, "global_step": run.step, "best_val_loss": run.best_val,
+            "selection": run.task.select, "history": run.history, **run.task.identity}  # fmt: skip
+    write_text_atomic(run.out_dir / FINISHED, json.dumps(done, indent=1, default=str))
+    run.last_path.unlink()
+
+
+def _finished_result(task: Task, config: TrainingConfig, out_dir: Path, device, say):
+    """The result of a run finished earlier (finished.json, no last.pt), or None."""
+    path = out_dir / FINISHED
+    if not path.is_file() or (out_dir / LAST).is_file():
+        return None
+    done = json.loads(path.read_text(encoding="utf-8"))
+    for key, value in task.identity.items():
+        if done.get(key) != json.loads(json.dumps(value, default=str)):
+            raise ConfigError(f"{path} was written by a different run ({key} differs); pass "
+                              "another output folder or resume=False (--no-resume) to start over")  # fmt: skip
+    if done["epochs"] < config.epochs:
+        raise ConfigError(f"{out_dir} finished {done['epochs']} epoch(s) and kept no last.pt to "
+                          f"continue to {config.epochs}; pass --no-resume to train it anew")  # fmt: skip
+    say(f"[{task.name}] already trained {done['epochs']}/{config.epochs} epochs in {out_dir}")
+    return TrainResult(out_dir=out_dir, last=out_dir / LAST, best=out_dir / BEST,
+                       epochs=done["epochs"], global_step=done["global_step"],
+                       best_val_loss=done["best_val_loss"], history=done["history"],
+                       samples_per_second=math.nan, epoch_seconds=math.nan, device=str(device),
+                       model=None, selection=done["selection"])  # fmt: skip
 
 
 def _result(run: _Run) -> TrainResult:

@@ -25,9 +25,10 @@ from typing import TYPE_CHECKING, Any, TypedDict
 
 import torch
 import torch.nn as nn
+from torch.utils.data import Dataset
 
 from cogtf_bench.configuration import ConfigError, from_mapping, to_mapping
-from cogtf_bench.data.dataset import DrivingDataset, InMemoryDataset, collate, decoded_dataset
+from cogtf_bench.data.dataset import DrivingDataset, KeySubset, collate, decoded_dataset
 from cogtf_bench.data.format import sha256_of
 from cogtf_bench.models.registry import build_model, load_model_config
 from cogtf_bench.models.registry import model_row_name as _row_name
@@ -252,21 +253,29 @@ def _heads(model_config) -> tuple[str, ...]:
     return model_config.heads if model_config.architecture == "transfuser" else ()
 
 
-def _dataset(
-    data_root, split: str, model_config, config: TrainingConfig
-) -> DrivingDataset | InMemoryDataset:
+def _dataset(data_root, split: str, model_config, config: TrainingConfig) -> Dataset:
     """One split with the inputs and targets the row's architecture and heads need."""
     arch = model_config.architecture
-    data = DrivingDataset(
-        data_root,
-        split,
-        image_size=model_config.image_size,
-        lidar_size=getattr(model_config, "lidar_size", None),
-        with_semantic="ss" in _heads(model_config),
-        with_lidar=arch == "transfuser",
-        idle_keep_every=config.idle_keep_every,
-    )
-    return decoded_dataset(data) if config.in_memory else data
+    options = {"image_size": model_config.image_size,
+               "lidar_size": getattr(model_config, "lidar_size", None),
+               "with_semantic": "ss" in _heads(model_config), "with_lidar": arch == "transfuser",
+               "idle_keep_every": config.idle_keep_every}  # fmt: skip
+    if not config.in_memory:
+        return DrivingDataset(data_root, split, **options)
+    decode = {"max_bytes": int(config.memory_gib * 2**30), "folder": config.decoded_dir}
+    if not config.decode_all:
+        return decoded_dataset(DrivingDataset(data_root, split, **options), **decode)
+    # One decoded copy per collection and image size with every key, each row a view of it; the
+    # BEV at its recorded side (lidar_size None) unless the row resizes it (image rows: never).
+    everything = {**options, "with_semantic": True, "with_lidar": True, "lidar_size": None}
+    whole = DrivingDataset(data_root, split, **everything)
+    if arch == "transfuser" and options["lidar_size"] not in (None, whole[0]["lidar"].shape[-1]):
+        whole = DrivingDataset(
+            data_root, split, **{**everything, "lidar_size": options["lidar_size"]}
+        )
+    data = decoded_dataset(whole, **decode)
+    keys = tuple(DrivingDataset(data_root, split, **options)[0])
+    return KeySubset(data, keys)
 
 
 def _build(model_config, config: TrainingConfig, image_init) -> nn.Module:
