@@ -316,6 +316,10 @@ def _cmd_benchmark(args: argparse.Namespace) -> int:
     """`cogtf-bench benchmark`: the study end to end."""
     from cogtf_bench.benchmarks.study import run_study
 
+    if args.plan:
+        from cogtf_bench.benchmarks.study_plan import run_plan
+
+        return run_plan(args.profile, args.workers)
     return run_study(args.profile, args.executor, args.address, args.workers)
 
 
@@ -444,9 +448,11 @@ def _args_video(p: argparse.ArgumentParser) -> None:
 
 
 def _args_benchmark(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--profile", choices=["quick", "paper"], default="quick")
+    p.add_argument("--profile", choices=["quick", "paper", "paper-smoke"], default="quick")
     p.add_argument("--workers", type=int, help="collection and evaluation workers (default: the "
                    "profile's; with --executor ray, 0: one per cluster CPU)")  # fmt: skip
+    p.add_argument("--plan", action="store_true", help="print each stage's projected time and "
+                   "disk from a 1-2 min calibration; trains and writes nothing of the study")  # fmt: skip
     _add_executor_arguments(p)
 
 

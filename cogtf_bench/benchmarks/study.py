@@ -171,6 +171,7 @@ def run_study(
         name: load_agent_spec(name)
         for name in dict.fromkeys([*profile.agents, *profile.transfer_agents])
     }
+    _check_disk(profile, [name for name, spec in specs.items() if spec.is_model])
     _stage_towns()
     _stage_data(profile, data, workers, executor, address)
     image_init = _stage_aux(profile, data, runs, results)
@@ -182,6 +183,16 @@ def run_study(
 
 
 _STAGES = 6
+
+
+def _check_disk(profile: StudyProfile, model_rows: list[str]) -> None:
+    """Print the disk estimate; refuse (ConfigError: exit 2) where it exceeds the free space."""
+    from cogtf_bench.benchmarks.study_budget import check_free_space, disk_lines, estimate_needs
+
+    needs = estimate_needs(profile, model_rows)
+    for line in disk_lines(needs):
+        print(line, flush=True)
+    check_free_space(needs)
 
 
 def _stage_towns() -> None:
