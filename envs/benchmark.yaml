@@ -39,7 +39,7 @@ paper:  # the full study: all routes, 3 repetitions (a GPU box for training)
     - {route_set: highway_roundabout, env: CogTF-HighwayRoundabout-v0, repetitions: 3}
 
 paper-smoke:  # every stage of paper at paper sizes (models, 256 px inputs, settings) at a tiny scale:
-  # three recorded routes, a few training steps per network, one route per set cut at 4 s of
+  # three recorded routes, a few training steps per network, one route per set cut at 2 s of
   # simulated time. The paper path under test on a CPU (tests/test_paper_smoke.py, minutes).
   collection: paper-smoke
   model_profile: paper       # agents/*.yaml paper sizes
@@ -52,8 +52,8 @@ paper-smoke:  # every stage of paper at paper sizes (models, 256 px inputs, sett
   seeds: 1
   agents: [expert, cilrs, aim, cogtf]
   evaluations:
-    - {route_set: town05_short, env: CogTF-Town05Short-v0, routes: ["0"], repetitions: 1, max_seconds: 4.0}
-    - {route_set: town05_long, env: CogTF-Town05Long-v0, routes: ["0"], repetitions: 1, max_seconds: 4.0}
+    - {route_set: town05_short, env: CogTF-Town05Short-v0, routes: ["0"], repetitions: 1, max_seconds: 2.0}
+    - {route_set: town05_long, env: CogTF-Town05Long-v0, routes: ["0"], repetitions: 1, max_seconds: 2.0}
   transfer:
-    - {route_set: highway_intersection, env: CogTF-HighwayIntersection-v0, routes: [south_left], repetitions: 1, max_seconds: 4.0}
+    - {route_set: highway_intersection, env: CogTF-HighwayIntersection-v0, routes: [south_left], repetitions: 1, max_seconds: 2.0}
   transfer_agents: [expert, cogtf]

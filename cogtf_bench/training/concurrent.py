@@ -13,7 +13,9 @@ from __future__ import annotations
 
 import multiprocessing
 import os
+import sys
 from collections.abc import Callable
+from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -59,17 +61,22 @@ def _run_job(job: TrainJob) -> tuple[str, float, str]:
 def train_concurrently(
     jobs: list[TrainJob], concurrent: int, log: Callable[..., None] = print
 ) -> list[str]:
-    """Train ``jobs``, ``concurrent`` at a time in spawned processes (a fresh interpreter each:
-    no state carried from one training to the next); returns each job's best.pt, in order.
+    """Train ``jobs``, ``concurrent`` at a time in spawned processes (on Python ≥ 3.11 a fresh
+    interpreter per job; every job seeds all its generators itself either way); returns each
+    job's best.pt, in order.
 
     Give every job the same ``threads`` override (:func:`with_threads`): the thread count fixes
     the floating-point reduction order, so it is what makes the result reproducible alone."""
+    # ProcessPoolExecutor, not multiprocessing.Pool: its workers are not daemons, so a training
+    # may start its own DataLoader workers.
     context = multiprocessing.get_context("spawn")
-    with context.Pool(max(1, min(concurrent, len(jobs))), maxtasksperchild=1) as pool:
-        pending = [pool.apply_async(_run_job, (job,)) for job in jobs]
+    fresh = {"max_tasks_per_child": 1} if sys.version_info >= (3, 11) else {}
+    workers = max(1, min(concurrent, len(jobs)))
+    with ProcessPoolExecutor(workers, mp_context=context, **fresh) as pool:
+        pending = [pool.submit(_run_job, job) for job in jobs]
         best = []
         for number, (job, handle) in enumerate(zip(jobs, pending, strict=True), start=1):
-            path, value, selection = handle.get()
+            path, value, selection = handle.result()
             log(f"   ({number}/{len(jobs)}) {job.label}: best {path} (val {selection} {value:.4f})")
             best.append(path)
     return best
