@@ -194,7 +194,9 @@ def test_the_plan_projects_each_stage_from_its_calibration():
     fast = replace(slow, train_samples_per_s=20.0)
     a, b = (project(profile, c, needs, learned, 16, 125_000) for c in (slow, fast))
     hours = {p.stage: p.hours for p in a}
-    assert hours["4 training"] == pytest.approx(2 * b[2].hours)  # twice the rate, half the time
+    assert (
+        hours["4 training"] == pytest.approx(2 * b[2].hours) and b[2].stage == "4 training"
+    )  # twice the rate, half the time
     assert hours["2 data"] == pytest.approx(125_000 / (20.0 * 16) / 3600)
     lines = plan_lines(a, needs, "title")
     assert lines[-2].startswith("total") and "goal ≤ 24 h: not met" in lines[-2]

@@ -222,6 +222,7 @@ def project(profile, calibration: Calibration, needs: list[Need], learned: list[
 
     rate = calibration.train_samples_per_s
     disk = {n.part: n.bytes / GB for n in needs}
+    decoded = [n for n in needs if n.part == "decoded copies"]
     aux = sum(samples(job) for job in ("ss", "tl", "encoder")) / rate / 3600
     runs = len(learned) * profile.seeds
     train = runs * samples("model") / rate / concurrent_gain / 3600
@@ -233,9 +234,11 @@ def project(profile, calibration: Calibration, needs: list[Need], learned: list[
                   f"{frames:,.0f} frames at {calibration.frames_per_s:.1f} frames/s × {workers} workers"),
         StagePlan("3 auxiliary networks", aux, 0.0,
                   f"SS + TL + encoder samples at {rate:.1f} samples/s (the row's rate: an upper bound)"),
-        StagePlan("4 training", train, disk.get("checkpoints", 0.0) + disk.get("decoded copies", 0.0),
+        StagePlan("4 training", train, disk.get("checkpoints", 0.0),
                   f"{runs} runs × {samples('model'):,.0f} samples at {rate:.1f} samples/s"
                   f"{f' × {concurrent_gain:g} (concurrent)' if concurrent_gain != 1 else ''}"),
+        StagePlan("  decoded copies", 0.0, disk.get("decoded copies", 0.0),
+                  f"in {decoded[0].where if decoded else '-'} (/dev/shm: RAM, not disk)"),
         StagePlan("5 evaluation", evaluation / 3600, 0.0,
                   f"{expert_s / 3600:.1f} h simulated expert at {calibration.expert_rate:.2f}×, "
                   f"{model_s / 3600:.1f} h learned at {calibration.model_rate:.2f}×, {workers} workers"),
