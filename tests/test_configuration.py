@@ -41,7 +41,9 @@ def test_profile_rule_names_what_exists() -> None:
     with pytest.raises(ConfigError, match="unknown profile.*'tiny'"):
         profile_section({"tiny": {}}, "quick", "f.yaml", choices=("quick", "paper"))
     # Every profile file goes through the same rule.
-    with pytest.raises(ConfigError, match="no benchmark profile 'huge'; available: paper, paper-smoke, quick"):
+    with pytest.raises(
+        ConfigError, match="no benchmark profile 'huge'; available: paper, paper-smoke, quick"
+    ):
         load_study_profile("huge")
     with pytest.raises(ConfigError, match="no environment preset 'Town99'; available: .*Town05"):
         make_env_config("Town99")

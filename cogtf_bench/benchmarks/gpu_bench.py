@@ -3,8 +3,8 @@
 In one run (≈ 8 min on one GPU at paper size), on CUDA when there is one, else on the CPU at the
 size asked for (the fallback the tests exercise):
 
-1. training samples/s with mixed precision (float16 autocast + GradScaler on CUDA, bfloat16 on
-   the CPU) for TransFuser and ours (``cogtf``), synthetic batches of the paper's batch size;
+1. training samples/s with mixed precision (on CUDA bfloat16 autocast where the GPU supports it,
+   else float16 + GradScaler, as the training loop; bfloat16 on the CPU) for TransFuser and ours (``cogtf``), synthetic batches of the paper's batch size;
 2. batch-1 inference FPS of every model row (models/latency.py, under autocast on CUDA);
 3. one DistributedDataParallel step under ``torchrun`` (``--nproc_per_node 1``; NCCL on CUDA,
    gloo on the CPU), the path ``cogtf-bench train`` takes under torchrun;
@@ -72,8 +72,9 @@ def measure_amp_training(
     model = build_model(config).to(device).train()
     optimizer = torch.optim.Adam([p for p in model.parameters() if p.requires_grad], lr=1e-4)
     cuda = device.type == "cuda"
-    dtype = torch.float16 if cuda else torch.bfloat16
-    scaler = torch.amp.GradScaler(device.type, enabled=cuda)
+    # As the training loop (training/loop.py autocast_settings): bfloat16 where the GPU has it.
+    dtype = torch.float16 if cuda and not torch.cuda.is_bf16_supported() else torch.bfloat16
+    scaler = torch.amp.GradScaler(device.type, enabled=dtype == torch.float16)
     inputs = example_inputs(config, batch, device)
     targets = example_targets(config, batch, device)
     if config.architecture == "transfuser":
