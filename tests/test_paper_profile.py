@@ -77,7 +77,7 @@ def test_lidar_counts_are_kept_as_uint8_and_samples_stay_identical(tiny_data):
 def test_one_decoded_copy_gives_every_row_its_own_samples(tiny_data, tmp_path):
     whole = DrivingDataset(tiny_data, "val", 128, None, with_semantic=True, with_lidar=True)
     copy = decoded_dataset(whole, log=lambda *_: None, folder=tmp_path / "shm")
-    assert [p.name for p in (tmp_path / "shm").iterdir()] == [f"{whole.decode_key()}.pt"]
+    assert [p.name for p in (tmp_path / "shm").glob("*.pt")] == [f"{whole.decode_key()}.pt"]
     image_row = DrivingDataset(tiny_data, "val", 128, None, with_semantic=False, with_lidar=False)
     view = KeySubset(copy, tuple(image_row[0]))
     assert len(view) == len(image_row)
@@ -205,3 +205,24 @@ def test_the_plan_projects_each_stage_from_its_calibration():
         "assumptions" in x for x in box
     )
     assert design_lines(profile) == []  # the lead's place for the design line
+
+
+def test_concurrent_decoders_of_one_copy_wait_for_the_first(tiny_data, tmp_path):
+    import threading
+
+    from cogtf_bench.data.dataset import _exclusive
+
+    source = DrivingDataset(tiny_data, "val", 128, 128, with_semantic=False)
+    path = tmp_path / "shm" / f"{source.decode_key()}.pt"
+    done = threading.Event()
+
+    def decode() -> None:
+        decoded_dataset(source, log=lambda *_: None, folder=tmp_path / "shm")
+        done.set()
+
+    with _exclusive(path.with_name(f"{path.name}.lock"), print):  # another training decoding
+        worker = threading.Thread(target=decode)
+        worker.start()
+        assert not done.wait(1.0) and not path.exists()  # it waits, decoding nothing
+    worker.join(60)
+    assert done.is_set() and path.is_file()

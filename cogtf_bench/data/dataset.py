@@ -20,6 +20,7 @@ One sample per recorded frame that has four future frames in its run. A sample i
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
 from dataclasses import dataclass
 from pathlib import Path
@@ -342,17 +343,43 @@ def decoded_dataset(
     re-collected manifest changes the key; an unreadable cache file is decoded anew and
     replaced."""
     path = Path(folder or source.root / DECODED_DIR) / f"{source.decode_key()}.pt"
-    if path.is_file():
+    # One decoder at a time per file: concurrent trainings (training/concurrent.py) wait for the
+    # first one's copy and map it, instead of each holding its own tens of GiB while decoding.
+    with _exclusive(path.with_name(f"{path.name}.lock"), log):
+        if path.is_file():
+            try:
+                data = InMemoryDataset.load(path)
+                if data.length == len(source):
+                    return data
+            except (OSError, RuntimeError, KeyError, EOFError, ValueError):
+                pass
+            log(f"{path} does not match the dataset: decoding it again")
+        data = InMemoryDataset(source, max_bytes)
         try:
-            data = InMemoryDataset.load(path)
-            if data.length == len(source):
-                return data
-        except (OSError, RuntimeError, KeyError, EOFError, ValueError):
-            pass
-        log(f"{path} does not match the dataset: decoding it again")
-    data = InMemoryDataset(source, max_bytes)
+            data.save(path)
+        except OSError as error:  # a read-only or full disk: train anyway, without the cache
+            log(f"could not keep the decoded data at {path} ({error}); continuing without it")
+            return data
+        # In a folder of its own (decoded_dir: /dev/shm) the decoder maps the saved copy too,
+        # holding no second one beside the shared tmpfs pages.
+        return InMemoryDataset.load(path) if folder is not None else data
+
+
+@contextlib.contextmanager
+def _exclusive(lock: Path, log):
+    """An exclusive ``flock`` on ``lock`` (created) for the block; none where the folder cannot
+    hold it or the platform has no ``fcntl`` (the block then runs unguarded, as before)."""
     try:
-        data.save(path)
-    except OSError as error:  # a read-only or full disk: train anyway, without the cache
-        log(f"could not keep the decoded data at {path} ({error}); continuing without it")
-    return data
+        import fcntl
+
+        lock.parent.mkdir(parents=True, exist_ok=True)
+        handle = open(lock, "a")  # noqa: SIM115 - closed in the finally below
+    except (ImportError, OSError) as error:
+        log(f"no lock for {lock} ({error}): decoding without one")
+        yield
+        return
+    try:
+        fcntl.flock(handle, fcntl.LOCK_EX)
+        yield
+    finally:
+        handle.close()  # releases the lock
