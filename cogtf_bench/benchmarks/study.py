@@ -14,7 +14,11 @@ Stages (each skips what is complete in its output folder and resumes what was in
    (``cogtf-bench report``).
 
 Profiles live in envs/benchmark.yaml: ``quick`` (a 2-core laptop in under an hour, every agent on
-a documented subset of the routes) and ``paper`` (all routes, 3 repetitions).
+a documented subset of the routes), ``paper`` (all routes, 3 repetitions; one GPU box) and
+``paper-smoke`` (every stage of paper at paper sizes, a few steps each: tests/test_paper_smoke.py).
+Before stage 1 the disk estimate is printed and the study refuses to start where it does not fit
+(study_budget.py); ``--plan`` prints the projected time and disk per stage instead of running
+(study_plan.py).
 """
 
 from __future__ import annotations
