@@ -204,7 +204,21 @@ def test_the_plan_projects_each_stage_from_its_calibration():
     assert box[0].startswith("PROJECTION, not a measurement") and any(
         "assumptions" in x for x in box
     )
-    assert design_lines(profile) == []  # the lead's place for the design line
+
+
+def test_the_plan_states_each_profiles_design_and_its_detectable_difference(tmp_path):
+    from cogtf_bench.report.significance import DEFAULT_COMPONENTS, planned_mde
+
+    paper = design_lines(replace(load_study_profile("paper"), results=str(tmp_path)))
+    # 3 training seeds x all 32 Short / 10 Long routes x 3 repetitions, defaults (no results)
+    assert "32 routes × 3 repetition(s) × 3 training seed(s)" in paper[2]
+    assert f"{planned_mde(32, 3, 3, DEFAULT_COMPONENTS):.1f}" in paper[2]
+    assert "10 routes × 3 repetition(s) × 3 training seed(s)" in paper[3]
+    quick = design_lines(replace(load_study_profile("quick"), results=str(tmp_path)))
+    assert "8 routes × 1 repetition(s) × 1 training seed(s)" in quick[2]
+    assert f"{planned_mde(8, 1, 1, DEFAULT_COMPONENTS):.1f}" in quick[2]
+    mde = [float(line.split("α = 0.05): ")[1].split()[0]) for line in (quick[2], paper[2])]
+    assert mde[0] > mde[1]  # the quick design detects less
 
 
 def test_concurrent_decoders_of_one_copy_wait_for_the_first(tiny_data, tmp_path):

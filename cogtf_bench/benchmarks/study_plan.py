@@ -256,10 +256,22 @@ def plan_lines(plans: list[StagePlan], needs: list[Need], title: str) -> list[st
 
 
 def design_lines(profile) -> list[str]:
-    """THE PLACE for the "design / minimum detectable difference" line(s) of the plan: the lead
-    adds them here from the statistics function another helper writes (issue 23); until then
-    the plan prints none."""
-    return []
+    """The design of the profile's Town05 evaluations (training seeds × routes × repetitions,
+    both rows driving all of them) and its expected minimum detectable Δ DS against TransFuser
+    at 80 % power (cogtf_bench/report/significance.py), from the variance components of the
+    profile's results folder where it holds paired rows, else from the documented defaults."""
+    from cogtf_bench.planning.route_files import load_route_set
+    from cogtf_bench.report.comparisons import paper_plan
+    from cogtf_bench.report.significance import Design
+
+    design = {}
+    for spec in profile.evaluations:
+        if spec.route_set in ("town05_short", "town05_long"):
+            n_routes = len(spec.routes) if spec.routes else len(load_route_set(spec.route_set))
+            design[spec.route_set] = Design(profile.seeds, n_routes, spec.repetitions)
+    if not design:
+        return []
+    return ["", "design (paired vs TransFuser):", *paper_plan(profile.results, design)]
 
 
 def h100_box_lines(profile, calibration: Calibration, needs, learned, frames) -> list[str]:
