@@ -94,12 +94,14 @@ class CogTFEnv(RouteDrivingEnv):
             if cfg.scenarios
             else {}
         )
-        spec = load_town_spec(cfg.town_dir / "town.yaml")
+        counts = cfg.traffic.vehicles, cfg.traffic.pedestrians
+        if None in counts:  # the town spec's counts (a CARLA town passes both)
+            spec = load_town_spec(cfg.town_dir / "town.yaml")
+            counts = (spec.traffic.vehicles if counts[0] is None else counts[0],
+                      spec.traffic.pedestrians if counts[1] is None else counts[1])  # fmt: skip
         self._traffic_config = TrafficConfig(
-            **{**vars(cfg.traffic),
-               "vehicles": spec.traffic.vehicles if cfg.traffic.vehicles is None else cfg.traffic.vehicles,
-               "pedestrians": spec.traffic.pedestrians if cfg.traffic.pedestrians is None else cfg.traffic.pedestrians}
-        )  # fmt: skip
+            **{**vars(cfg.traffic), "vehicles": counts[0], "pedestrians": counts[1]}
+        )
         self.sim = SumoSimulation(cfg.net_path, cfg.step_length, cfg.backend, cfg.context_radius,
                                   tuple(cfg.sumo_args))  # fmt: skip
         self._time_offset = 0.0

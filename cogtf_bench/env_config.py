@@ -49,6 +49,8 @@ class EnvConfig:
     route_order: which route ``reset()`` picks without ``options["route"]``: ``sequential``
         cycles through the route set in file order, ``random`` draws one with the env's seed.
     sumo_args: extra SUMO command-line arguments.
+    towns_dir: folder holding the town folders instead of envs/ (None: envs/); the CARLA towns
+        (cogtf_bench/carla_env.py) point it at their built cache folder.
     """
 
     town: str = "Town05"
@@ -64,10 +66,11 @@ class EnvConfig:
     context_radius: float = 60.0
     route_order: Literal["sequential", "random"] = "sequential"
     sumo_args: list[str] = field(default_factory=list)
+    towns_dir: str | None = None
 
     def validate(self) -> None:
         validate_timing(self.step_length, self.warmup, self.context_radius)
-        towns = available_towns()
+        towns = available_towns(self.towns_dir)
         if self.town not in towns:
             raise ConfigError(f"town {self.town!r} is unknown; available towns: {', '.join(towns)}")
         try:
@@ -83,7 +86,7 @@ class EnvConfig:
     # Paths of the town's generated files.
     @property
     def town_dir(self) -> Path:
-        return envs_dir() / self.town
+        return (Path(self.towns_dir) if self.towns_dir else envs_dir()) / self.town
 
     @property
     def net_path(self) -> Path:
@@ -105,8 +108,12 @@ def validate_timing(step_length: float, warmup: float, context_radius: float) ->
         raise ConfigError(f"context_radius must be >= 10 m, got {context_radius}")
 
 
-def available_towns() -> list[str]:
-    """Town folders in envs/ that have a spec."""
+def available_towns(towns_dir: str | Path | None = None) -> list[str]:
+    """Town folders in envs/ that have a spec; in ``towns_dir``, those with a net."""
+    if towns_dir is not None:
+        root = Path(towns_dir)
+        folders = root.iterdir() if root.is_dir() else []
+        return sorted(p.name for p in folders if (p / f"{p.name}.net.xml").is_file())
     return sorted(p.name for p in envs_dir().iterdir() if (p / "town.yaml").is_file())
 
 

@@ -37,6 +37,25 @@ def register_environments() -> list[str]:
     # The highway-env ids are registered too but not returned (register_highway_environments
     # returns them): tools that read every id in ENV_IDS as a SUMO preset keep working.
     register_highway_environments()
+    register_carla_environments()
+    return ids
+
+
+# --------------------------------------------------------------------------- CARLA towns
+CARLA_ENTRY_POINT = "cogtf_bench.carla_env:CarlaTownEnv"
+
+
+def register_carla_environments() -> list[str]:
+    """Register CARLA's real towns (``CogTF-CarlaTown05Long-v0``, ...; cogtf_bench/carla_env.py);
+    idempotent. They need the user's CARLA data folder only when made."""
+    ids = []
+    for preset, (town, kind) in {"CarlaTown05Long": ("Town05", "long"),
+                                 "CarlaTown05Short": ("Town05", "short")}.items():  # fmt: skip
+        name = env_id(preset)
+        if name not in gymnasium.registry:
+            gymnasium.register(id=name, entry_point=CARLA_ENTRY_POINT, vector_entry_point=None,
+                               kwargs={"town": town, "kind": kind}, disable_env_checker=False)  # fmt: skip
+        ids.append(name)
     return ids
 
 

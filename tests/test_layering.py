@@ -27,7 +27,7 @@ LAYERS: list[tuple[str, ...]] = [
     ("env_config", "agent_api", "models", "executor"),
     ("env_core",),
     ("env", "highway"),
-    ("registration", "control", "agent_config", "sb3_agent"),
+    ("registration", "control", "agent_config", "sb3_agent", "carla_env"),
     ("episode", "vector"),
     ("expert",),
     ("data",),

@@ -284,6 +284,7 @@ def evaluate_many(
     """Evaluate several (agent, route set) pairs with one pool of workers, so that every worker
     stays busy across agents; each task's results file is written and resumed on its own.
     ``executor``, ``address``: where the route runs go (cogtf_bench/executor.py)."""
+    from cogtf_bench.carla_env import carla_preset_route_set, is_carla_env_id
     from cogtf_bench.env_config import make_env_config
     from cogtf_bench.highway import default_route_set, is_highway_env_id
 
@@ -294,11 +295,14 @@ def evaluate_many(
         route_set = task.route_set
         if route_set is None:
             preset = task.env_id.removeprefix("CogTF-").removesuffix("-v0")
-            route_set = (
-                default_route_set(task.env_id)
-                if is_highway_env_id(task.env_id)
-                else make_env_config(preset).route_set
-            )
+            if is_carla_env_id(task.env_id):  # the converted set in the CARLA data folder
+                route_set = carla_preset_route_set(task.env_id)
+            else:
+                route_set = (
+                    default_route_set(task.env_id)
+                    if is_highway_env_id(task.env_id)
+                    else make_env_config(preset).route_set
+                )
         jobs = plan_evaluation(spec, task.env_id, route_set, task.repetitions, task.seed, task.weather,
                                task.checkpoint, profile, task.routes, task.env_overrides)  # fmt: skip
         check_checkpoint(spec, task.checkpoint)
