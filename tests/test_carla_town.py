@@ -175,6 +175,6 @@ def test_real_town05_long_loads():
     try:
         env.reset(seed=0)
         assert len(env.routes) == 10 and len(env._controllers) == 15
-        assert env.layout.kinds and env.network.sidewalk_lanes
+        assert len(env.layout.kinds) > 100 and env.network.sidewalk_lanes
     finally:
         env.close()
