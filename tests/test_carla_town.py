@@ -178,3 +178,16 @@ def test_real_town05_long_loads():
         assert len(env.layout.kinds) > 100 and env.network.sidewalk_lanes
     finally:
         env.close()
+
+
+def test_head_visibility_distances_on_the_built_town(carla, tmp_path):
+    from cogtf_bench.benchmarks.head_visibility import head_leave_distances
+
+    town = _town(carla, tmp_path)
+    distances = head_leave_distances(town / f"{NAME}.net.xml", town / "layout.json")
+    heads = [
+        o for o in StaticLayout.load(town / "layout.json").objects if o["kind"] == "traffic_light"
+    ]
+    assert len(distances) == len(heads) > 0
+    # Heads stand beside the stop line, 5 m up: a level camera loses them some metres before it.
+    assert all(3.0 < d < 15.0 for d in distances), distances
