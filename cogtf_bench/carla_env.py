@@ -22,6 +22,7 @@ from typing import Any
 from cogtf_bench.configuration import deep_merge
 from cogtf_bench.env import CogTFEnv
 from cogtf_bench.env_config import EnvConfig
+from cogtf_bench.planning.route_files import load_scenarios
 from cogtf_bench.world.carla_assets import AssetError, carla_data_dir
 from cogtf_bench.world.carla_town import (
     CARLA_TRAFFIC,
@@ -30,6 +31,8 @@ from cogtf_bench.world.carla_town import (
     build_carla_town,
     load_controllers,
 )
+from cogtf_bench.world.road_network import RoadNetwork
+from cogtf_bench.world.scenarios import scenario_definitions
 from cogtf_bench.world.simulation import ActorSnapshot
 
 ROUTES_FOLDER = "converted"  # in the data folder: convert-carla-routes --out <data>/converted
@@ -70,6 +73,27 @@ def carla_preset_route_set(env_id: str) -> str:
     return str(carla_route_set(town, kind))
 
 
+def shift_scenario_lanes(raw: Any, network: RoadNetwork) -> Any:
+    """Scenario entries converted on CARLA's source net (driving lanes only, index 0 the
+    rightmost) with every ``{"edges": [...], "lane": k}`` moved to the k-th driving lane of its
+    first edge in the built net (where a guessed sidewalk is lane 0). Other values unchanged."""
+    driving: dict[str, list[int]] = {}
+    for lane in network.lanes:
+        if lane.allows_passenger and not lane.is_internal:
+            driving.setdefault(lane.edge_id, []).append(lane.lane_index)
+    if isinstance(raw, list):
+        return [shift_scenario_lanes(item, network) for item in raw]
+    if not isinstance(raw, dict):
+        return raw
+    moved = {key: shift_scenario_lanes(value, network) for key, value in raw.items()}
+    edges, lane = moved.get("edges"), moved.get("lane")
+    if isinstance(lane, int) and isinstance(edges, list) and edges:
+        indices = sorted(driving.get(edges[0], []))
+        if lane < len(indices):
+            moved["lane"] = indices[lane]
+    return moved
+
+
 class CarlaTownEnv(CogTFEnv):
     """A CARLA town with the leaderboard's routes (see the module docstring).
 
@@ -106,6 +130,9 @@ class CarlaTownEnv(CogTFEnv):
         }  # fmt: skip
         self._controllers = load_controllers(root / name)
         super().__init__(None, deep_merge(base, given), render_mode)
+        if self.config.scenarios:  # converted on the source net: lane indices of the built one
+            raw = shift_scenario_lanes(load_scenarios(self.config.route_set), self.network)
+            self._scenarios = scenario_definitions(raw, where=self.config.route_set)
 
     def _start_world(self, seed: int) -> ActorSnapshot:
         super()._start_world(seed)

@@ -191,3 +191,17 @@ def test_head_visibility_distances_on_the_built_town(carla, tmp_path):
     assert len(distances) == len(heads) > 0
     # Heads stand beside the stop line, 5 m up: a level camera loses them some metres before it.
     assert all(3.0 < d < 15.0 for d in distances), distances
+
+
+def test_scenario_lanes_move_to_the_built_nets_driving_lanes(carla, tmp_path):
+    from cogtf_bench.carla_env import shift_scenario_lanes
+
+    network = RoadNetwork.load(_town(carla, tmp_path) / f"{NAME}.net.xml")
+    raw = {"3": [{"type": "S7", "params": {"vehicles": [{"edges": ["e00_10", "e10_20"], "lane": 0},
+                                                        {"edges": ["e00_10"], "lane": "best"}]}}]}  # fmt: skip
+    moved = shift_scenario_lanes(raw, network)["3"][0]["params"]["vehicles"]
+    assert network.lane("e00_10_0").is_sidewalk and not network.lane("e00_10_1").is_sidewalk
+    assert moved == [
+        {"edges": ["e00_10", "e10_20"], "lane": 1},
+        {"edges": ["e00_10"], "lane": "best"},
+    ]
