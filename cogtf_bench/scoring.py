@@ -32,29 +32,9 @@ from typing import Any
 
 from cogtf_bench.atomic_files import write_json_atomic
 
-# The record's infraction keys, in the leaderboard's RouteRecord order.
-INFRACTION_KEYS = (
-    "collisions_pedestrian",
-    "collisions_vehicle",
-    "collisions_layout",
-    "red_light",
-    "stop_infraction",
-    "outside_route_lanes",
-    "route_dev",
-    "route_timeout",
-    "vehicle_blocked",
-)
-
-# Penalty factor per occurrence (leaderboard 1.0 PENALTY_*). Outside route lanes is applied as
-# (1 - percentage / 100) instead; route_dev, route_timeout and vehicle_blocked carry no penalty
-# (they end the route, which lowers R).
-PENALTIES = {
-    "collisions_pedestrian": 0.50,
-    "collisions_vehicle": 0.60,
-    "collisions_layout": 0.65,
-    "red_light": 0.70,
-    "stop_infraction": 0.80,
-}
+# The record's infraction keys (RouteRecord order) and their penalty factors per occurrence
+# (leaderboard 1.0 PENALTY_*) are declared once, in cogtf_bench/infractions.py.
+from cogtf_bench.infractions import INFRACTION_KEYS, INFRACTIONS, PENALTIES  # noqa: F401
 
 SCORE_KEYS = ("score_route", "score_penalty", "score_composed")
 
@@ -92,15 +72,7 @@ LABELS = [
     "Avg. driving score",
     "Avg. route completion",
     "Avg. infraction penalty",
-    "Collisions with pedestrians",
-    "Collisions with vehicles",
-    "Collisions with layout",
-    "Red lights infractions",
-    "Stop sign infractions",
-    "Off-road infractions",
-    "Route deviations",
-    "Route timeouts",
-    "Agent blocked",
+    *(infraction.label for infraction in INFRACTIONS),
 ]
 
 # The per-km-driven rates divide by at least 1 m (a run that never moved has no rate).
@@ -370,6 +342,13 @@ def _sort_key(record: Mapping[str, Any]) -> tuple:
     return (record["index"], str(record["route_id"]))
 
 
+def counted_records(records: Iterable[Mapping[str, Any]]) -> int:
+    """The checkpoint's ``progress[0]``: the records whose simulation did not crash (the
+    leaderboard's ``RouteIndexer`` does not move past a route whose simulation crashed, so a
+    resumed run runs it again)."""
+    return sum(r["status"] != STATUS_SIMULATION_CRASHED for r in records)
+
+
 def build_results(
     records: Iterable[Mapping[str, Any]],
     total: int,
@@ -379,14 +358,19 @@ def build_results(
     """The full checkpoint JSON for ``records`` out of ``total`` planned route runs.
 
     Records are sorted by index. ``entry_status`` defaults, once every planned run has a record,
-    to ``save_global_record``'s: "Finished with agent errors" when a route status names the agent
-    (any "Failed - Agent ..."), else "Finished"; before that "Started". Pass "Crashed" when the
-    evaluation itself died. ``eligible`` is true for the two finished states, as there.
+    to ``save_global_record``'s: "Finished with missing data" when a route's simulation crashed
+    (``progress[0]`` does not count it: :func:`counted_records`), else "Finished with agent
+    errors" when a route status names the agent (any "Failed - Agent ..."), else "Finished";
+    before that "Started". Pass "Crashed" when the evaluation itself died. ``eligible`` is true
+    for "Finished" and "Finished with agent errors", as there.
     """
     records = sorted((dict(r) for r in records), key=_sort_key)
+    counted = counted_records(records)
     if entry_status is None:
         if len(records) < total:
             entry_status = "Started"
+        elif counted < total:
+            entry_status = "Finished with missing data"
         elif any("Agent" in str(r["status"]) for r in records):
             entry_status = "Finished with agent errors"
         else:
@@ -397,7 +381,7 @@ def build_results(
         )
     results = empty_results(total, sensors)
     results["_checkpoint"]["records"] = records
-    results["_checkpoint"]["progress"] = [len(records), int(total)]
+    results["_checkpoint"]["progress"] = [counted, int(total)]
     if records:
         g = global_record(records)
         results["_checkpoint"]["global_record"] = g

@@ -542,7 +542,90 @@ def test_the_route_record_carries_the_encounters_in_meta():
     )
 
 
-def _straight_points(length: int) -> tuple[np.ndarray, np.ndarray]:
+def test_a_static_prop_is_a_layout_collision_remembered_by_its_id():
+    # CARLA's S3 blocker is a static.prop.* actor: a layout collision (0.65), with an id of its
+    # own, so staying in contact with it does not count again once the ego has moved 3 m on.
+    mon = C.CollisionMonitor()
+    first = mon.step(1.0, 0.0, 0.0, [("scenario_parked1", "static", 1.0, 0.0)])
+    assert [e.kind for e in first] == ["collisions_layout"]
+    assert "type=static and id=scenario_parked1" in first[0].message
+    assert mon.step(2.0, 3.5, 0.0, [("scenario_parked1", "static", 4.0, 0.0)]) == []
+    # A map object (id 0 in CARLA) is not remembered: the same pole 3.5 m on counts again.
+    mon = C.CollisionMonitor()
+    mon.step(1.0, 0.0, 0.0, [("pole", "layout", 1.0, 0.0)])
+    assert len(mon.step(2.0, 3.5, 0.0, [("pole", "layout", 4.0, 0.0)])) == 1
+
+
+def run_lanes(plan, continues=None):
+    """Wrong-lane flags of an ego heading east at 1 m per step through ``plan``."""
+    mon = C.OutsideLanesMonitor(straight(100).progress, continues=continues)
+    wrong = []
+    for k, position in enumerate(plan):
+        mon.step(k + 0.5, 0.0, 0.0, position, 1.0)
+        wrong.append(mon.wrong_lane_active)
+    return wrong
+
+
+def test_a_node_joining_two_roads_is_a_plain_road_change_for_the_wrong_lane_rule():
+    # Wrong-way on the opposite lane -a_0 (toggled on), through a node that only joins road a to
+    # road b, out on -b_0, which carries -a_0's direction on: CARLA resets at a road change
+    # (the waypoints' directions are continuous), where a junction would keep it wrong (the
+    # ego heads 180 deg against -b_0).
+    join = C.LanePosition("", True, 0.0, False, joins_roads=True)
+    continues = {("-a_0", "-b_0"), ("a_0", "b_0")}.__contains__
+    plan = [lane("a_0", 0)] * 2 + [lane("-a_0", 180)] * 2 + [join] * 2 + [lane("-b_0", 180)] * 2
+    assert run_lanes(plan, lambda p, q: continues((p, q))) == [False] * 2 + [True] * 4 + [False] * 2
+    real_junction = [lane("", 0, junction=True)] * 2
+    plan = [lane("a_0", 0)] * 2 + [lane("-a_0", 180)] * 2 + real_junction + [lane("-b_0", 180)] * 2
+    assert (
+        run_lanes(plan, lambda p, q: continues((p, q)))
+        == [False] * 2 + [True] * 2 + [False] * 2 + [True] * 2
+    )
+    # Coming out of the node on the other direction's lanes toggles, as a 180 deg jump does.
+    plan = [lane("a_0", 0)] * 2 + [join] * 2 + [lane("-b_0", 180)] * 2
+    assert run_lanes(plan, lambda p, q: continues((p, q))) == [False] * 4 + [True] * 2
+
+
+# -- the rules on a fake map (no SUMO, no road network): cogtf_bench/world/route_map.py ------
+
+
+class FakeMap:
+    """A :class:`RouteMap` of two straight two-way roads along +x joined by a node at
+    x = 40..50: eastbound lanes ``a_0`` / ``b_0`` at y in [-1.75, 1.75], westbound ``-a_0`` /
+    ``-b_0`` at y in [1.75, 5.25]; a stop line across ``b_0`` at x = 60 (light ``tls:b``)."""
+
+    def lane_position(self, x, y, allowed_m=1.3):
+        if 40.0 <= x < 50.0 and -1.75 <= y <= 5.25:
+            return C.LanePosition("", True, 0.0, False, joins_roads=True)
+        road = "a" if x < 40.0 else "b"
+        if y > 1.75:
+            return C.LanePosition(f"-{road}_0", False, math.pi, y > 5.25 + allowed_m)
+        return C.LanePosition(f"{road}_0", False, 0.0, y < -1.75 - allowed_m)
+
+    def lanes_continue(self, lane_a, lane_b):
+        return {lane_a, lane_b} in ({"a_0", "b_0"}, {"-a_0", "-b_0"})
+
+    def stop_line_crossings(self, x, y, yaw, half_length, signals, route_links):
+        close, far = x - 0.8 * half_length, x - (half_length + 1.0)
+        if far <= 60.0 <= close and -1.75 <= y <= 1.75 and math.cos(yaw) > 0:
+            return [("tls:b", "b_0", signals("tls")[route_links.get("b_0", 0)], 60.0, 0.0)]
+        return []
+
+
+def drive_on_map(fake, ys, signal="G"):
+    """The ego heading east at 1 m per step, at y = ys(x); the criteria fed the map's facts."""
+    crit = C.RouteCriteria(*_straight_points(100), route_map=fake)
+    t = 0.0
+    for k in range(90):
+        x = k + 0.5
+        t += 0.05
+        crossings = fake.stop_line_crossings(x, ys(x), 0.0, 2.45, lambda _: signal, {"b_0": 0})
+        crit.step(t, x, ys(x), 10.0, distance=1.0, outside_lanes=fake.lane_position(x, ys(x)),
+                  red_light_crossings=crossings, yaw=0.0)  # fmt: skip
+    return crit
+
+
+def _straight_points(length):
     xs = np.arange(length + 1, dtype=float)
     return np.stack([xs, np.zeros_like(xs)], axis=1), xs.copy()
 
@@ -550,3 +633,17 @@ def _straight_points(length: int) -> tuple[np.ndarray, np.ndarray]:
 def test_encounter_distance_must_not_be_negative():
     with pytest.raises(ConfigError, match="encounter_distance_m"):
         C.CriteriaConfig(encounter_distance_m=-1.0).validate()
+
+
+def test_outside_lanes_on_a_fake_map_wrong_way_until_the_road_change():
+    # On the westbound lane from x = 10 (a 180 deg jump: wrong) through the node that only joins
+    # the roads, on along -b_0 (which carries -a_0's direction on: CARLA's road change resets).
+    crit = drive_on_map(FakeMap(), lambda x: 3.5 if x >= 10 else 0.0)
+    # Wrong from 10 to the node's end at 50: 40 m of the 89 m completed.
+    assert crit.outside_lanes.percentage == pytest.approx(40 / 89 * 100)
+    assert len(crit.infractions()["outside_route_lanes"]) == 1
+
+
+def test_red_light_on_a_fake_map_counts_the_tail_crossing_on_red_only():
+    assert len(drive_on_map(FakeMap(), lambda x: 0.0, "r").infractions()["red_light"]) == 1
+    assert drive_on_map(FakeMap(), lambda x: 0.0, "y").infractions()["red_light"] == []

@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 import pytest
-from small_net import build_small_net
+from small_net import ORIGIN, SPACING, build_small_net
 
 from cogtf_bench.resources import envs_dir
 from cogtf_bench.world import road_network
@@ -108,3 +108,18 @@ def test_zero_length_lanes_load(tmp_path) -> None:
     # The rest of the junction is still rasterised as junction.
     n11 = next(junction for junction in network.junctions if junction.id == "n11")
     assert network.lane_at(n11.x, n11.y) == JUNCTION
+
+
+def test_a_corner_node_joins_two_roads_and_its_lanes_carry_one_direction_on(small):
+    from cogtf_bench.world.sumo_route_map import SumoRouteMap
+
+    grid = SumoRouteMap(small)
+    # The grid's corners join two roads (CARLA: a plain road change); n11 is a junction.
+    corner = grid.lane_position(ORIGIN[0], ORIGIN[1])
+    assert corner.is_junction and corner.joins_roads
+    centre = grid.lane_position(ORIGIN[0] + SPACING, ORIGIN[1] + SPACING)
+    assert centre.is_junction and not centre.joins_roads
+    # At n00: westbound e10_00 turns into northbound e00_01; e01_00 into e00_10.
+    assert grid.lanes_continue("e10_00_0", "e00_01_1")
+    assert grid.lanes_continue("e00_01_0", "e10_00_0")  # either way round
+    assert not grid.lanes_continue("e10_00_0", "e01_00_0")  # the other direction's lanes

@@ -114,6 +114,23 @@ def test_a_vehicle_ahead_is_reported_where_it_stands_and_hit_once(env):
     assert "blocker" in record["infractions"]["collisions_vehicle"][0]
 
 
+def test_the_s3_blocker_is_a_static_prop_hit_as_layout(env):
+    # CARLA's S3 (DynamicObjectCrossing) hides the walker behind a static.prop actor: a hit is a
+    # layout collision (0.65), counted once while the ego pushes against it.
+    env.reset(seed=0)
+    env.scenarios._add_parked({"x": 175.0, "y": LANE_Y, "yaw": 0.0})
+    _, _, _, _, info = env.step(np.zeros(3, np.float32))
+    actors = info["privileged"]["actors"]
+    assert "scenario_parked1" in actors.ids  # seen, drawn and avoided as the car it looks like
+    hold(env, [0.0, 0.6, 0.0], 200)
+    record = env.current_record()
+    assert record["infractions"]["collisions_vehicle"] == [], record["infractions"]
+    assert len(record["infractions"]["collisions_layout"]) == 1, record["infractions"]
+    assert "type=static and id=scenario_parked1" in record["infractions"]["collisions_layout"][0]
+    assert record["scores"]["score_penalty"] == pytest.approx(0.65)
+    assert env.ego.x < 175.0  # it stopped the car
+
+
 def test_hitting_a_pedestrian_on_the_road(env):
     env.reset(seed=0)
     api = env.sim.api
@@ -163,10 +180,8 @@ def test_moving_onto_the_opposite_lane_counts_as_outside_route_lanes(env):
 
 def test_outside_means_more_than_half_a_lane_plus_1_3_m_from_a_driving_lane(env):
     # Lane g1_2_g2_2_1: centre y = 214.75, 3.5 m wide, south border 213.0 (then the sidewalk).
-    from cogtf_bench.criteria import lane_position
-
-    assert not lane_position(env.network, 170.0, 214.75 - 1.75 - 1.25).outside  # 3.00 m
-    assert lane_position(env.network, 170.0, 214.75 - 1.75 - 1.35).outside  # 3.10 m
+    assert not env.route_map.lane_position(170.0, 214.75 - 1.75 - 1.25).outside  # 3.00 m
+    assert env.route_map.lane_position(170.0, 214.75 - 1.75 - 1.35).outside  # 3.10 m
     # Driving with the centre 1 m beyond the lane border (on the sidewalk): not outside.
     env.reset(seed=0)
     env.ego.y = 212.0
