@@ -374,10 +374,10 @@ def random_observations(seed: int):
     return observation
 
 
-def test_model_agent_repeats_its_control_between_network_steps(runs, transfuser_run):
+def test_model_agent_repeats_its_control_between_network_steps_when_asked(runs, transfuser_run):
     observation = random_observations(1)
 
-    every2 = ModelAgent(checkpoint=transfuser_run.last, inference_every=2)
+    every2 = ModelAgent(checkpoint=transfuser_run.last, inference_every=2, pid_every_step=False)
     every2.setup(None)
     first = every2.run_step(observation(3.0))
     calls = []
@@ -574,12 +574,16 @@ def test_tl_pooling_at_its_default_keeps_the_run_identity_of_older_trainings():
     assert model_config_from_mapping(older).tl_pooling == "avg"
 
 
-def test_model_agent_runs_its_pid_every_step_on_the_latest_waypoints_when_asked(transfuser_run):
+def test_model_agent_runs_its_pid_every_step_on_the_latest_waypoints_by_default(transfuser_run):
     from cogtf_bench.control.waypoint_pid import WaypointController
 
     observation = random_observations(2)
-    agent = ModelAgent(checkpoint=transfuser_run.last, optimize=False, creep=False,
-                       pid_every_step=True, controller={"turn_pid": [2.0, 0.75, 0.3]})  # fmt: skip
+    agent = ModelAgent(
+        checkpoint=transfuser_run.last,
+        optimize=False,
+        creep=False,
+        controller={"turn_pid": [2.0, 0.75, 0.3]},
+    )  # fmt: skip (PID every step: default)
     assert agent.controller.config.turn_pid == (2.0, 0.75, 0.3)
     agent.setup(None)
     first = agent.run_step(observation(3.0))

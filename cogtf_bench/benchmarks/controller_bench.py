@@ -193,8 +193,8 @@ def drive_replay(
 
 
 VARIANTS: dict[str, dict[str, Any]] = {
-    "action repeated (today)": {},
-    "PID every step": {"pid_every_step": True},
+    "action repeated (before 2026-12-21)": {"pid_every_step": False},
+    "PID every step (default)": {"pid_every_step": True},
 }
 
 

@@ -131,10 +131,10 @@ class ModelAgent(Agent):
             (cogtf_bench/control/creep.py; a departure from the 2021 agent, on by default for
             every learned row); ``creeps`` counts the creeps of the current route.
         pid_every_step: between network steps, run the PID controller on the latest predicted
-            waypoints and the current speed instead of repeating the last control (the 2021
-            TransFuser agent: its PID ran every 20 Hz tick); off by default (the whole action
-            is repeated, the PID runs at the network's rate). CILRS, which predicts its control,
-            always repeats it.
+            waypoints and the current speed (the 2021 TransFuser agent: its PID ran every 20 Hz
+            tick; on by default, docs/design.md §7); False repeats the whole last control, so
+            the PID runs at the network's rate. CILRS, which predicts its control, always
+            repeats it.
         controller: the waypoint controller's gains and windows, a
             :class:`WaypointControllerConfig` or its fields as a mapping (a row's ``params``;
             default: TransFuser's).
@@ -152,7 +152,7 @@ class ModelAgent(Agent):
         bf16: bool = False,
         skip_sensors: bool = True,
         creep: bool = True,
-        pid_every_step: bool = False,
+        pid_every_step: bool = True,
         controller: WaypointControllerConfig | Mapping[str, Any] | None = None,
         **_: Any,
     ) -> None:
