@@ -180,6 +180,7 @@ def run_study(
     _stage_data(profile, data, workers, executor, address)
     image_init = _stage_aux(profile, data, runs, results)
     checkpoints = _stage_train(profile, specs, data, runs, image_init)
+    _write_tl_head_metrics(checkpoints, results)
     _stage_evaluate(profile, checkpoints, results, workers, executor, address)
     _stage_report(profile_name, results)
     print(f"\nbenchmark {profile_name} finished in {(time.perf_counter() - started) / 60:.1f} min")
@@ -286,6 +287,20 @@ def _stage_train(profile, specs, data: Path, runs: Path, image_init) -> dict[tup
     checkpoints = _train_one_by_one(jobs, keys, specs, stage.start)
     stage.done()
     return checkpoints
+
+
+def _write_tl_head_metrics(checkpoints: dict[tuple[str, int], str], results: Path) -> None:
+    """The TL heads' validation accuracies to ``aux_metrics/tl_head.json`` (the report's
+    auxiliary table reads it); nothing where no trained row has a TL head."""
+    import json
+
+    from cogtf_bench.training.trainer import tl_head_accuracies
+
+    trained = {key: path for key, path in checkpoints.items() if path and Path(path).is_file()}
+    metrics = tl_head_accuracies(trained)
+    if metrics["rows"]:
+        (results / "aux_metrics").mkdir(parents=True, exist_ok=True)
+        write_text_atomic(results / "aux_metrics" / "tl_head.json", json.dumps(metrics, indent=1))
 
 
 def _train_one_by_one(jobs, keys, specs, start: float) -> dict[tuple[str, int], str]:

@@ -235,6 +235,61 @@ def governing_head_in_view(
     )
 
 
+MOVING_SPEED = 0.1  # m/s: at or above it a frame "moves" (the dataset's idle threshold)
+APPROACH_RESET_M = 5.0  # m: the next light's distance jumps up by more than this (line passed)
+
+
+def light_counts(runs: Sequence[Sequence[Mapping[str, Any]]]) -> dict[str, int | None]:
+    """Red/yellow approaches and red-visible frames of recorded runs (lists of measurements).
+
+    An approach is a maximal stretch of consecutive frames with a governing light within 30 m
+    (``traffic_light_distance`` not null) whose distance does not jump up by more than
+    :data:`APPROACH_RESET_M` (a jump: the ego passed a stop line and the next light governs); a
+    red/yellow approach is one with at least one ``stop`` frame (red, yellow or red-yellow on
+    the route's link). A red-visible frame says ``stop``, shows the governing head
+    (``traffic_light_in_view`` true) and moves (speed >= :data:`MOVING_SPEED`). Returns
+    ``{"frames", "approaches", "red_approaches", "red_visible_frames"}``; the last is None for
+    data collected before ``traffic_light_in_view``.
+    """
+    counts: dict[str, int | None] = {"frames": 0, "approaches": 0, "red_approaches": 0}
+    visible: int | None = 0
+    for records in runs:
+        previous, red = None, False
+        for frame in records:
+            distance = frame.get("traffic_light_distance")
+            stop = frame["traffic_light_state"] == "stop"
+            new = distance is not None and (
+                previous is None or distance > previous + APPROACH_RESET_M
+            )
+            if new or distance is None:
+                counts["red_approaches"] += red
+                red = False
+            counts["approaches"] += new
+            red = red or (distance is not None and stop)
+            previous = distance
+            if "traffic_light_in_view" not in frame:
+                visible = None
+            elif visible is not None:
+                moving = frame["speed"] >= MOVING_SPEED
+                visible += stop and frame["traffic_light_in_view"] is True and moving
+        counts["red_approaches"] += red
+        counts["frames"] += len(records)
+    return {**counts, "red_visible_frames": visible}
+
+
+def light_summary(root: Path, manifest: Mapping[str, Any]) -> str:
+    """One line of :func:`light_counts` over the manifest's runs (the collection summary)."""
+    counts = light_counts([read_measurements(root / run["folder"]) for run in manifest["runs"]])
+    frames, visible = max(counts["frames"], 1), counts["red_visible_frames"]
+    seen = (
+        "n/a (collected before traffic_light_in_view)"
+        if visible is None
+        else f"{visible} ({100 * visible / frames:.1f} % of frames)"
+    )
+    return (f"{counts['red_approaches']} red/yellow approaches of {counts['approaches']} "
+            f"signalised approaches; red-visible moving frames: {seen}")  # fmt: skip
+
+
 def _record_frame(
     env, run_dir: Path, index: int, info, observation, action, expert, key: RunKey, profile
 ) -> dict:
@@ -327,6 +382,7 @@ def collect(
     log(
         f"collect {profile_name}: {manifest['frames']} frames in {len(manifest['runs'])} runs at {root}"
     )
+    log(f"collect {profile_name}: {light_summary(root, manifest)}")
     return manifest
 
 

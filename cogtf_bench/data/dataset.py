@@ -19,7 +19,10 @@ One sample per recorded frame that has four future frames in its run. A sample i
 - with ``with_tl_boxes``: ``tl_boxes`` (N, 4) float32 x1, y1, x2, y2 in the (resized) image's
   pixels and ``tl_labels`` (N,) int64 indices into ``tl_classes`` — the recorded traffic-light
   boxes whose state is one of the classes (``off`` lights are dropped). N varies per frame, so
-  batch such samples with :func:`collate`.
+  batch such samples with :func:`collate`; and ``tl_view_state`` () int64 — the governing
+  light's state where its head is in view within 30 m (``traffic_light_in_view`` true): 0
+  stop (red / yellow), 1 proceed (green); -1 on every other frame (and in collections made
+  before the flag). The TL detector's per-frame state probe (training/aux_training.py).
 """
 
 from __future__ import annotations
@@ -213,6 +216,9 @@ class DrivingDataset(Dataset):
                     labels.append(self.tl_classes.index(light["state"]))
             out["tl_boxes"] = torch.tensor(boxes, dtype=torch.float32).reshape(-1, 4)
             out["tl_labels"] = torch.tensor(labels, dtype=torch.int64)
+            in_view = frame.get("traffic_light_in_view") is True
+            view_state = TL_STATES.index(frame["traffic_light_state"]) if in_view else -1
+            out["tl_view_state"] = torch.tensor(view_state, dtype=torch.int64)
         if self.with_semantic:
             semantic = self._image(run_dir / "semantic" / f"{name}.png", cv2.IMREAD_UNCHANGED)
             if self.image_size is not None and semantic.shape[0] != self.image_size:

@@ -18,6 +18,7 @@ sub-pixel centre offset, both in output-grid cells.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -291,3 +292,37 @@ def mean_average_precision(
         aps.append(float(np.sum((mrec[steps + 1] - mrec[steps]) * mpre[steps + 1])))
     valid = [a for a in aps if not math.isnan(a)]
     return (float(np.mean(valid)) if valid else float("nan")), aps
+
+
+# --- Per-frame state probe -----------------------------------------------------------------------
+
+STATE_NAMES = ("red/yellow", "green", "none")  # per-frame states, in this index order
+STOP_STATE, GO_STATE, NO_STATE = 0, 1, 2
+STOP_CLASSES = frozenset({"red", "yellow", "red_yellow", "stop", "stopLeft", "warning", "warningLeft"})  # fmt: skip
+GO_CLASSES = frozenset({"green", "go", "goLeft"})
+STATE_SCORE_THRESHOLD = 0.3  # a box below it is no detection (CenterNet's usual threshold)
+
+
+def frame_state(
+    detection: dict[str, torch.Tensor],
+    classes: tuple[str, ...],
+    score_threshold: float = STATE_SCORE_THRESHOLD,
+) -> int:
+    """One state per frame from its detections (a :func:`decode_detections` entry): the class of
+    the highest-scoring box, as :data:`STOP_STATE` (red or yellow, LISA's stop / warning),
+    :data:`GO_STATE` (green / go) or :data:`NO_STATE` — no box scores at least
+    ``score_threshold``, or the best box's class is neither (e.g. ``off``)."""
+    scores = detection["scores"]
+    if len(scores) == 0 or float(scores.max()) < score_threshold:
+        return NO_STATE
+    name = classes[int(detection["labels"][int(scores.argmax())])]
+    return STOP_STATE if name in STOP_CLASSES else GO_STATE if name in GO_CLASSES else NO_STATE
+
+
+def state_accuracy(predicted: Sequence[int], truth: Sequence[int]) -> tuple[float, int]:
+    """(fraction of frames whose predicted state equals the truth, frames counted) over the
+    frames with a truth (``truth >= 0``; -1: out of the probe's scope); NaN when none is."""
+    pairs = [(p, t) for p, t in zip(predicted, truth, strict=True) if t >= 0]
+    if not pairs:
+        return math.nan, 0
+    return sum(p == t for p, t in pairs) / len(pairs), len(pairs)

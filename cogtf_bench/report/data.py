@@ -4,6 +4,7 @@ Layout of a results folder::
 
     <results>/<agent_key>__<route_set>.json              leaderboard 1.0 results (one per pair)
     <results>/aux_metrics/ss.json, tl.json               optional auxiliary-network metrics
+    <results>/aux_metrics/tl_head.json                   optional TL heads' validation accuracy
     <results>/videos/<agent_key>__<route_set>__<route_id>.mp4   optional per-route videos
 
 ``agent_key`` is the stem of the agent's config in agents/ (its ``name`` is the row label).
@@ -56,6 +57,7 @@ SEPARATOR = "__"
 AUX_DIR = "aux_metrics"
 VIDEO_DIR = "videos"
 AUX_KINDS = ("ss", "tl")
+TL_HEAD_FILE = "tl_head.json"  # the TL heads' stop/proceed accuracy per row and seed
 
 
 class ReportError(ValueError):
@@ -265,6 +267,13 @@ def _load_aux(path: Path, kind: str) -> dict[str, Any]:
     fps = data.get("fps")
     if fps is not None and (not isinstance(fps, int | float) or isinstance(fps, bool) or fps < 0):
         fail(f"fps must be a number >= 0, got {fps!r}")
+    state = data.get("state_accuracy")  # the TL detector's per-frame state probe (optional)
+    if state is not None and (
+        not _fraction(state) or not isinstance(data.get("state_frames"), int)
+    ):
+        fail(
+            f"state_accuracy must be a number in [0, 1] with an integer state_frames, got {state!r}"
+        )
     per_class = data.get("per_class_iou", {})
     # null: a class absent from the validation frames (its IoU is undefined, not zero).
     if not isinstance(per_class, dict) or not all(
@@ -273,6 +282,27 @@ def _load_aux(path: Path, kind: str) -> dict[str, Any]:
     ):
         fail("per_class_iou must map class names to numbers (or null for classes never seen)")
     return {"kind": kind, **data}
+
+
+def _fraction(value: Any) -> bool:
+    return isinstance(value, int | float) and not isinstance(value, bool) and 0 <= value <= 1
+
+
+def _load_tl_heads(path: Path) -> dict[str, Any]:
+    """Validate ``aux_metrics/tl_head.json`` (``{"kind": "tl_head", "rows": {row: {"seeds":
+    {seed: accuracy}, "frames": n}}}``, benchmarks/study.py); errors name the file and field."""
+    try:
+        data = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as error:
+        raise ReportError(f"{path}: unreadable TL head metrics ({error})") from None
+    rows = data.get("rows") if isinstance(data, dict) else None
+    if not isinstance(rows, dict):
+        raise ReportError(f"{path}: must be a JSON object with a rows object")
+    for row, entry in rows.items():
+        seeds = entry.get("seeds") if isinstance(entry, dict) else None
+        if not isinstance(seeds, dict) or not seeds or not all(map(_fraction, seeds.values())):
+            raise ReportError(f"{path}: rows.{row}.seeds must map seeds to accuracies in [0, 1]")
+    return {"kind": "tl_head", "rows": rows}
 
 
 def _order(keys: Sequence[str]) -> list[str]:
@@ -324,6 +354,8 @@ def load_report_data(results_dir: str | os.PathLike, show_missing_rows: bool = F
         path = results_dir / AUX_DIR / f"{kind}.json"
         if path.is_file():
             aux[kind] = _load_aux(path, kind)
+    if (results_dir / AUX_DIR / TL_HEAD_FILE).is_file():
+        aux["tl_head"] = _load_tl_heads(results_dir / AUX_DIR / TL_HEAD_FILE)
 
     videos = []
     for path in sorted((results_dir / VIDEO_DIR).glob("*.mp4")):

@@ -180,7 +180,8 @@ def render_html(
         parts.append("<h2>Auxiliary networks</h2>")
         parts.append(_table(tables.AUX_HEADER, _plain_rows(aux)))
         refs = [PAPER_AUX[k] for k in ("ss", "tl") if k in data.aux]
-        parts.append(f'<p class="note">Paper: {escape("; ".join(refs))}.</p>')
+        if refs:
+            parts.append(f'<p class="note">Paper: {escape("; ".join(refs))}.</p>')
         per_class = data.aux.get("ss", {}).get("per_class_iou") or {}
         if per_class:
             body = [

@@ -468,6 +468,35 @@ def aux_table(data: ReportData) -> list[list[str]]:
                 DASH if fps is None else f"{fps:.1f}",
             ]
         )
+        if tl.get("state_accuracy") is not None:
+            rows.append(
+                [
+                    "Traffic-light detector (TL)",
+                    f"state accuracy, head in view ≤ 30 m ({tl['state_frames']} frames)",
+                    f"{100 * tl['state_accuracy']:.1f}",
+                    DASH,
+                ]
+            )
+    rows += _tl_head_rows(data)
+    return rows
+
+
+def _tl_head_rows(data: ReportData) -> list[list[str]]:
+    """One row per model row with a TL head: its stop/proceed validation accuracy (%), the mean
+    over its training seeds."""
+    rows = []
+    for row, entry in data.aux.get("tl_head", {}).get("rows", {}).items():
+        label = next((a.label for a in data.agents if a.key == row), row)
+        seeds = list(entry["seeds"].values())
+        count = f"{len(seeds)} seed{'s' if len(seeds) > 1 else ''}"
+        rows.append(
+            [
+                f"TL head of {label}",
+                f"stop/proceed accuracy ({entry.get('frames', DASH)} val frames, {count})",
+                f"{100 * sum(seeds) / len(seeds):.1f}",
+                DASH,
+            ]
+        )
     return rows
 
 

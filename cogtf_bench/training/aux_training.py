@@ -8,7 +8,10 @@ variants fuse (then frozen), with the same loop, checkpoints and logs as `cogtf-
 - ``tl``: the CenterNet-style traffic-light detector (cogtf_bench/models/tl_detector.py) on
   (rgb, the recorded traffic-light boxes whose state is one of its classes — red, yellow, green
   by default; ``off`` lights are not targets). Reported: mAP@0.5 (VOC all-point) over classes with
-  ground truth, per-class AP, and batch-1 frames/s.
+  ground truth, per-class AP, batch-1 frames/s, and the per-frame state accuracy
+  (``state_accuracy`` over ``state_frames``: red/yellow vs green vs none, the highest-scoring
+  box's class against the governing light's state, on the validation frames whose governing head
+  is in view within 30 m; :class:`DetectionMeter`).
 
 Network sizes are the profile's (``STDC_SIZES`` / ``TL_SIZES``, the same as the ``ss_net`` /
 ``tl_net`` overrides of the model rows' quick profiles); the input side is
@@ -45,7 +48,9 @@ from cogtf_bench.models.tl_detector import (
     decode_detections,
     detection_loss,
     encode_targets,
+    frame_state,
     mean_average_precision,
+    state_accuracy,
 )
 from cogtf_bench.training.checkpoint import (
     dataset_fingerprint,
@@ -93,12 +98,17 @@ class ConfusionMeter(Meter):
 
 
 class DetectionMeter(Meter):
-    """Decoded detections and ground-truth boxes of every validation frame → mAP@0.5."""
+    """Decoded detections and ground-truth boxes of every validation frame → mAP@0.5, and the
+    per-frame state probe: :func:`frame_state` (the highest-scoring box's class, none below
+    ``STATE_SCORE_THRESHOLD``) against ``tl_view_state`` on the frames whose governing head is
+    in view within 30 m (a miss there counts as wrong: the head is visible)."""
 
     def __init__(self, classes: tuple[str, ...]):
         self.classes = classes
         self.predictions: list[dict[str, np.ndarray]] = []
         self.ground_truth: list[dict[str, np.ndarray]] = []
+        self.states: list[int] = []
+        self.true_states: list[int] = []
 
     def update(self, outputs: dict[str, torch.Tensor], batch: dict[str, Any]) -> None:
         detections = decode_detections({k: v.float() for k, v in outputs.items()})
@@ -107,16 +117,23 @@ class DetectionMeter(Meter):
         ):
             self.predictions.append({k: v.cpu().numpy() for k, v in det.items()})
             self.ground_truth.append({"boxes": boxes.numpy(), "labels": labels.numpy()})
+            self.states.append(frame_state(det, self.classes))
+        if "tl_view_state" in batch:
+            self.true_states.extend(int(t) for t in batch["tl_view_state"].cpu())
 
     def compute(self) -> dict[str, Any]:
         mean_ap, per_class = mean_average_precision(
             self.predictions, self.ground_truth, len(self.classes), iou_threshold=0.5
         )
         boxes = sum(len(g["labels"]) for g in self.ground_truth)
+        truth = self.true_states if len(self.true_states) == len(self.states) else []
+        accuracy, frames = state_accuracy(self.states[: len(truth)], truth)
         return {
             "map50": mean_ap,
             "per_class_ap50": dict(zip(self.classes, per_class, strict=True)),
             "gt_boxes": boxes,
+            "state_accuracy": accuracy,
+            "state_frames": frames,
         }
 
 

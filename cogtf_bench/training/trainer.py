@@ -34,7 +34,7 @@ from cogtf_bench.models.registry import build_model, load_model_config
 from cogtf_bench.models.registry import model_row_name as _row_name
 from cogtf_bench.training.checkpoint import dataset_fingerprint, seed_everything
 from cogtf_bench.training.config import TrainingConfig, load_training_config
-from cogtf_bench.training.loop import Task, TrainResult, fit, resolve_device
+from cogtf_bench.training.loop import Meter, Task, TrainResult, fit, resolve_device
 
 if TYPE_CHECKING:
     from typing import Unpack
@@ -298,6 +298,40 @@ def _build(model_config, config: TrainingConfig, image_init) -> nn.Module:
 LATE_DEFAULTS = {"tl_pooling": "avg"}
 
 
+class TLHeadMeter(Meter):
+    """The TL head's stop/proceed accuracy on the validation split: ``tl_accuracy``, the
+    fraction of frames whose argmax of ``tl_logits`` is the privileged ``tl_state`` label (every
+    frame, the paper's label), over ``tl_frames`` frames."""
+
+    def __init__(self) -> None:
+        self.correct = 0
+        self.frames = 0
+
+    def update(self, outputs: dict[str, torch.Tensor], batch: dict[str, Any]) -> None:
+        predicted = outputs["tl_logits"].detach().argmax(-1)
+        self.correct += int((predicted == batch["tl_state"].to(predicted.device)).sum())
+        self.frames += len(predicted)
+
+    def compute(self) -> dict[str, Any]:
+        accuracy = self.correct / self.frames if self.frames else float("nan")
+        return {"tl_accuracy": accuracy, "tl_frames": self.frames}
+
+
+def tl_head_accuracies(checkpoints: Mapping[tuple[str, int], str | Path]) -> dict[str, Any]:
+    """The report's TL head file (``aux_metrics/tl_head.json``) from ``(row, seed) → best.pt``:
+    ``{"kind": "tl_head", "rows": {row: {"seeds": {seed: tl_accuracy}, "frames": n}}}`` of the
+    rows whose best epoch's validation has a TL head accuracy (rows without a TL head have none)."""
+    from cogtf_bench.training.checkpoint import load_training_checkpoint
+
+    rows: dict[str, dict[str, Any]] = {}
+    for (row, seed), path in sorted(checkpoints.items()):
+        val = load_training_checkpoint(path).get("metadata", {}).get("val", {})
+        if isinstance(val.get("tl_accuracy"), float) and val["tl_accuracy"] == val["tl_accuracy"]:
+            entry = rows.setdefault(row, {"seeds": {}, "frames": int(val["tl_frames"])})
+            entry["seeds"][str(seed)] = val["tl_accuracy"]
+    return {"kind": "tl_head", "rows": rows}
+
+
 def config_identity(model_config) -> dict[str, Any]:
     """``to_mapping(model_config)`` without the :data:`LATE_DEFAULTS` fields at their default."""
     mapping = to_mapping(model_config)
@@ -336,6 +370,7 @@ def _task(agent, agent_name, profile, model, model_config, config, aux_used, spl
         step=step,
         collate=collate,
         check=frozen_check(model) if aux_used else None,
+        meter=TLHeadMeter if "tl" in _heads(model_config) else None,  # validation metrics only
         identity={
             "kind": "model",
             "agent": agent_name,
