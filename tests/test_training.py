@@ -71,6 +71,7 @@ def test_training_writes_checkpoints_and_log(transfuser_run):
     rows = list(csv.DictReader((out / "metrics.csv").read_text().splitlines()))
     assert [int(r["epoch"]) for r in rows] == [1, 2]
     assert {"train_loss", "val_loss", "val_wp", "lr", "samples_per_second"} <= set(rows[0])
+    assert "val_tl_accuracy" not in rows[0]  # no TL head, no TL head accuracy
     assert all(np.isfinite(float(r["val_loss"])) for r in rows)
     ckpt = _state(out / "last.pt")
     for key in ("model", "optimizer", "scheduler", "scaler", "epoch", "global_step", "rng",
@@ -94,6 +95,15 @@ def test_aux_head_rows_pick_best_by_the_waypoint_l1(data_root, tmp_path):
     wps = [row["val_wp"] for row in result.history]
     assert best["selection"] == "wp" and "val_tl" in result.history[0]
     assert best["best_val_loss"] == min(wps) and best["epoch"] == wps.index(min(wps)) + 1
+    # The TL head's stop/proceed accuracy is a validation metric, the study's tl_head.json row.
+    from cogtf_bench.training.trainer import tl_head_accuracies
+
+    accuracy = best["metadata"]["val"]["tl_accuracy"]
+    assert 0.0 <= accuracy <= 1.0 and best["metadata"]["val"]["tl_frames"] == 8  # 2 val batches
+    assert "val_tl_accuracy" in result.history[0]
+    assert tl_head_accuracies({("aux_head_tl", 0): result.best}) == {
+        "kind": "tl_head", "rows": {"aux_head_tl": {"seeds": {"0": accuracy}, "frames": 8}}
+    }
 
 
 def test_checkpoint_round_trip_gives_the_same_outputs(transfuser_run, data_root):
@@ -178,6 +188,11 @@ def test_train_aux_reports_miou_and_map(data_root, runs, ss_aux):
     assert tl["gt_boxes"] > 0  # the Town05 route passes signals
     assert 0.0 <= tl["map50"] <= 1.0 and tl["fps"] > 0
     assert set(tl["per_class_ap50"]) == {"red", "yellow", "green"}
+    # The state probe counts the val frames (2 batches of 4) whose governing head is in view.
+    val = DrivingDataset(data_root, "val", image_size=128, with_lidar=False, with_tl_boxes=True)
+    in_view = sum(int(val[i]["tl_view_state"]) >= 0 for i in range(8))
+    assert tl["state_frames"] == in_view
+    assert (tl["state_accuracy"] is None) == (in_view == 0)
     assert (out / "tl_net.pt").is_file()
 
 
@@ -596,3 +611,46 @@ def test_model_agent_runs_its_pid_every_step_on_the_latest_waypoints_when_asked(
     assert len(calls) == 1  # step 3: the network again
     with pytest.raises(ConfigError, match="turn_gain"):
         ModelAgent(checkpoint=transfuser_run.last, controller={"turn_gain": 1.0})
+
+
+def _peaks(frames: list[list[tuple[int, float]]], side: int = 8) -> dict[str, torch.Tensor]:
+    """CenterNet outputs with one heatmap peak per (class, logit) of each frame, else -10."""
+    heat = torch.full((len(frames), 3, side, side), -10.0)
+    for i, peaks in enumerate(frames):
+        for k, (cls, logit) in enumerate(peaks):
+            heat[i, cls, 2, 2 + 3 * k] = logit  # cells 3 apart: each a local maximum
+    zeros = torch.zeros(len(frames), 2, side, side)
+    return {"heatmap": heat, "size": zeros + 1.0, "offset": zeros}
+
+
+def test_tl_detector_state_accuracy_takes_the_best_box_on_frames_with_the_head_in_view():
+    from cogtf_bench.training.aux_training import DetectionMeter
+
+    # classes red 0, yellow 1, green 2; truth 0 stop (red/yellow), 1 proceed, -1 out of scope.
+    frames = [
+        [(0, 5.0)],  # red → stop; truth stop: right
+        [(1, 4.0)],  # yellow → stop; truth proceed: wrong
+        [(2, 5.0)],  # green → proceed; truth stop: wrong
+        [(0, 1.0), (2, 3.0)],  # green scores higher than red → proceed; truth proceed: right
+        [(0, -1.5)],  # sigmoid 0.18: decoded (> 0.1) but below the state threshold → none: wrong
+        [],  # no box → none; truth proceed: wrong (the head is in view)
+        [(0, 5.0)],  # out of scope (no head in view within 30 m): not counted
+    ]
+    truth = torch.tensor([0, 1, 0, 1, 0, 1, -1])
+    meter = DetectionMeter(("red", "yellow", "green"))
+    empty = [torch.zeros(0, 4)] * len(frames)
+    meter.update(_peaks(frames), {"tl_boxes": empty, "tl_labels": [torch.zeros(0)] * len(frames),
+                                  "tl_view_state": truth})  # fmt: skip
+    metrics = meter.compute()
+    assert metrics["state_frames"] == 6
+    assert metrics["state_accuracy"] == pytest.approx(2 / 6)
+
+
+def test_tl_head_accuracy_is_the_argmax_against_the_stop_proceed_label():
+    from cogtf_bench.training.trainer import TLHeadMeter
+
+    meter = TLHeadMeter()
+    logits = torch.tensor([[2.0, 1.0], [0.0, 3.0], [1.0, 0.0]])  # stop, proceed, stop
+    meter.update({"tl_logits": logits}, {"tl_state": torch.tensor([0, 1, 1])})
+    meter.update({"tl_logits": torch.tensor([[0.0, 1.0]])}, {"tl_state": torch.tensor([1])})
+    assert meter.compute() == {"tl_accuracy": 0.75, "tl_frames": 4}
