@@ -77,6 +77,16 @@ def test_interrupted_collection_resumes(dataset_root, tiny_profile, tmp_path):
     assert (removed / "run.json").is_file()
     assert untouched.stat().st_mtime_ns == before
     assert any("2 already complete, 1 to go" in line for line in logs)
+    from cogtf_bench.data.collection import light_counts, read_measurements
+
+    counts = light_counts(
+        [read_measurements(root / r["folder"]) for r in read_manifest(root)["runs"]]
+    )
+    assert logs[-1].endswith(
+        f"{counts['red_approaches']} red/yellow approaches of {counts['approaches']} signalised "
+        f"approaches; red-visible moving frames: {counts['red_visible_frames']} "
+        f"({100 * counts['red_visible_frames'] / counts['frames']:.1f} % of frames)"
+    )
     assert verify_dataset(root) == []
 
 
@@ -164,3 +174,29 @@ def test_tl_visibility_mask_from_the_recorded_flag(dataset_root, tmp_path):
                                     for m in frames]))  # fmt: skip
     with pytest.raises(DatasetError, match="collect the data again"):
         DrivingDataset(root, "val", with_tl_visibility=True)
+
+
+def _frame(distance, state="proceed", in_view=None, speed=5.0):
+    return {"traffic_light_distance": distance, "traffic_light_state": state,
+            "traffic_light_in_view": in_view, "speed": speed}  # fmt: skip
+
+
+def test_light_counts_count_red_approaches_and_red_visible_moving_frames():
+    from cogtf_bench.data.collection import light_counts
+
+    run = [
+        _frame(None),
+        _frame(28.0, "stop", False),  # approach 1, red, head not in view
+        _frame(20.0, "stop", True),  # red-visible, moving
+        _frame(12.0, "stop", True, speed=0.0),  # visible but standing: not counted
+        _frame(12.0, "proceed", True),  # turned green: still approach 1
+        _frame(29.0, "proceed", True),  # distance jumps up: line passed, approach 2 (green)
+        _frame(21.0, "proceed", True),
+        _frame(None),
+        _frame(25.0, "stop", True),  # approach 3, red, visible and moving
+    ]
+    other = [_frame(30.0, "proceed", None), _frame(22.0, "stop", False)]  # approach 4, red
+    counts = light_counts([run, other])
+    assert counts == {"frames": 11, "approaches": 4, "red_approaches": 3, "red_visible_frames": 2}
+    old = [{k: v for k, v in f.items() if k != "traffic_light_in_view"} for f in run]
+    assert light_counts([old])["red_visible_frames"] is None  # collected before the flag

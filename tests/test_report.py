@@ -259,3 +259,28 @@ def test_red_lights_per_encounter_beside_the_per_km_rate(tmp_path: Path):
     assert "/enc" not in markdown.split("Ours")[1].split("\n")[0]
     summary = load_report_data(folder).get("transfuser", "town05_short")
     assert summary.encounters_per_route() == pytest.approx(2.0)
+
+
+def test_aux_section_shows_the_tl_state_probe_and_the_tl_heads_accuracy(
+    results_dir: Path, tmp_path: Path
+):
+    aux = results_dir / "aux_metrics"
+    (aux / "tl.json").write_text(json.dumps({"kind": "tl", "map50": 0.045, "fps": 80.0,
+                                             "state_accuracy": 0.8125, "state_frames": 48}))  # fmt: skip
+    seeds = {"0": 0.70, "1": 0.80, "2": 0.93}  # mean 0.81
+    (aux / "tl_head.json").write_text(json.dumps({"kind": "tl_head", "rows": {
+        "aux_head_tl_ss": {"seeds": seeds, "frames": 120}}}))  # fmt: skip
+    paths = build_report(results_dir, tmp_path / "out", machine="m", date="d")
+    md = paths["md"].read_text(encoding="utf-8")
+    html = paths["html"].read_text(encoding="utf-8")
+    state = (
+        "| Traffic-light detector (TL) | state accuracy, head in view ≤ 30 m (48 frames) | 81.2 |"
+    )
+    head = (f"| TL head of {LABELS['aux_head_tl_ss']} | stop/proceed accuracy (120 val frames, "
+            "3 seeds) | 81.0 |")  # fmt: skip
+    assert state in md and head in md
+    assert "81.2" in html and "81.0" in html and "stop/proceed accuracy" in html
+    (aux / "tl_head.json").write_text(json.dumps({"kind": "tl_head", "rows": {
+        "aux_head_tl_ss": {"seeds": {"0": 81.0}, "frames": 120}}}))  # a percentage  # fmt: skip
+    with pytest.raises(ReportError, match=r"tl_head\.json: rows\.aux_head_tl_ss\.seeds"):
+        build_report(results_dir, tmp_path / "out2")

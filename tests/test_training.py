@@ -102,7 +102,8 @@ def test_aux_head_rows_pick_best_by_the_waypoint_l1(data_root, tmp_path):
     assert 0.0 <= accuracy <= 1.0 and best["metadata"]["val"]["tl_frames"] == 8  # 2 val batches
     assert "val_tl_accuracy" in result.history[0]
     assert tl_head_accuracies({("aux_head_tl", 0): result.best}) == {
-        "kind": "tl_head", "rows": {"aux_head_tl": {"seeds": {"0": accuracy}, "frames": 8}}
+        "kind": "tl_head",
+        "rows": {"aux_head_tl": {"seeds": {"0": accuracy}, "frames": 8}},
     }
 
 
