@@ -26,19 +26,9 @@ from typing import Any, ClassVar
 import numpy as np
 
 from cogtf_bench.planning.dense_route import DenseRoute
+from cogtf_bench.sensors.suite import OBSERVATION_KEYS, SENSOR_ICONS, SENSOR_OBSERVATIONS
 
-OBSERVATION_KEYS = ("rgb", "lidar", "speed", "target_point", "command")
-
-# The leaderboard's ``sensors_to_icons`` names of the CARLA sensors an observation key stands
-# for: the target point is what CARLA agents compute from GNSS and compass (IMU); the command
-# comes with the route plan, not from a sensor. Written to the results file's ``sensors``.
-SENSOR_ICONS = {
-    "rgb": ("carla_camera",),
-    "lidar": ("carla_lidar",),
-    "speed": ("carla_speedometer",),
-    "target_point": ("carla_gnss", "carla_imu"),
-    "command": (),
-}
+# OBSERVATION_KEYS and SENSOR_ICONS (imported above) are declared with the sensors (sensors/suite.py).
 PRIVILEGED_ICON = "privileged"  # ours: ground truth, which no leaderboard track hands out
 
 # The route an agent is set up with: the dense 1 m route (world frame) with its road options and
@@ -91,6 +81,12 @@ def validate_sensors(agent: Agent) -> tuple[str, ...]:
             f"{type(agent).__name__}.sensors has unknown key(s) {unknown}; valid: {', '.join(OBSERVATION_KEYS)}"
         )
     return tuple(agent.sensors)
+
+
+def rendered_sensors(agent: Agent) -> list[str]:
+    """The sensor observations (``SensorsConfig.observations``) the environment must render for
+    the agent: its declared keys that are sensors, not measurements."""
+    return [key for key in validate_sensors(agent) if key in SENSOR_OBSERVATIONS]
 
 
 def sensor_icons(agent: Agent) -> list[str]:

@@ -42,7 +42,7 @@ from cogtf_bench.criteria import CriteriaConfig
 from cogtf_bench.geometry import boxes_overlap, point_to_ego
 from cogtf_bench.planning.dense_route import DenseRoute
 from cogtf_bench.planning.road_option import RoadOption
-from cogtf_bench.sensors.suite import SensorsConfig, SensorSuite, choose_weather
+from cogtf_bench.sensors.suite import SensorsConfig, SensorSuite, choose_weather, sensor_spaces
 from cogtf_bench.sensors.top_down import StaticObjects, TopDownScene, render_top_down
 from cogtf_bench.world.actors import KIND_PEDESTRIAN, KIND_STATIC, ActorSnapshot, SimulationError
 from cogtf_bench.world.contact import CONTACT_RANGE
@@ -116,11 +116,7 @@ def check_render_mode(render_mode: str | None, modes: Sequence[str]) -> None:
 def observation_space(sensors: SensorsConfig) -> spaces.Dict:
     """The observation Dict: the sensor outputs ``sensors.observations`` names, then ``speed``
     (1,) m/s, ``target_point`` (2,) m in the ego frame and ``command`` (a RoadOption)."""
-    observation: dict[str, spaces.Space] = {}
-    if "rgb" in sensors.observations:
-        observation["rgb"] = spaces.Box(0, 255, shape=(*sensors.camera.size, 3), dtype=np.uint8)
-    if "lidar" in sensors.observations:
-        observation["lidar"] = spaces.Box(0.0, 1.0, shape=sensors.lidar.bev_shape, dtype=np.float32)
+    observation: dict[str, spaces.Space] = dict(sensor_spaces(sensors))
     observation.update(
         speed=spaces.Box(0.0, 100.0, shape=(1,), dtype=np.float32),
         target_point=spaces.Box(-1000.0, 1000.0, shape=(2,), dtype=np.float32),

@@ -18,6 +18,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
+from cogtf_bench.agent_api import rendered_sensors
 from cogtf_bench.agent_config import build_agent, load_agent_spec
 from cogtf_bench.configuration import to_mapping
 from cogtf_bench.episode import StartClock, run_episode
@@ -67,7 +68,7 @@ def drive_timed(
     agent = build_agent(
         spec, checkpoint=str(checkpoint) if checkpoint else None, ego=EgoVehicleConfig(), **options
     )
-    observations = [k for k in agent.sensors if k in ("rgb", "lidar")]
+    observations = rendered_sensors(agent)
     env = CogTFEnv("Town05Long", config={"sensors": {"observations": observations}})
     clock = StartClock()
     try:

@@ -24,7 +24,12 @@ from typing import Any
 import torch
 
 from cogtf_bench.models.latency import example_inputs, example_targets, measure_latency
-from cogtf_bench.models.registry import build_model, list_model_configs, load_model_config
+from cogtf_bench.models.registry import (
+    architecture_of,
+    build_model,
+    list_model_configs,
+    load_model_config,
+)
 
 TRAIN_ROWS = ("transfuser", "cogtf")
 # Paper-profile sizes the projection uses (docs/benchmarks.md: collection ≈125k frames; training
@@ -77,7 +82,7 @@ def measure_amp_training(
     scaler = torch.amp.GradScaler(device.type, enabled=dtype == torch.float16)
     inputs = example_inputs(config, batch, device)
     targets = example_targets(config, batch, device)
-    if config.architecture == "transfuser":
+    if architecture_of(config).knobs:  # the auxiliary heads' losses, as in training
         inputs["with_heads"] = True
     elapsed = 0.0
     for i in range(steps + 2):  # two warm-up steps (cuDNN autotune, allocator)

@@ -94,11 +94,12 @@ def row_facts(rows: list[str], model_profile: str) -> dict[str, tuple[int, tuple
 
 
 def _row_fact(row: str, model_profile: str, build_model, load_model_config) -> tuple[int, tuple]:
+    from cogtf_bench.models.registry import architecture_of, row_heads
+
     config = load_model_config(row, model_profile)
     params = sum(p.numel() for p in build_model(config).state_dict().values())
-    transfuser = config.architecture == "transfuser"
-    lidar = getattr(config, "lidar_size", None) if transfuser else None
-    semantics = transfuser and "ss" in config.heads
+    lidar = getattr(config, "lidar_size", None) if architecture_of(config).lidar else None
+    semantics = "ss" in row_heads(config)
     return params, (config.image_size, lidar, semantics)
 
 

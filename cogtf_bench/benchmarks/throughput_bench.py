@@ -35,7 +35,12 @@ import torch
 from torch.utils.data import DataLoader
 
 from cogtf_bench.data.dataset import DrivingDataset, InMemoryDataset, collate
-from cogtf_bench.models.registry import build_model, load_model_config
+from cogtf_bench.models.registry import (
+    architecture_of,
+    build_model,
+    load_model_config,
+    row_heads,
+)
 from cogtf_bench.training.trainer import channels_last_batch, model_inputs
 
 CANDIDATES = ("baseline", "memory", "batch64", "channels_last", "bf16", "compile")
@@ -114,10 +119,10 @@ def run_train_throughput(
     torch.set_num_threads(threads)
     config = load_model_config(agent, profile)
     arch = config.architecture
-    heads = config.heads if arch == "transfuser" else ()
     disk = DrivingDataset(data_root, "train", image_size=config.image_size,
                           lidar_size=getattr(config, "lidar_size", None),
-                          with_semantic="ss" in heads, with_lidar=arch == "transfuser")  # fmt: skip
+                          with_semantic="ss" in row_heads(config),
+                          with_lidar=architecture_of(config).lidar)  # fmt: skip
     started = time.perf_counter()
     memory = InMemoryDataset(disk)
     cache_s = time.perf_counter() - started

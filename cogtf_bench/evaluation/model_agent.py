@@ -25,11 +25,6 @@ from cogtf_bench.control.waypoint_pid import WaypointController, WaypointControl
 from cogtf_bench.planning.dense_route import DenseRoute
 
 WEIGHT_FILE_KEYS = ("imagenet_weights", "ss_net_weights", "tl_net_weights")
-SENSORS_BY_ARCHITECTURE = {
-    "transfuser": ("rgb", "lidar", "speed", "target_point", "command"),
-    "aim": ("rgb", "speed", "target_point", "command"),
-    "cilrs": ("rgb", "speed", "target_point", "command"),
-}
 
 
 def resolve_agent_device(name: str) -> str:
@@ -71,14 +66,14 @@ ROW_KEYS = ("architecture", "ss_fusion", "tl_fusion", "aux_heads")
 def checkpoint_row_problem(state: dict[str, Any], agent_config: str | Path) -> str:
     """How a loaded checkpoint's model differs from the model row of ``agent_config`` ("" when
     it is that row's): the architecture and Cognitive TransFuser knobs are compared."""
-    from cogtf_bench.models.registry import read_model_file
+    from cogtf_bench.models.registry import DEFAULT_ARCHITECTURE, read_model_file
 
     _, data = read_model_file(agent_config)
-    wanted = {"architecture": "transfuser", **dict(data["model"])}
+    wanted = {"architecture": DEFAULT_ARCHITECTURE, **dict(data["model"])}
     found = state["model_config"]
     for key in ROW_KEYS:
-        have = found.get(key, "none" if key != "architecture" else "transfuser")
-        want = wanted.get(key, "none" if key != "architecture" else "transfuser")
+        have = found.get(key, "none" if key != "architecture" else DEFAULT_ARCHITECTURE)
+        want = wanted.get(key, "none" if key != "architecture" else DEFAULT_ARCHITECTURE)
         if have != want:
             return f"its {key} is {have!r}, the row's is {want!r}"
     return ""
@@ -178,7 +173,11 @@ class ModelAgent(Agent):
         self, checkpoint: str | Path | None, device: str, threads: int | None, bf16: bool
     ) -> None:
         """The network, its config and the sensors it reads, from a trainer checkpoint."""
-        from cogtf_bench.models.registry import build_model, model_config_from_mapping
+        from cogtf_bench.models.registry import (
+            architecture_of,
+            build_model,
+            model_config_from_mapping,
+        )
 
         if checkpoint is None:
             raise ConfigError(
@@ -200,7 +199,8 @@ class ModelAgent(Agent):
         if bf16:
             self.model = self.model.to(torch.bfloat16)
         self.architecture = self.model_config.architecture
-        self.sensors = SENSORS_BY_ARCHITECTURE[self.architecture]
+        self.sensors = architecture_of(self.model_config).sensors
+        self.output = architecture_of(self.model_config).output
         parameters = inspect.signature(self.model.forward).parameters
         self._accepts = {
             name
@@ -218,7 +218,7 @@ class ModelAgent(Agent):
 
     def _forward(self, inputs: dict[str, torch.Tensor]) -> dict[str, torch.Tensor]:
         names = sorted(inputs)
-        key = "control" if self.architecture == "cilrs" else "waypoints"
+        key = self.output
         if self._optimize and self._graph is None:
             try:
                 wrapper = _SingleOutput(self.model, names, key).eval()

@@ -37,7 +37,7 @@ from pathlib import Path
 from typing import Any
 
 from cogtf_bench import scoring
-from cogtf_bench.agent_api import sensor_icons, validate_sensors
+from cogtf_bench.agent_api import rendered_sensors, sensor_icons
 from cogtf_bench.agent_config import MODEL_AGENT_CLASS, AgentSpec, build_agent, load_agent_spec
 from cogtf_bench.configuration import ConfigError
 from cogtf_bench.episode import run_episode
@@ -48,7 +48,6 @@ from cogtf_bench.planning.route_files import load_route_set
 from cogtf_bench.progress import eta
 from cogtf_bench.workers import release_worker_resource, worker_resource
 
-SENSOR_OBSERVATIONS = ("rgb", "lidar")  # what the env renders per step when an agent reads it
 SENSORS_FIELD = "_sensors"  # a worker's record carries the agent's sensor icons under this key
 
 
@@ -91,7 +90,7 @@ def _build_env_and_agent(job: EvaluationJob):
     spec = load_agent_spec(job.agent)
     agent = build_agent(spec, checkpoint=job.checkpoint, profile=job.profile, threads=job.threads,
                         device=job.device)  # fmt: skip
-    sensors = [k for k in validate_sensors(agent) if k in SENSOR_OBSERVATIONS]
+    sensors = rendered_sensors(agent)
     overrides = {
         "route_set": job.route_set,
         "sensors": {"observations": sensors},

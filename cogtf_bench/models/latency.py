@@ -16,6 +16,7 @@ import torch
 
 from cogtf_bench.models.registry import (
     ModelConfig,
+    architecture_of,
     build_model,
     list_model_configs,
     load_model_config,
@@ -36,7 +37,7 @@ def example_inputs(config: ModelConfig, batch: int, device: str | torch.device =
         "target_point": torch.randn(batch, 2, generator=g) * 10.0,
         "command": torch.randint(0, 6, (batch,), generator=g),
     }
-    if config.architecture != "cilrs":
+    if "command" not in architecture_of(config).inputs:
         inputs.pop("command")
     return {k: v.to(device) for k, v in inputs.items()}
 
@@ -44,7 +45,7 @@ def example_inputs(config: ModelConfig, batch: int, device: str | torch.device =
 def example_targets(config: ModelConfig, batch: int, device: str | torch.device = "cpu") -> dict:
     g = torch.Generator().manual_seed(1)
     size = config.image_size
-    if config.architecture == "cilrs":
+    if architecture_of(config).output == "control":
         targets = {
             "control": torch.rand(batch, 3, generator=g),
             "speed": torch.rand(batch, generator=g),

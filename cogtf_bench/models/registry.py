@@ -25,6 +25,7 @@ architecture raise :class:`~cogtf_bench.configuration.ConfigError` naming the fi
 from __future__ import annotations
 
 from collections.abc import Mapping
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -40,16 +41,54 @@ from cogtf_bench.configuration import (
 from cogtf_bench.models.aim import AIM, AIMConfig
 from cogtf_bench.models.cilrs import CILRS, CILRSConfig
 from cogtf_bench.models.transfuser import TransFuser, TransFuserConfig
+from cogtf_bench.sensors.suite import MEASUREMENTS
 
-ARCHITECTURES: dict[str, tuple[type, type[nn.Module]]] = {
-    "transfuser": (TransFuserConfig, TransFuser),
-    "aim": (AIMConfig, AIM),
-    "cilrs": (CILRSConfig, CILRS),
-}
-PROFILES = ("quick", "paper")
-TOP_LEVEL_KEYS = ("name", "class", "params", "model", "profiles")
+
+@dataclass(frozen=True)
+class Architecture:
+    """Everything the package knows of an architecture: the one place its name is branched on.
+
+    config, module: its config dataclass and ``nn.Module``.
+    sensors: the observation keys its driving agent reads (cogtf_bench.sensors.suite names).
+    inputs: the ``forward`` arguments a training batch feeds besides ``image`` (the dataset's
+        ``rgb``), by dataset key.
+    output: what drives: ``waypoints`` (ego frame, m, through the PID) or ``control`` (steer,
+        throttle, brake).
+    select: the validation term that picks best.pt (training/loop.py ``Task.select``).
+    knobs: the Cognitive TransFuser fields it has (ss/tl fusion, auxiliary heads; ``forward``
+        then takes ``with_heads``); other architectures accept them only at ``none``.
+    """
+
+    config: type
+    module: type[nn.Module]
+    sensors: tuple[str, ...]
+    inputs: tuple[str, ...]
+    output: str
+    select: str
+    knobs: tuple[str, ...] = ()
+
+    @property
+    def lidar(self) -> bool:
+        """Whether it reads the LiDAR BEV (dataset ``lidar``, observation ``lidar``)."""
+        return "lidar" in self.inputs
+
+
 # The Cognitive TransFuser knobs exist on TransFuser only.
 TRANSFUSER_ONLY = ("ss_fusion", "tl_fusion", "aux_heads")
+# best.pt by the waypoint L1 alone (both released codes), so rows with auxiliary heads are
+# picked by the same criterion as TransFuser; CILRS has no waypoints: its loss.
+ARCHITECTURES: dict[str, Architecture] = {
+    "transfuser": Architecture(TransFuserConfig, TransFuser, ("rgb", "lidar", *MEASUREMENTS),
+                               ("lidar", "speed", "target_point"), "waypoints", "wp",
+                               TRANSFUSER_ONLY),
+    "aim": Architecture(AIMConfig, AIM, ("rgb", *MEASUREMENTS), ("speed", "target_point"),
+                        "waypoints", "wp"),
+    "cilrs": Architecture(CILRSConfig, CILRS, ("rgb", *MEASUREMENTS),
+                          ("speed", "target_point", "command"), "control", "loss"),
+}  # fmt: skip
+DEFAULT_ARCHITECTURE = "transfuser"  # a model section without ``architecture``
+PROFILES = ("quick", "paper")
+TOP_LEVEL_KEYS = ("name", "class", "params", "model", "profiles")
 
 ModelConfig = TransFuserConfig | AIMConfig | CILRSConfig
 
@@ -105,21 +144,32 @@ def read_model_file(path_or_name: str | Path) -> tuple[Path, dict[str, Any]]:
 def model_config_from_mapping(data: Mapping[str, Any], where: str = "model") -> ModelConfig:
     """Pick the architecture's config class and validate ``data`` into it."""
     data = dict(data)
-    arch = data.get("architecture", "transfuser")
+    arch = data.get("architecture", DEFAULT_ARCHITECTURE)
     if arch not in ARCHITECTURES:
         raise ConfigError(
             f"{where}.architecture: {arch!r} is not one of {', '.join(map(repr, ARCHITECTURES))}"
         )
-    if arch != "transfuser":
-        for key in TRANSFUSER_ONLY:
-            if key in data and data[key] != "none":
-                raise ConfigError(
-                    f"{where}.{key}: {data[key]!r} is invalid for architecture {arch!r}; "
-                    f"{key} applies to architecture 'transfuser' only (use 'none')"
-                )
-            data.pop(key, None)
-    config_cls, _ = ARCHITECTURES[arch]
-    return from_mapping(config_cls, data, where=where)
+    entry = ARCHITECTURES[arch]
+    for key in (k for k in TRANSFUSER_ONLY if k not in entry.knobs):
+        if key in data and data[key] != "none":
+            owners = " ".join(repr(n) for n, a in ARCHITECTURES.items() if key in a.knobs)
+            raise ConfigError(
+                f"{where}.{key}: {data[key]!r} is invalid for architecture {arch!r}; "
+                f"{key} applies to architecture {owners} only (use 'none')"
+            )
+        data.pop(key, None)
+    return from_mapping(entry.config, data, where=where)
+
+
+def architecture_of(config: ModelConfig) -> Architecture:
+    """The :class:`Architecture` entry of a model config."""
+    return ARCHITECTURES[config.architecture]
+
+
+def row_heads(config: ModelConfig) -> tuple[str, ...]:
+    """The auxiliary outputs a row trains (``ss``, ``tl``; TransFuserConfig.heads), () for an
+    architecture without the Cognitive TransFuser knobs."""
+    return config.heads if architecture_of(config).knobs else ()
 
 
 def load_model_config(path_or_name: str | Path, profile: str = "paper") -> ModelConfig:
@@ -140,7 +190,7 @@ def model_row_name(path_or_name: str | Path) -> str:
 
 def build_model(config: ModelConfig) -> nn.Module:
     """The module for a config (TransFuser with its variant knobs, AIM or CILRS)."""
-    for config_cls, model_cls in ARCHITECTURES.values():
-        if isinstance(config, config_cls):
-            return model_cls(config)
+    for entry in ARCHITECTURES.values():
+        if isinstance(config, entry.config):
+            return entry.module(config)
     raise TypeError(f"build_model: {type(config).__name__} is not a model config")

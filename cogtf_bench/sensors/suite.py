@@ -10,9 +10,10 @@ calls on recorded ticks only), so sensors nobody reads cost nothing.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any, Literal
+from typing import Any, Literal, get_args
 
 import numpy as np
+from gymnasium import spaces
 
 from cogtf_bench.configuration import ConfigError
 from cogtf_bench.sensors.camera import Camera, CameraConfig
@@ -28,7 +29,27 @@ from cogtf_bench.sensors.weather import (
 from cogtf_bench.world.actors import ActorSnapshot
 from cogtf_bench.world.ego import EgoState
 
-SENSOR_OUTPUTS = ("rgb", "lidar", "semantic", "depth", "traffic_light_boxes", "lidar_points")
+# The sensor vocabulary, declared here only (agent_api, env_core, evaluation and the benchmarks
+# derive theirs from it). A new sensor: its name in SensorObservation (or LabelOutput), its space
+# in sensor_spaces, its rendering in SensorSuite.render, and its CARLA icon in SENSOR_ICONS.
+SensorObservation = Literal["rgb", "lidar"]  # rendered into the observation every step
+LabelOutput = Literal["semantic", "depth", "traffic_light_boxes"]  # into info["privileged"]
+SENSOR_OBSERVATIONS: tuple[str, ...] = get_args(SensorObservation)
+LABEL_OUTPUTS: tuple[str, ...] = get_args(LabelOutput)
+SENSOR_OUTPUTS = (*SENSOR_OBSERVATIONS, *LABEL_OUTPUTS, "lidar_points")
+# Measurements every observation carries after the sensors (env_core.observation_space).
+MEASUREMENTS = ("speed", "target_point", "command")
+OBSERVATION_KEYS = (*SENSOR_OBSERVATIONS, *MEASUREMENTS)
+# The leaderboard's ``sensors_to_icons`` names of the CARLA sensors an observation key stands
+# for: the target point is what CARLA agents compute from GNSS and compass (IMU); the command
+# comes with the route plan, not from a sensor. Written to the results file's ``sensors``.
+SENSOR_ICONS = {
+    "rgb": ("carla_camera",),
+    "lidar": ("carla_lidar",),
+    "speed": ("carla_speedometer",),
+    "target_point": ("carla_gnss", "carla_imu"),
+    "command": (),
+}
 RANDOM_WEATHER = "random"
 
 
@@ -49,8 +70,8 @@ class SensorsConfig:
     camera, lidar: the sensors' own parameters (mounts, resolution, crop, ray pattern).
     """
 
-    observations: list[Literal["rgb", "lidar"]] = field(default_factory=lambda: ["rgb", "lidar"])
-    labels: list[Literal["semantic", "depth", "traffic_light_boxes"]] = field(default_factory=list)
+    observations: list[SensorObservation] = field(default_factory=lambda: list(SENSOR_OBSERVATIONS))
+    labels: list[LabelOutput] = field(default_factory=list)
     lidar_points: bool = False
     weather: str = EVALUATION_WEATHER
     camera: CameraConfig = field(default_factory=CameraConfig)
@@ -72,6 +93,16 @@ class SensorsConfig:
             + tuple(self.labels)
             + (("lidar_points",) if self.lidar_points else ())
         )
+
+
+def sensor_spaces(config: SensorsConfig) -> dict[str, spaces.Box]:
+    """The observation spaces of the sensors ``config.observations`` names, in the order of
+    :data:`SENSOR_OBSERVATIONS`: ``rgb`` (H, W, 3) uint8, ``lidar`` the BEV histogram in [0, 1]."""
+    boxes = {
+        "rgb": lambda: spaces.Box(0, 255, shape=(*config.camera.size, 3), dtype=np.uint8),
+        "lidar": lambda: spaces.Box(0.0, 1.0, shape=config.lidar.bev_shape, dtype=np.float32),
+    }
+    return {name: boxes[name]() for name in SENSOR_OBSERVATIONS if name in config.observations}
 
 
 class SensorSuite:

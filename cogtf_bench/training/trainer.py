@@ -30,7 +30,13 @@ from torch.utils.data import Dataset
 from cogtf_bench.configuration import ConfigError, from_mapping, to_mapping
 from cogtf_bench.data.dataset import DrivingDataset, KeySubset, collate, decoded_dataset
 from cogtf_bench.data.format import sha256_of
-from cogtf_bench.models.registry import build_model, load_model_config
+from cogtf_bench.models.registry import (
+    ARCHITECTURES,
+    architecture_of,
+    build_model,
+    load_model_config,
+    row_heads,
+)
 from cogtf_bench.models.registry import model_row_name as _row_name
 from cogtf_bench.training.checkpoint import dataset_fingerprint, seed_everything
 from cogtf_bench.training.config import TrainingConfig, load_training_config
@@ -51,17 +57,12 @@ def channels_last_batch(batch: Mapping[str, Any]) -> dict[str, Any]:
 
 
 def model_inputs(architecture: str, batch: Mapping[str, Any]) -> dict[str, Any]:
-    """The forward arguments of a model from a dataset batch (rgb uint8 → float in [0, 255])."""
-    inputs = {
-        "image": batch["rgb"].float(),
-        "speed": batch["speed"],
-        "target_point": batch["target_point"],
-    }
-    if architecture == "transfuser":
-        inputs["lidar"] = batch["lidar"]
+    """The forward arguments of a model from a dataset batch (rgb uint8 → float in [0, 255]):
+    the architecture's ``inputs`` (models/registry.py ARCHITECTURES)."""
+    entry = ARCHITECTURES[architecture]
+    inputs = {"image": batch["rgb"].float(), **{key: batch[key] for key in entry.inputs}}
+    if entry.knobs:
         inputs["with_heads"] = True  # auxiliary heads' losses in validation too: one objective
-    if architecture == "cilrs":
-        inputs["command"] = batch["command"]
     return inputs
 
 
@@ -81,7 +82,7 @@ def resolve_aux_weights(
     """The config with each fused network's weights file filled in and checked; and metadata
     describing each file (path, sha256, its metrics). Missing files fail naming the command."""
     used: dict[str, Any] = {}
-    if config.architecture != "transfuser":
+    if not architecture_of(config).knobs:  # no fused auxiliary networks
         return config, used
     for kind, (fusion_field, weights_field, net_field) in AUX_FIELDS.items():
         if getattr(config, fusion_field) == "none":
@@ -249,19 +250,15 @@ def _row_config(agent, agent_name: str, profile: str, aux_dir: Path, data_root, 
     return model_config, aux_used
 
 
-def _heads(model_config) -> tuple[str, ...]:
-    return model_config.heads if model_config.architecture == "transfuser" else ()
-
-
 def _dataset(data_root, split: str, model_config, config: TrainingConfig) -> Dataset:
     """One split with the inputs and targets the row's architecture and heads need."""
-    arch = model_config.architecture
+    heads = row_heads(model_config)
     options = {"image_size": model_config.image_size,
                "lidar_size": getattr(model_config, "lidar_size", None),
-               "with_semantic": "ss" in _heads(model_config), "with_lidar": arch == "transfuser",
+               "with_semantic": "ss" in heads, "with_lidar": architecture_of(model_config).lidar,
                "idle_keep_every": config.idle_keep_every,
                "with_tl_visibility": config.tl_label_frames == "head_in_view"
-               and "tl" in _heads(model_config)}  # fmt: skip
+               and "tl" in heads}  # fmt: skip
     if not config.in_memory:
         return DrivingDataset(data_root, split, **options)
     decode = {"max_bytes": int(config.memory_gib * 2**30), "folder": config.decoded_dir}
@@ -271,7 +268,7 @@ def _dataset(data_root, split: str, model_config, config: TrainingConfig) -> Dat
     # BEV at its recorded side (lidar_size None) unless the row resizes it (image rows: never).
     everything = {**options, "with_semantic": True, "with_lidar": True, "lidar_size": None}
     whole = DrivingDataset(data_root, split, **everything)
-    if arch == "transfuser" and options["lidar_size"] not in (None, whole[0]["lidar"].shape[-1]):
+    if options["with_lidar"] and options["lidar_size"] not in (None, whole[0]["lidar"].shape[-1]):
         whole = DrivingDataset(
             data_root, split, **{**everything, "lidar_size": options["lidar_size"]}
         )
@@ -323,7 +320,7 @@ def _task(agent, agent_name, profile, model, model_config, config, aux_used, spl
         "row": _row_name(agent),
         "weights": {
             "image_encoder": weights.get("image_encoder", "random init (no imagenet_weights)"),
-            **({"lidar_encoder": "random init"} if arch == "transfuser" else {}),
+            **({"lidar_encoder": "random init"} if architecture_of(model_config).lidar else {}),
         },
         "auxiliary_networks": aux_used,
         "data": dataset_fingerprint(data_root, len(train_set), len(val_set)),
@@ -343,7 +340,5 @@ def _task(agent, agent_name, profile, model, model_config, config, aux_used, spl
             "model_config": config_identity(model_config),
         },
         metadata=metadata,
-        # best.pt by the waypoint L1 alone (both released codes), so rows with auxiliary heads
-        # are picked by the same criterion as TransFuser; CILRS has no waypoints: its loss.
-        select="wp" if arch in ("transfuser", "aim") else "loss",
+        select=architecture_of(model_config).select,  # models/registry.py ARCHITECTURES
     )
