@@ -1,16 +1,11 @@
 """Agent configs in agents/: which class drives, with which parameters (one file per row).
 
-Schema of ``agents/<row>.yaml`` (model rows add ``model``/``profiles``, read by
-:mod:`cogtf_bench.models.registry`; ``base: shared/<file>.yaml`` deep-merges a shared file under
-the row, :func:`cogtf_bench.configuration.load_config_file`)::
-
-    name: Expert (privileged autopilot)       # the leaderboard row label
-    class: cogtf_bench.expert.agent:ExpertAgent   # any importable Agent subclass (module:Class)
-    params: {target_speed: 7.0}                # keyword arguments of the class
-
-A model row without ``class`` is driven by :class:`cogtf_bench.evaluation.model_agent.ModelAgent`
-(the trained model + TransFuser's PID controller). A user's own agent is a config naming its
-class; it then goes through ``cogtf-bench evaluate`` and into the report like ours.
+The file's schema and its reader are :mod:`cogtf_bench.agent_files`. ``class`` names any
+importable Agent subclass (``module:Class``) and ``params`` its keyword arguments; a model row
+without ``class`` is driven by the class the evaluation layer registers with
+:func:`register_model_agent` (:class:`cogtf_bench.evaluation.model_agent.ModelAgent`: the trained
+model + TransFuser's PID controller). A user's own agent is a config naming its class; it then
+goes through ``cogtf-bench evaluate`` and into the report like ours.
 """
 
 from __future__ import annotations
@@ -22,12 +17,32 @@ from pathlib import Path
 from typing import Any
 
 from cogtf_bench.agent_api import Agent
-from cogtf_bench.configuration import ConfigError, load_config_file
-from cogtf_bench.resources import agents_dir
+from cogtf_bench.agent_files import read_agent_file
+from cogtf_bench.configuration import ConfigError
 
-TOP_LEVEL_KEYS = ("name", "class", "params", "model", "profiles")
-MODEL_AGENT_CLASS = "cogtf_bench.evaluation.model_agent:ModelAgent"
-MOVED_TRAINING_FILE = "training.yaml"  # agents/training.yaml: now agents/shared/training.yaml
+# The driver of the model rows without ``class``, registered by the layer that defines it.
+_MODEL_AGENT: dict[str, type[Agent]] = {}
+
+
+def register_model_agent(cls: type[Agent]) -> type[Agent]:
+    """Make ``cls`` the driver of the model rows without ``class`` (a class decorator)."""
+    _MODEL_AGENT["class"] = cls
+    return cls
+
+
+def model_agent_class() -> type[Agent]:
+    """The registered model-row driver (import cogtf_bench.evaluation.model_agent first)."""
+    if "class" not in _MODEL_AGENT:
+        raise ConfigError(
+            "no driver for model rows is registered: import cogtf_bench.evaluation.model_agent "
+            "(it registers ModelAgent with agent_config.register_model_agent)"
+        )
+    return _MODEL_AGENT["class"]
+
+
+def class_path_of(cls: type) -> str:
+    """``module:Class`` of a class (the form a config's ``class`` takes)."""
+    return f"{cls.__module__}:{cls.__qualname__}"
 
 
 @dataclass(frozen=True)
@@ -46,46 +61,19 @@ class AgentSpec:
         return self.path.stem
 
 
-def agent_config_path(name_or_path: str | Path) -> Path:
-    """Resolve ``expert`` or ``agents/expert.yaml`` or any path to a YAML file."""
-    candidate = Path(name_or_path)
-    if candidate.suffix in (".yaml", ".yml"):
-        if not candidate.is_file():
-            raise ConfigError(f"agent config {candidate} does not exist")
-        return candidate
-    path = agents_dir() / f"{name_or_path}.yaml"
-    if not path.is_file():
-        names = ", ".join(sorted(p.stem for p in agents_dir().glob("*.yaml")))
-        raise ConfigError(f"unknown agent {str(name_or_path)!r}; available in agents/: {names}")
-    return path
-
-
 def load_agent_spec(name_or_path: str | Path) -> AgentSpec:
-    """Read and validate an agent config (errors name the file and key)."""
-    path = agent_config_path(name_or_path)
-    if path.resolve() == (agents_dir() / MOVED_TRAINING_FILE).resolve():
-        raise ConfigError(
-            f"{path} is not an agent row: the training settings live in "
-            f"agents/shared/training.yaml (moved from agents/training.yaml)"
-        )
-    data = load_config_file(path) or {}
-    if not isinstance(data, dict):
-        raise ConfigError(f"{path}: expected a mapping at the top level")
-    unknown = sorted(set(data) - set(TOP_LEVEL_KEYS))
-    if unknown:
-        raise ConfigError(f"{path}: unknown key(s) {unknown}; valid: {', '.join(TOP_LEVEL_KEYS)}")
-    is_model = "model" in data
-    class_path = data.get("class") or (MODEL_AGENT_CLASS if is_model else None)
-    if not class_path:
+    """Read and validate an agent config (errors name the file and key). A model row without
+    ``class`` gets an empty ``class_path``: :func:`build_agent` drives it with the registered
+    :func:`model_agent_class`."""
+    file = read_agent_file(name_or_path)
+    path, data = file.path, file.data
+    class_path = data.get("class") or ""
+    if not class_path and not file.is_model:
         raise ConfigError(f"{path}: needs 'class: module:Class' (or a 'model' section)")
-    if ":" not in str(class_path):
+    if class_path and ":" not in str(class_path):
         raise ConfigError(f"{path}: class {class_path!r} must look like 'package.module:ClassName'")
-    params = data.get("params") or {}
-    if not isinstance(params, dict):
-        raise ConfigError(f"{path}: params must be a mapping")
-    return AgentSpec(
-        path, str(data.get("name", path.stem)), str(class_path), dict(params), is_model
-    )
+    name = str(data.get("name", path.stem))
+    return AgentSpec(path, name, str(class_path), file.params, file.is_model)
 
 
 def import_class(class_path: str, where: str = "agent config") -> type:
@@ -107,11 +95,12 @@ def build_agent(spec: AgentSpec, **context: Any) -> Agent:
     ``context`` (e.g. ``checkpoint``, ``profile``, ``ego``) is passed for the keyword arguments
     the constructor names, ``config_path`` if it names that; ``params`` always are.
     """
-    cls = import_class(spec.class_path, where=str(spec.path))
+    cls = import_class(spec.class_path, str(spec.path)) if spec.class_path else model_agent_class()
     if not (isinstance(cls, type) and issubclass(cls, Agent)):
         raise ConfigError(
             f"{spec.path}: {spec.class_path} is not a cogtf_bench.agent_api.Agent subclass"
         )
+    class_path = spec.class_path or class_path_of(cls)
     signature = inspect.signature(cls.__init__)
     # Only context the constructor names explicitly: a **params catch-all is for config fields.
     kwargs = {k: v for k, v in context.items() if k in signature.parameters}
@@ -121,5 +110,5 @@ def build_agent(spec: AgentSpec, **context: Any) -> Agent:
         return cls(**spec.params, **kwargs)
     except TypeError as error:
         raise ConfigError(
-            f"{spec.path}: cannot construct {spec.class_path} with params {spec.params} ({error})"
+            f"{spec.path}: cannot construct {class_path} with params {spec.params} ({error})"
         ) from error

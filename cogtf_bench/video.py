@@ -11,9 +11,10 @@ from pathlib import Path
 
 import cv2
 
-from cogtf_bench.agent_config import build_agent, load_agent_spec
+from cogtf_bench.agent_config import load_agent_spec
 from cogtf_bench.env import CogTFEnv
 from cogtf_bench.episode import EpisodeHook, run_episode
+from cogtf_bench.evaluation.runner import build_row_agent
 
 
 class _VideoWriter(EpisodeHook):
@@ -60,7 +61,7 @@ def record_video(
     tmp = out.with_name(f"{out.stem}.tmp-{os.getpid()}{out.suffix}")
     writer = _VideoWriter(env, tmp, every)
     try:
-        driver = build_agent(spec, checkpoint=checkpoint, ego=env.config.ego)
+        driver = build_row_agent(spec, checkpoint=checkpoint, ego=env.config.ego)
         try:
             result = run_episode(env, driver, route, seed, max_seconds=max_seconds, weather=weather,
                                  hooks=(writer,))  # fmt: skip

@@ -19,7 +19,7 @@ PACKAGE = Path(__file__).resolve().parents[1] / "cogtf_bench"
 LAYERS: list[tuple[str, ...]] = [
     ("resources", "atomic_files", "geometry", "labels", "interrupts", "progress", "infractions"),
     ("configuration", "workers"),
-    ("world",),
+    ("world", "agent_files"),
     ("planning",),
     ("sensors", "scoring"),
     ("criteria",),

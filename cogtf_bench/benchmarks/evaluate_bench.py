@@ -19,9 +19,10 @@ import numpy as np
 import torch
 
 from cogtf_bench.agent_api import rendered_sensors
-from cogtf_bench.agent_config import build_agent, load_agent_spec
+from cogtf_bench.agent_config import load_agent_spec
 from cogtf_bench.configuration import to_mapping
 from cogtf_bench.episode import StartClock, run_episode
+from cogtf_bench.evaluation.runner import build_row_agent
 from cogtf_bench.planning.route_files import load_route_set
 
 EXPERT_MEAN_SPEED = 6.0  # m/s over Town05 Long, measured (docs/benchmarks.md)
@@ -65,7 +66,7 @@ def drive_timed(
     from cogtf_bench.world.ego import EgoVehicleConfig
 
     spec = load_agent_spec(agent_name)
-    agent = build_agent(
+    agent = build_row_agent(
         spec, checkpoint=str(checkpoint) if checkpoint else None, ego=EgoVehicleConfig(), **options
     )
     observations = rendered_sensors(agent)

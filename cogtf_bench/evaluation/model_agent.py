@@ -19,6 +19,7 @@ import numpy as np
 import torch
 
 from cogtf_bench.agent_api import Agent
+from cogtf_bench.agent_config import register_model_agent
 from cogtf_bench.configuration import ConfigError, from_mapping
 from cogtf_bench.control.creep import CreepRule
 from cogtf_bench.control.waypoint_pid import WaypointController, WaypointControllerConfig
@@ -107,6 +108,7 @@ def preprocess(
     return inputs
 
 
+@register_model_agent  # drives the model rows of agents/ that name no class
 class ModelAgent(Agent):
     """A trained model driving through :class:`WaypointController` (or its own control).
 

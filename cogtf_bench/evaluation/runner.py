@@ -37,8 +37,8 @@ from pathlib import Path
 from typing import Any
 
 from cogtf_bench import scoring
-from cogtf_bench.agent_api import rendered_sensors, sensor_icons
-from cogtf_bench.agent_config import MODEL_AGENT_CLASS, AgentSpec, build_agent, load_agent_spec
+from cogtf_bench.agent_api import Agent, rendered_sensors, sensor_icons
+from cogtf_bench.agent_config import AgentSpec, build_agent, load_agent_spec
 from cogtf_bench.configuration import ConfigError
 from cogtf_bench.episode import run_episode
 from cogtf_bench.executor import make_executor, threads_per_worker
@@ -48,6 +48,8 @@ from cogtf_bench.planning.route_files import load_route_set
 from cogtf_bench.progress import eta
 from cogtf_bench.workers import release_worker_resource, worker_resource
 
+# ModelAgent, this package's driver of the model rows (a user's row may name it as its class).
+MODEL_AGENT_CLASS = f"{__package__}.model_agent:ModelAgent"
 SENSORS_FIELD = "_sensors"  # a worker's record carries the agent's sensor icons under this key
 
 
@@ -88,7 +90,7 @@ def _build_env_and_agent(job: EvaluationJob):
     import cogtf_bench  # noqa: F401  (registers the ids in a spawned worker)
 
     spec = load_agent_spec(job.agent)
-    agent = build_agent(spec, checkpoint=job.checkpoint, profile=job.profile, threads=job.threads,
+    agent = build_row_agent(spec, checkpoint=job.checkpoint, profile=job.profile, threads=job.threads,
                         device=job.device)  # fmt: skip
     sensors = rendered_sensors(agent)
     overrides = {
@@ -200,6 +202,14 @@ def plan_evaluation(
         for repetition in range(repetitions)
         for position, route_id in enumerate(chosen)
     ]  # fmt: skip
+
+
+def build_row_agent(spec: AgentSpec, **context: Any) -> Agent:
+    """:func:`cogtf_bench.agent_config.build_agent`, with the model rows' driver registered
+    first (torch is imported only for a model row)."""
+    if not spec.class_path:
+        import cogtf_bench.evaluation.model_agent  # noqa: F401  (registers ModelAgent)
+    return build_agent(spec, **context)
 
 
 def check_checkpoint(spec: AgentSpec, checkpoint: str | None) -> None:

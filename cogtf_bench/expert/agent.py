@@ -35,7 +35,8 @@ from typing import Any
 import numpy as np
 
 from cogtf_bench.agent_api import Agent
-from cogtf_bench.configuration import ConfigError, from_mapping, load_yaml
+from cogtf_bench.agent_files import read_agent_file
+from cogtf_bench.configuration import ConfigError, from_mapping
 from cogtf_bench.control.waypoint_pid import WindowPID
 from cogtf_bench.planning.dense_route import DenseRoute
 from cogtf_bench.planning.road_option import RoadOption
@@ -133,8 +134,8 @@ class ExpertConfig:
 
 def load_expert_config(path: str | Path) -> ExpertConfig:
     """The :class:`ExpertConfig` of an agent file (agents/expert.yaml: its ``params`` mapping)."""
-    data = load_yaml(path) or {}
-    return from_mapping(ExpertConfig, data.get("params", {}) or {}, where=f"{path}.params")
+    file = read_agent_file(Path(path))
+    return from_mapping(ExpertConfig, file.params, where=f"{file.path}.params")
 
 
 @dataclass
@@ -227,11 +228,6 @@ class ExpertAgent(Agent):
         self.ego = ego or EgoVehicleConfig()
         self.route: DenseRoute | None = None
         self.last_decision: dict[str, Any] = {}
-
-    @classmethod
-    def from_yaml(cls, path: str | Path, ego: EgoVehicleConfig | None = None) -> ExpertAgent:
-        """An expert configured by an agent file (e.g. agents/expert.yaml)."""
-        return cls(load_expert_config(path), ego)
 
     # ------------------------------------------------------------------------------ episode
     def setup(self, route: DenseRoute) -> None:

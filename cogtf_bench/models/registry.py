@@ -1,7 +1,8 @@
-"""Model configs in agents/ and the one place that turns them into modules.
+"""Model configs in agents/, the architectures, and the one place that turns them into modules.
 
-Schema of an agents/<row>.yaml model config (after its ``base``, e.g. agents/shared/transfuser.yaml,
-is deep-merged under it: :func:`cogtf_bench.configuration.load_config_file`)::
+The file is read by :mod:`cogtf_bench.agent_files` (the one reader of agents/); the model part of
+an agents/<row>.yaml (after its ``base``, e.g. agents/shared/transfuser.yaml, is deep-merged under
+it: :func:`cogtf_bench.configuration.load_config_file`)::
 
     base: shared/transfuser.yaml       # optional: the shared fields, relative to the row's folder
     name: Early fusion (SS)            # the leaderboard row label (docs/design.md §1 Table 1)
@@ -31,16 +32,12 @@ from typing import Any
 
 import torch.nn as nn
 
-from cogtf_bench.configuration import (
-    ConfigError,
-    deep_merge,
-    from_mapping,
-    load_config_file,
-    profile_section,
-)
+from cogtf_bench.agent_files import list_agent_files, read_agent_file
+from cogtf_bench.configuration import ConfigError, deep_merge, from_mapping, profile_section
 from cogtf_bench.models.aim import AIM, AIMConfig
 from cogtf_bench.models.cilrs import CILRS, CILRSConfig
 from cogtf_bench.models.transfuser import TransFuser, TransFuserConfig
+from cogtf_bench.resources import agents_dir
 from cogtf_bench.sensors.suite import MEASUREMENTS
 
 
@@ -88,7 +85,6 @@ ARCHITECTURES: dict[str, Architecture] = {
 }  # fmt: skip
 DEFAULT_ARCHITECTURE = "transfuser"  # a model section without ``architecture``
 PROFILES = ("quick", "paper")
-TOP_LEVEL_KEYS = ("name", "class", "params", "model", "profiles")
 
 ModelConfig = TransFuserConfig | AIMConfig | CILRSConfig
 
@@ -98,8 +94,6 @@ def model_config_path(path_or_name: str | Path) -> Path:
     path = Path(path_or_name)
     if path.suffix in (".yaml", ".yml") or path.exists():
         return path
-    from cogtf_bench.resources import agents_dir
-
     candidate = agents_dir() / f"{path_or_name}.yaml"
     if not candidate.is_file():
         raise ConfigError(
@@ -111,34 +105,17 @@ def model_config_path(path_or_name: str | Path) -> Path:
 
 def list_model_configs() -> list[str]:
     """File stems of agents/*.yaml that have a ``model`` section."""
-    from cogtf_bench.resources import agents_dir
-
-    names = []
-    for file in sorted(agents_dir().glob("*.yaml")):
-        data = load_config_file(file)
-        if isinstance(data, Mapping) and "model" in data:
-            names.append(file.stem)
-    return names
+    return list_agent_files(models_only=True)
 
 
 def read_model_file(path_or_name: str | Path) -> tuple[Path, dict[str, Any]]:
-    """Load and shape-check the top level of a model config file."""
-    path = model_config_path(path_or_name)
-    data = load_config_file(path)
-    if not isinstance(data, Mapping):
-        raise ConfigError(f"{path}: expected a mapping at the top level")
-    unknown = sorted(str(k) for k in data if k not in TOP_LEVEL_KEYS)
-    if unknown:
-        raise ConfigError(
-            f"{path}: unknown key(s) {', '.join(map(repr, unknown))}; valid keys: "
-            f"{', '.join(TOP_LEVEL_KEYS)}"
-        )
+    """The checked top level of a model row's file (cogtf_bench.agent_files, the one reader),
+    which must have a ``name`` and a ``model`` section."""
+    file = read_agent_file(model_config_path(path_or_name))
     for key in ("name", "model"):
-        if key not in data:
-            raise ConfigError(f"{path}: missing required key {key!r}")
-    if not isinstance(data["model"], Mapping):
-        raise ConfigError(f"{path}: 'model' must be a mapping")
-    return path, dict(data)
+        if key not in file.data:
+            raise ConfigError(f"{file.path}: missing required key {key!r}")
+    return file.path, file.data
 
 
 def model_config_from_mapping(data: Mapping[str, Any], where: str = "model") -> ModelConfig:
