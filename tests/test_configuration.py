@@ -9,7 +9,13 @@ import pytest
 
 from cogtf_bench.agent_config import load_agent_spec
 from cogtf_bench.benchmarks.study import load_study_profile
-from cogtf_bench.configuration import ConfigError, deep_merge, load_config_file, profile_section
+from cogtf_bench.configuration import (
+    ConfigError,
+    deep_merge,
+    from_mapping,
+    load_config_file,
+    profile_section,
+)
 from cogtf_bench.env_config import EnvConfig, make_env_config
 from cogtf_bench.highway.config import make_highway_config
 from cogtf_bench.models.registry import list_model_configs, load_model_config
@@ -104,3 +110,55 @@ def test_the_town_follows_the_route_set() -> None:
         old = make_env_config(None, {"route_set": "Town01_tiny"})
     assert (old.town, old.route_set) == ("Town01", "town01_tiny")
     assert EnvConfig().town == "Town05"
+
+
+def test_one_reader_checks_every_agent_file_alike(tmp_path: Path) -> None:
+    # agent_config, the model registry and the expert read agents/ through agent_files.py: the
+    # same typo is the same one-line error for each (the expert's reader ignored it before).
+    from cogtf_bench.expert.agent import load_expert_config
+
+    row = tmp_path / "row.yaml"
+    row.write_text("name: r\nmodle: {architecture: aim}\n")
+    expected = r"row.yaml: unknown key\(s\) \['modle'\]; valid: name, class, params, model"
+    for read in (load_agent_spec, load_model_config, load_expert_config):
+        with pytest.raises(ConfigError, match=expected):
+            read(row)
+
+
+def test_model_rows_are_driven_by_the_registered_class() -> None:
+    # No module named by string from a higher layer: a model row without `class` has none, and
+    # the evaluation layer registers its driver when model_agent.py is imported.
+    from cogtf_bench.agent_config import model_agent_class
+    from cogtf_bench.evaluation.model_agent import ModelAgent
+    from cogtf_bench.evaluation.runner import MODEL_AGENT_CLASS
+
+    spec = load_agent_spec("transfuser")
+    assert spec.is_model and spec.class_path == ""
+    assert model_agent_class() is ModelAgent
+    assert MODEL_AGENT_CLASS == "cogtf_bench.evaluation.model_agent:ModelAgent"
+    assert load_agent_spec("expert").class_path == "cogtf_bench.expert.agent:ExpertAgent"
+
+
+def test_sensor_names_come_from_the_suite() -> None:
+    from cogtf_bench import agent_api
+    from cogtf_bench.env_core import observation_space
+    from cogtf_bench.models.registry import ARCHITECTURES
+    from cogtf_bench.sensors import suite
+    from cogtf_bench.sensors.suite import SensorsConfig
+
+    assert agent_api.OBSERVATION_KEYS == ("rgb", "lidar", "speed", "target_point", "command")
+    assert agent_api.OBSERVATION_KEYS is suite.OBSERVATION_KEYS
+    assert suite.SENSOR_OUTPUTS == ("rgb", "lidar", "semantic", "depth", "traffic_light_boxes",
+                                    "lidar_points")  # fmt: skip
+    space = observation_space(SensorsConfig())
+    assert set(space.spaces) == set(suite.OBSERVATION_KEYS)
+    only_lidar = from_mapping(SensorsConfig, {"observations": ["lidar"]}, where="sensors")
+    assert list(suite.sensor_spaces(only_lidar)) == ["lidar"]
+    with pytest.raises(ConfigError, match="sonar"):
+        from_mapping(SensorsConfig, {"observations": ["sonar"]}, where="sensors")
+    # The agents' sensors as before the architecture entries carried them.
+    assert {name: a.sensors for name, a in ARCHITECTURES.items()} == {
+        "transfuser": ("rgb", "lidar", "speed", "target_point", "command"),
+        "aim": ("rgb", "speed", "target_point", "command"),
+        "cilrs": ("rgb", "speed", "target_point", "command"),
+    }

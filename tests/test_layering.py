@@ -8,6 +8,7 @@ any group of a lower layer, nothing else.
 from __future__ import annotations
 
 import ast
+import re
 from pathlib import Path
 
 import pytest
@@ -150,3 +151,21 @@ def test_the_shared_types_keep_their_old_import_path() -> None:
                  "KIND_BICYCLE", "KIND_STATIC", "VEHICLE_TYPES", "VEHICLE_TYPE_BY_NAME",
                  "VehicleTypeSpec", "PEDESTRIAN_LENGTH", "PEDESTRIAN_WIDTH", "PEDESTRIAN_HEIGHT"):  # fmt: skip
         assert getattr(simulation, name) is getattr(actors, name), name
+
+
+ARCHITECTURE_BRANCH = re.compile(r"\barch(itecture)?\s*(==|!=|in\b|not in\b)")
+
+
+def test_only_the_registry_branches_on_an_architecture_name() -> None:
+    # A new architecture is one entry in models/registry.py's ARCHITECTURES (docs/design.md §2):
+    # elsewhere code asks the entry (sensors, inputs, output, select, knobs), never the name.
+    found = [
+        f"{path.relative_to(PACKAGE)}:{number}: {line.strip()}"
+        for path in _source_files()
+        if path.relative_to(PACKAGE).as_posix() != "models/registry.py"
+        for number, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1)
+        if ARCHITECTURE_BRANCH.search(line.split("#")[0])
+    ]
+    assert not found, "\n".join(found)
+    assert ARCHITECTURE_BRANCH.search('if config.architecture == "cilrs":')
+    assert ARCHITECTURE_BRANCH.search('select="wp" if arch in ("transfuser", "aim") else "loss"')
