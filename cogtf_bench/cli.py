@@ -97,7 +97,7 @@ def _cmd_convert_carla_scenarios(args: argparse.Namespace) -> int:
 def _cmd_envs(args: argparse.Namespace) -> int:
     """`cogtf-bench envs`: one line per registered environment (town, route set)."""
     import cogtf_bench
-    from cogtf_bench.env_config import make_env_config
+    from cogtf_bench.environments.config import make_env_config
 
     for env_id in cogtf_bench.ENV_IDS:
         preset = env_id.removeprefix("CogTF-").removesuffix("-v0")
@@ -267,7 +267,7 @@ def _cmd_video(args: argparse.Namespace) -> int:
 def _cmd_evaluate(args: argparse.Namespace) -> int:
     """`cogtf-bench evaluate`: leaderboard evaluation of an agent into --out (resumes)."""
     from cogtf_bench.evaluation.runner import evaluate
-    from cogtf_bench.scoring import completed_routes
+    from cogtf_bench.leaderboard.scoring import completed_routes
 
     overrides = json.loads(args.config) if args.config else None
     routes = args.routes.split(",") if args.routes else None
@@ -657,7 +657,7 @@ def _is_input_error(error: BaseException) -> bool:
     ValueError from inside a library is a bug and keeps its traceback)."""
     from cogtf_bench.configuration import ConfigError
     from cogtf_bench.data.format import DatasetError
-    from cogtf_bench.scoring import ResultsError
+    from cogtf_bench.leaderboard.scoring import ResultsError
 
     if isinstance(error, ConfigError | ResultsError | DatasetError | json.JSONDecodeError):
         return True
@@ -671,12 +671,14 @@ def main(argv: list[str] | None = None) -> int:
     """Entry point of the `cogtf-bench` console script: input errors print one line
     (``cogtf-bench <command>: ...``) and exit 2; ``--debug`` shows their traceback; SIGINT and
     SIGTERM end the run with one line saying what was kept (exit 130 / 143)."""
-    from cogtf_bench.interrupts import interrupted_line, interrupts_raise
+    from cogtf_bench.execution.interrupts import interrupted_line, interrupts_raise
 
     args = build_parser().parse_args(argv)
     args.argv = list(sys.argv[1:] if argv is None else argv)
     try:
-        with interrupts_raise():  # SIGINT / SIGTERM end the run (cogtf_bench/interrupts.py)
+        with (
+            interrupts_raise()
+        ):  # SIGINT / SIGTERM end the run (cogtf_bench/execution/interrupts.py)
             return int(args.func(args) or 0)
     except KeyboardInterrupt as error:
         line, code = interrupted_line(error)

@@ -1,4 +1,4 @@
-"""Driving one episode: an :class:`~cogtf_bench.agent_api.Agent` through an environment.
+"""Driving one episode: an :class:`~cogtf_bench.driving.agent.Agent` through an environment.
 
 The one loop every driver goes through (``cogtf-bench drive``, ``evaluate``, ``collect``,
 ``video``, the benchmarks and the tests): the agent is set up with the route plan, then gets
@@ -17,11 +17,11 @@ from typing import Any, ClassVar
 
 import numpy as np
 
-from cogtf_bench.agent_api import Agent, validate_sensors
 from cogtf_bench.control.pure_pursuit import PurePursuitAgent
-from cogtf_bench.env import CogTFEnv
-from cogtf_bench.env_core import validate_action
-from cogtf_bench.scoring import STATUS_AGENT_CRASHED, STATUS_SIMULATION_CRASHED
+from cogtf_bench.driving.agent import Agent, validate_sensors
+from cogtf_bench.environments.core import validate_action
+from cogtf_bench.environments.sumo import CogTFEnv
+from cogtf_bench.leaderboard.scoring import STATUS_AGENT_CRASHED, STATUS_SIMULATION_CRASHED
 
 
 @dataclass

@@ -11,8 +11,8 @@ from pathlib import Path
 
 import cv2
 
-from cogtf_bench.agent_config import load_agent_spec
-from cogtf_bench.env import CogTFEnv
+from cogtf_bench.driving.config import load_agent_spec
+from cogtf_bench.environments.sumo import CogTFEnv
 from cogtf_bench.episode import EpisodeHook, run_episode
 from cogtf_bench.evaluation.runner import build_row_agent
 

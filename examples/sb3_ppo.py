@@ -7,9 +7,9 @@ the leaderboard evaluation of the trained policy with ``cogtf-bench evaluate``.
 Needs ``pip install "cogtf-bench[rl]"`` (Stable-Baselines3; ``make test`` installs it). The environment runs in its
 low-dimensional configuration (no camera or LiDAR: speed, target point and command) with light
 traffic, so a few thousand steps take a minute or two on two cores; the reward is the route
-progress in metres per step (cogtf_bench/env.py). The policy is saved as ``<out>/ppo.zip`` and
+progress in metres per step (cogtf_bench/environments/sumo.py). The policy is saved as ``<out>/ppo.zip`` and
 driven through the agent interface by ``examples/sb3_ppo_agent.yaml``
-(cogtf_bench/sb3_agent.py); the results file is the leaderboard 1.0 JSON that ``cogtf-bench
+(cogtf_bench/driving/sb3.py); the results file is the leaderboard 1.0 JSON that ``cogtf-bench
 report`` reads.
 """
 

@@ -10,8 +10,9 @@ import numpy as np
 import pytest
 import torch
 
-from cogtf_bench import cli, scoring
+from cogtf_bench import cli
 from cogtf_bench.evaluation import runner
+from cogtf_bench.leaderboard import scoring
 
 
 def run_cli(capsys, *argv: str) -> tuple[int, str]:

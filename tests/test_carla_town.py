@@ -1,4 +1,4 @@
-"""CARLA towns as environments (cogtf_bench/world/carla_town.py, cogtf_bench/carla_env.py), on the
+"""CARLA towns as environments (cogtf_bench/world/carla_town.py, cogtf_bench/environments/carla_towns.py), on the
 synthetic CARLA data folder (tests/carla_fixtures.py: a netconverted grid with a netOffset and
 two signalised junctions) with real SUMO; tests on the real data only under COGTF_CARLA_DATA."""
 
@@ -11,7 +11,7 @@ import pytest
 from carla_fixtures import REAL_DATA, build_carla_data, needs_real_data
 
 from cogtf_bench import cli
-from cogtf_bench.carla_env import CarlaTownEnv
+from cogtf_bench.environments.carla_towns import CarlaTownEnv
 from cogtf_bench.planning.carla_routes import convert_routes
 from cogtf_bench.planning.route_files import write_routes
 from cogtf_bench.world.carla_assets import DATA_ENV, AssetError
@@ -132,7 +132,7 @@ def _converted_routes(carla, folder: Path) -> Path:
 
 def test_town_loads_as_an_environment(carla, tmp_path, monkeypatch):
     routes = _converted_routes(carla, tmp_path / "converted")
-    monkeypatch.setattr("cogtf_bench.carla_env.build_carla_town",
+    monkeypatch.setattr("cogtf_bench.environments.carla_towns.build_carla_town",
                         lambda town, data, seed: build_carla_town(town, data, seed, tmp_path / "cache", carla.manifest))  # fmt: skip
     env = CarlaTownEnv("Town05", "long", {"sensors": {"observations": []}, "traffic": {"vehicles": 4, "pedestrians": 4}},
                        carla_data=carla.data, routes_dir=routes.parent)  # fmt: skip
@@ -194,7 +194,7 @@ def test_head_visibility_distances_on_the_built_town(carla, tmp_path):
 
 
 def test_scenario_lanes_move_to_the_built_nets_driving_lanes(carla, tmp_path):
-    from cogtf_bench.carla_env import shift_scenario_lanes
+    from cogtf_bench.environments.carla_towns import shift_scenario_lanes
 
     network = RoadNetwork.load(_town(carla, tmp_path) / f"{NAME}.net.xml")
     raw = {"3": [{"type": "S7", "params": {"vehicles": [{"edges": ["e00_10", "e10_20"], "lane": 0},

@@ -125,7 +125,7 @@ def test_the_tl_label_records_whether_the_governing_head_is_in_view(tmp_path):
     # Eastbound through Town05's signalised junction g2_2 (stop line at x = 229): its head is in
     # the camera ~20 m before the line and out of the crop a few metres before it.
     from cogtf_bench.data.collection import governing_head_in_view
-    from cogtf_bench.env import CogTFEnv
+    from cogtf_bench.environments.sumo import CogTFEnv
     from cogtf_bench.planning.route_files import RouteDefinition, write_routes
 
     route_file = tmp_path / "straight.xml"

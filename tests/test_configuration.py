@@ -7,7 +7,6 @@ from pathlib import Path
 
 import pytest
 
-from cogtf_bench.agent_config import load_agent_spec
 from cogtf_bench.benchmarks.study import load_study_profile
 from cogtf_bench.configuration import (
     ConfigError,
@@ -16,7 +15,8 @@ from cogtf_bench.configuration import (
     load_config_file,
     profile_section,
 )
-from cogtf_bench.env_config import EnvConfig, make_env_config
+from cogtf_bench.driving.config import load_agent_spec
+from cogtf_bench.environments.config import EnvConfig, make_env_config
 from cogtf_bench.highway.config import make_highway_config
 from cogtf_bench.models.registry import list_model_configs, load_model_config
 from cogtf_bench.resources import agents_dir
@@ -128,7 +128,7 @@ def test_one_reader_checks_every_agent_file_alike(tmp_path: Path) -> None:
 def test_model_rows_are_driven_by_the_registered_class() -> None:
     # No module named by string from a higher layer: a model row without `class` has none, and
     # the evaluation layer registers its driver when model_agent.py is imported.
-    from cogtf_bench.agent_config import model_agent_class
+    from cogtf_bench.driving.config import model_agent_class
     from cogtf_bench.evaluation.model_agent import ModelAgent
     from cogtf_bench.evaluation.runner import MODEL_AGENT_CLASS
 
@@ -140,8 +140,8 @@ def test_model_rows_are_driven_by_the_registered_class() -> None:
 
 
 def test_sensor_names_come_from_the_suite() -> None:
-    from cogtf_bench import agent_api
-    from cogtf_bench.env_core import observation_space
+    from cogtf_bench.driving import agent as agent_api
+    from cogtf_bench.environments.core import observation_space
     from cogtf_bench.models.registry import ARCHITECTURES
     from cogtf_bench.sensors import suite
     from cogtf_bench.sensors.suite import SensorsConfig

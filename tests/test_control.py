@@ -102,7 +102,7 @@ def test_the_model_agents_pid_follows_recorded_expert_waypoints_through_a_juncti
         drive_replay,
         turn_errors,
     )
-    from cogtf_bench.env import CogTFEnv
+    from cogtf_bench.environments.sumo import CogTFEnv
 
     env = CogTFEnv("Town05Short", config=QUIET_TOWN)
     try:

@@ -12,8 +12,8 @@ import math
 import numpy as np
 import pytest
 
-from cogtf_bench import criteria as C
 from cogtf_bench.configuration import ConfigError
+from cogtf_bench.leaderboard import criteria as C
 
 
 def straight(length: int, **config) -> C.RouteCriteria:

@@ -13,10 +13,10 @@ import numpy as np
 import pytest
 
 import cogtf_bench
-from cogtf_bench import scoring
 from cogtf_bench.configuration import ConfigError
-from cogtf_bench.env import CogTFEnv
+from cogtf_bench.environments.sumo import CogTFEnv
 from cogtf_bench.episode import drive_route
+from cogtf_bench.leaderboard import scoring
 from cogtf_bench.world.simulation import SumoSimulation
 from cogtf_bench.world.sumo_install import SumoNotFoundError
 

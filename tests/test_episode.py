@@ -1,16 +1,16 @@
 """The episode runner (cogtf_bench/episode.py) with real SUMO: hooks, time limits, agent crashes,
-and the per-process worker cache (cogtf_bench/workers.py)."""
+and the per-process worker cache (cogtf_bench/execution/workers.py)."""
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
 
-from cogtf_bench import scoring
 from cogtf_bench.control.pure_pursuit import PurePursuitAgent
-from cogtf_bench.env import CogTFEnv
+from cogtf_bench.environments.sumo import CogTFEnv
 from cogtf_bench.episode import EpisodeHook, SteerNoise, run_episode
-from cogtf_bench.workers import release_worker_resource, worker_resource
+from cogtf_bench.execution.workers import release_worker_resource, worker_resource
+from cogtf_bench.leaderboard import scoring
 
 QUIET = {"traffic": {"vehicles": 0, "pedestrians": 0}, "scenarios": False,
          "sensors": {"observations": []}}  # fmt: skip

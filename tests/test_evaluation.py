@@ -6,14 +6,14 @@ import textwrap
 
 import pytest
 
-from cogtf_bench import scoring
 from cogtf_bench.evaluation import runner
+from cogtf_bench.leaderboard import scoring
 
 QUIET = {"traffic": {"vehicles": 10, "pedestrians": 5}}
 
 AGENTS = '''
 import numpy as np
-from cogtf_bench.agent_api import Agent
+from cogtf_bench.driving.agent import Agent
 
 
 class PeekingAgent(Agent):
@@ -226,7 +226,7 @@ def test_an_environment_failure_is_a_simulation_crash_and_runs_again_on_resume(
 
 
 def test_sensors_are_the_leaderboard_icons_of_the_declared_keys():
-    from cogtf_bench.agent_api import Agent, sensor_icons
+    from cogtf_bench.driving.agent import Agent, sensor_icons
 
     class Fusion(Agent):
         sensors = ("rgb", "lidar", "speed", "target_point", "command")

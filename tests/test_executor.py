@@ -8,7 +8,6 @@ from pathlib import Path
 
 import pytest
 
-from cogtf_bench import scoring
 from cogtf_bench.data.collection import (
     CollectionProfile,
     RouteSetSelection,
@@ -17,7 +16,8 @@ from cogtf_bench.data.collection import (
 )
 from cogtf_bench.data.format import verify_dataset
 from cogtf_bench.evaluation import runner
-from cogtf_bench.executor import InlineExecutor, LocalProcessExecutor, make_executor
+from cogtf_bench.execution.executor import InlineExecutor, LocalProcessExecutor, make_executor
+from cogtf_bench.leaderboard import scoring
 
 QUIET = {"traffic": {"vehicles": 10, "pedestrians": 5}}
 TIMINGS = {"duration_system", "inference_ms"}  # wall-clock measurements, not results
@@ -27,7 +27,7 @@ TIMINGS = {"duration_system", "inference_ms"}  # wall-clock measurements, not re
 DYING_AGENT = """
 import os
 import numpy as np
-from cogtf_bench.agent_api import Agent
+from cogtf_bench.driving.agent import Agent
 
 
 class DyingAgent(Agent):
@@ -68,7 +68,7 @@ def _executor(kind: str, request):
     if kind == "local":
         return LocalProcessExecutor(2)
     request.getfixturevalue("local_ray")
-    from cogtf_bench.ray_executor import RayExecutor
+    from cogtf_bench.execution.ray_executor import RayExecutor
 
     return RayExecutor(2)
 

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from cogtf_bench.configuration import ConfigError
-from cogtf_bench.env import CogTFEnv
+from cogtf_bench.environments.sumo import CogTFEnv
 from cogtf_bench.episode import run_episode
 from cogtf_bench.expert import ExpertAgent, ExpertConfig
 from cogtf_bench.expert.agent import load_expert_config

@@ -16,10 +16,10 @@ from gymnasium.utils.env_checker import check_env
 
 import cogtf_bench  # noqa: F401  (registers the ids)
 from cogtf_bench.configuration import ConfigError
-from cogtf_bench.criteria import STATUS_TIMED_OUT
 from cogtf_bench.episode import drive_route
 from cogtf_bench.highway import frames
 from cogtf_bench.highway.traffic import ACTOR_HEIGHT, ACTOR_TYPE
+from cogtf_bench.leaderboard.criteria import STATUS_TIMED_OUT
 from cogtf_bench.planning.road_option import RoadOption
 from cogtf_bench.sensors.camera import Camera, CameraConfig
 from cogtf_bench.sensors.lidar import Lidar, LidarConfig

@@ -14,9 +14,9 @@ from pathlib import Path
 
 import pytest
 
-from cogtf_bench import scoring
 from cogtf_bench.data.collection import collect, load_collection_profile
 from cogtf_bench.data.format import read_manifest, verify_dataset
+from cogtf_bench.leaderboard import scoring
 
 REPO = Path(__file__).resolve().parents[1]
 PROFILES = """

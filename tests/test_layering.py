@@ -15,21 +15,40 @@ import pytest
 
 PACKAGE = Path(__file__).resolve().parents[1] / "cogtf_bench"
 
-# Lowest first. A group is a top-level module or subpackage of cogtf_bench. Groups in one layer
-# do not import each other.
+# Lowest first. A group is a top-level module or subpackage of cogtf_bench, or a module of a
+# subpackage whose modules keep their own layers (SPLIT: environments.core, ...; their
+# __init__ imports nothing, so importing the package itself sits with the foundations). Groups
+# in one layer do not import each other.
+SPLIT = ("environments", "driving", "execution", "leaderboard")
 LAYERS: list[tuple[str, ...]] = [
-    ("resources", "atomic_files", "geometry", "labels", "interrupts", "progress", "infractions"),
-    ("configuration", "workers"),
-    ("world", "agent_files"),
+    (
+        "resources",
+        "atomic_files",
+        "geometry",
+        "labels",
+        "execution.interrupts",
+        "execution.progress",
+        "leaderboard.infractions",
+        "moved",
+        *SPLIT,
+    ),  # fmt: skip
+    ("configuration", "execution.workers"),
+    ("world", "driving.agent_files"),
     ("planning",),
-    ("sensors", "scoring"),
-    ("criteria",),
-    ("ray_executor",),
-    ("env_config", "agent_api", "models", "executor"),
-    ("env_core",),
-    ("env", "highway"),
-    ("registration", "control", "agent_config", "sb3_agent", "carla_env"),
-    ("episode", "vector"),
+    ("sensors", "leaderboard.scoring"),
+    ("leaderboard.criteria",),
+    ("execution.ray_executor",),
+    ("environments.config", "driving.agent", "models", "execution.executor"),
+    ("environments.core",),
+    ("environments.sumo", "highway"),
+    (
+        "environments.registration",
+        "control",
+        "driving.config",
+        "driving.sb3",
+        "environments.carla_towns",
+    ),  # fmt: skip
+    ("episode", "environments.vector"),
     ("expert",),
     ("data",),
     ("training",),
@@ -37,17 +56,45 @@ LAYERS: list[tuple[str, ...]] = [
     ("video", "benchmarks"),
     ("cli",),
     ("__init__",),
+    # The old paths of the moved modules (cogtf_bench/moved.py): above everything, so nothing in
+    # the package imports them.
+    (
+        "env",
+        "env_core",
+        "env_config",
+        "carla_env",
+        "registration",
+        "vector",
+        "agent_api",
+        "agent_config",
+        "agent_files",
+        "sb3_agent",
+        "executor",
+        "ray_executor",
+        "workers",
+        "interrupts",
+        "progress",
+        "criteria",
+        "scoring",
+        "infractions",
+    ),  # fmt: skip
 ]
 RANK = {group: rank for rank, layer in enumerate(LAYERS) for group in layer}
 
 
 def _group(module: str) -> str:
-    """``cogtf_bench.world.ego`` -> ``world``. The package itself (``import cogtf_bench``, or a
-    name of its ``__init__`` such as ``ENV_IDS``) is its registration of the environments."""
+    """``cogtf_bench.world.ego`` -> ``world``, ``cogtf_bench.environments.core.X`` ->
+    ``environments.core``. The package itself (``import cogtf_bench``, or a name of its
+    ``__init__`` such as ``ENV_IDS``) is its registration of the environments."""
     parts = module.split(".")
+    if len(parts) > 2 and parts[1] in SPLIT and (PACKAGE / parts[1] / f"{parts[2]}.py").is_file():
+        return f"{parts[1]}.{parts[2]}"
     if len(parts) > 1 and ((PACKAGE / parts[1]).is_dir() or (PACKAGE / f"{parts[1]}.py").is_file()):
         return parts[1]
-    return "registration"
+    return "environments.registration"
+
+
+_SPLIT_MODULES = {f"cogtf_bench.{package}" for package in SPLIT}
 
 
 def _imports(path: Path) -> list[tuple[int, str]]:
@@ -57,8 +104,9 @@ def _imports(path: Path) -> list[tuple[int, str]]:
         if isinstance(node, ast.Import):
             found += [(node.lineno, a.name) for a in node.names if a.name.startswith("cogtf_bench")]
         elif isinstance(node, ast.ImportFrom) and node.level == 0 and node.module:
-            if node.module == "cogtf_bench":  # from cogtf_bench import criteria
-                found += [(node.lineno, f"cogtf_bench.{a.name}") for a in node.names]
+            if node.module == "cogtf_bench" or node.module in _SPLIT_MODULES:
+                # from cogtf_bench import cli; from cogtf_bench.leaderboard import criteria
+                found += [(node.lineno, f"{node.module}.{a.name}") for a in node.names]
             elif node.module.startswith("cogtf_bench."):
                 found.append((node.lineno, node.module))
     return found
@@ -70,7 +118,11 @@ def _source_files() -> list[Path]:
 
 def _own_group(path: Path) -> str:
     relative = path.relative_to(PACKAGE)
-    return relative.parts[0] if len(relative.parts) > 1 else relative.stem
+    if len(relative.parts) == 1:
+        return relative.stem
+    if relative.parts[0] in SPLIT and relative.stem != "__init__":
+        return f"{relative.parts[0]}.{relative.stem}"
+    return relative.parts[0]
 
 
 def test_every_group_has_a_layer() -> None:
@@ -95,16 +147,25 @@ def test_the_contract_sees_an_upward_import(tmp_path: Path) -> None:
     # The parser finds both import forms, also inside functions, so the check above can fail.
     source = tmp_path / "module.py"
     source.write_text(
-        "from cogtf_bench import env\n"
+        "from cogtf_bench import cli\n"
         "def f():\n"
-        "    import cogtf_bench.cli\n"
+        "    import cogtf_bench.environments.sumo\n"
+        "    from cogtf_bench.leaderboard import criteria\n"
         "    from cogtf_bench.models.transfuser import TransFuser\n"
     )
     modules = [module for _, module in _imports(source)]
-    assert modules == ["cogtf_bench.env", "cogtf_bench.cli", "cogtf_bench.models.transfuser"]
-    assert [_group(m) for m in modules] == ["env", "cli", "models"]
-    assert _group("cogtf_bench") == _group("cogtf_bench.ENV_IDS") == "registration"
-    assert RANK["world"] < RANK["planning"] < RANK["env"] < RANK["cli"]
+    assert modules == ["cogtf_bench.cli", "cogtf_bench.environments.sumo",
+                       "cogtf_bench.leaderboard.criteria", "cogtf_bench.models.transfuser"]  # fmt: skip
+    assert [_group(m) for m in modules] == [
+        "cli",
+        "environments.sumo",
+        "leaderboard.criteria",
+        "models",
+    ]
+    assert _group("cogtf_bench") == _group("cogtf_bench.ENV_IDS") == "environments.registration"
+    assert _group("cogtf_bench.environments.core.RouteDrivingEnv") == "environments.core"
+    assert RANK["world"] < RANK["planning"] < RANK["environments.sumo"] < RANK["cli"]
+    assert RANK["environments.core"] < RANK["highway"] < RANK["environments.registration"]
 
 
 SIMULATOR_MODULES = ("sumolib", "traci", "libsumo", "highway_env")
@@ -121,7 +182,9 @@ def _all_imports(path: Path) -> set[str]:
     return found
 
 
-@pytest.mark.parametrize("module", ["criteria.py", "world/route_map.py", "infractions.py"])
+@pytest.mark.parametrize(
+    "module", ["leaderboard/criteria.py", "world/route_map.py", "leaderboard/infractions.py"]
+)
 def test_the_leaderboard_rules_read_no_simulator_and_no_road_network(module) -> None:
     # The rules take the map's answers through world/route_map.py's RouteMap (implemented for
     # SUMO in world/sumo_route_map.py), so they run on a fake map without SUMO.

@@ -13,7 +13,6 @@ import numpy as np
 import pytest
 import torch
 
-from cogtf_bench.agent_config import load_agent_spec
 from cogtf_bench.benchmarks.study import load_study_profile, resolve_workers
 from cogtf_bench.benchmarks.study_budget import Need, check_free_space, estimate_needs
 from cogtf_bench.benchmarks.study_plan import (
@@ -25,6 +24,7 @@ from cogtf_bench.benchmarks.study_plan import (
 )
 from cogtf_bench.configuration import ConfigError
 from cogtf_bench.data.dataset import DrivingDataset, InMemoryDataset, KeySubset, decoded_dataset
+from cogtf_bench.driving.config import load_agent_spec
 from cogtf_bench.evaluation.model_agent import ModelAgent, resolve_agent_device
 from cogtf_bench.evaluation.runner import EvaluationJob, check_checkpoint
 from cogtf_bench.training import TrainingConfig, train

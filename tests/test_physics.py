@@ -6,7 +6,7 @@ import math
 import numpy as np
 import pytest
 
-from cogtf_bench.env import CogTFEnv
+from cogtf_bench.environments.sumo import CogTFEnv
 from cogtf_bench.geometry import boxes_overlap
 from cogtf_bench.world.actors import ActorSnapshot
 from cogtf_bench.world.contact import SKIN, EgoContact, penetration

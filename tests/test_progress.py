@@ -4,8 +4,8 @@ import signal
 
 import pytest
 
-from cogtf_bench.interrupts import Interrupted, interrupted_line, keep_on_interrupt
-from cogtf_bench.progress import duration, eta
+from cogtf_bench.execution.interrupts import Interrupted, interrupted_line, keep_on_interrupt
+from cogtf_bench.execution.progress import duration, eta
 
 
 def test_durations_and_etas_read_as_the_cli_prints_them():

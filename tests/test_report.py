@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 
-from cogtf_bench import scoring as S
+from cogtf_bench.leaderboard import scoring as S
 from cogtf_bench.report import ReportError, build_report, format_console_table, load_report_data
 
 LABELS = {

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 from test_report import LABELS, make_record
 
-from cogtf_bench import scoring as S
+from cogtf_bench.leaderboard import scoring as S
 from cogtf_bench.report import build_report, format_console_table, load_report_data
 from cogtf_bench.report.comparisons import (
     PER_ENCOUNTER,

@@ -7,7 +7,7 @@ from pathlib import Path
 
 from test_report import make_record
 
-from cogtf_bench import scoring as S
+from cogtf_bench.leaderboard import scoring as S
 from cogtf_bench.report import build_report, load_report_data
 from cogtf_bench.report.seeds import seed_results_path, seed_rows
 

@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 import cogtf_bench  # noqa: F401  (registers the ids)
-from cogtf_bench import scoring
+from cogtf_bench.leaderboard import scoring
 
 env_checker = pytest.importorskip("stable_baselines3.common.env_checker", reason="the rl extra")
 REPO = Path(__file__).resolve().parents[1]

@@ -7,7 +7,7 @@ import math
 
 import pytest
 
-from cogtf_bench import scoring as S
+from cogtf_bench.leaderboard import scoring as S
 
 
 def infr(**counts: int) -> dict[str, list[str]]:

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from cogtf_bench.control.pure_pursuit import PurePursuitAgent
-from cogtf_bench.env import CogTFEnv
+from cogtf_bench.environments.sumo import CogTFEnv
 from cogtf_bench.episode import EpisodeHook, run_episode
 
 QUIET = {"traffic": {"vehicles": 6, "pedestrians": 0}, "scenarios": False,

@@ -6,7 +6,7 @@ import math
 import numpy as np
 import pytest
 
-from cogtf_bench.env import CogTFEnv
+from cogtf_bench.environments.sumo import CogTFEnv
 from cogtf_bench.geometry import world_to_ego
 from cogtf_bench.planning.route_files import RouteDefinition, write_routes
 

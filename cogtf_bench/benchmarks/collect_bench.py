@@ -17,8 +17,8 @@ from pathlib import Path
 import numpy as np
 
 from cogtf_bench.data.collection import collect_route, load_collection_profile, plan_jobs
+from cogtf_bench.execution.workers import release_worker_resource
 from cogtf_bench.planning.route_files import load_route_set
-from cogtf_bench.workers import release_worker_resource
 
 
 @dataclass

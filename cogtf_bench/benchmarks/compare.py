@@ -57,7 +57,7 @@ class RouteSet:
 def resolve_route_set(name: str) -> RouteSet:
     """The route set ``name`` of routes/ (or highway-env's), with its environment id."""
     from cogtf_bench import ENV_IDS
-    from cogtf_bench.env_config import make_env_config
+    from cogtf_bench.environments.config import make_env_config
     from cogtf_bench.highway import default_route_set
     from cogtf_bench.highway.presets import HIGHWAY_PRESETS
     from cogtf_bench.planning.route_files import available_route_sets, load_route_set
@@ -315,7 +315,7 @@ def _seconds_per_route(request: CompareRequest, route_set: RouteSet, runs) -> fl
 def check_rows(request: CompareRequest) -> None:
     """Without results files, the rows must be agents/ configs (errors list them)."""
     if request.results is None and not request.row_results:
-        from cogtf_bench.agent_config import load_agent_spec
+        from cogtf_bench.driving.config import load_agent_spec
 
         load_agent_spec(request.row)
         load_agent_spec(request.baseline)
@@ -327,7 +327,7 @@ def drive_and_compare(
     """Choose the design (``target`` or ``budget_min``; the seeds are capped by the
     checkpoints given), evaluate both rows on it into ``drive_out`` (the results-folder
     layout, resumable), then compare the files written."""
-    from cogtf_bench.agent_config import load_agent_spec
+    from cogtf_bench.driving.config import load_agent_spec
     from cogtf_bench.evaluation.runner import EvaluationTask, evaluate_many
 
     if request.target is None and request.budget_min is None:

@@ -27,7 +27,7 @@ from typing import Any
 import numpy as np
 
 from cogtf_bench.control.waypoint_pid import WaypointControllerConfig
-from cogtf_bench.env import CogTFEnv
+from cogtf_bench.environments.sumo import CogTFEnv
 from cogtf_bench.episode import EpisodeHook, run_episode
 from cogtf_bench.evaluation.model_agent import ModelAgent
 from cogtf_bench.expert.agent import ExpertAgent

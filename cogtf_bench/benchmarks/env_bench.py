@@ -18,7 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from cogtf_bench.control.pure_pursuit import PurePursuitFollower
-from cogtf_bench.env import CogTFEnv
+from cogtf_bench.environments.sumo import CogTFEnv
 
 
 @dataclass

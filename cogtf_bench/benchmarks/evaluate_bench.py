@@ -18,9 +18,9 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from cogtf_bench.agent_api import rendered_sensors
-from cogtf_bench.agent_config import load_agent_spec
 from cogtf_bench.configuration import to_mapping
+from cogtf_bench.driving.agent import rendered_sensors
+from cogtf_bench.driving.config import load_agent_spec
 from cogtf_bench.episode import StartClock, run_episode
 from cogtf_bench.evaluation.runner import build_row_agent
 from cogtf_bench.planning.route_files import load_route_set
@@ -62,7 +62,7 @@ def drive_timed(
 ) -> tuple[float, float]:
     """(simulated s, wall s) of ``seconds`` of one Town05 Long route, reset not timed;
     ``options``: the agent's keyword arguments (e.g. ModelAgent's ``inference_every``)."""
-    from cogtf_bench.env import CogTFEnv
+    from cogtf_bench.environments.sumo import CogTFEnv
     from cogtf_bench.world.ego import EgoVehicleConfig
 
     spec = load_agent_spec(agent_name)

@@ -23,8 +23,8 @@ from typing import Any
 
 from cogtf_bench.atomic_files import write_bytes_atomic, write_text_atomic
 from cogtf_bench.configuration import ConfigError
-from cogtf_bench.infractions import RED_LIGHT
-from cogtf_bench.scoring import completed_routes
+from cogtf_bench.leaderboard.infractions import RED_LIGHT
+from cogtf_bench.leaderboard.scoring import completed_routes
 from cogtf_bench.training import load_training_config, train
 from cogtf_bench.training.checkpoint import load_training_checkpoint
 

@@ -22,7 +22,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from cogtf_bench.benchmarks.env_bench import timed_drive
-from cogtf_bench.env import CogTFEnv
+from cogtf_bench.environments.sumo import CogTFEnv
 from cogtf_bench.resources import envs_dir
 from cogtf_bench.sensors.camera import Camera, CameraConfig
 from cogtf_bench.sensors.lidar import Lidar, LidarConfig, bev_histogram

@@ -33,8 +33,8 @@ from typing import Literal
 
 from cogtf_bench.atomic_files import write_text_atomic
 from cogtf_bench.configuration import ConfigError, from_mapping, load_yaml, profile_section
-from cogtf_bench.executor import threads_per_worker
-from cogtf_bench.progress import eta
+from cogtf_bench.execution.executor import threads_per_worker
+from cogtf_bench.execution.progress import eta
 from cogtf_bench.resources import envs_dir, routes_dir
 
 BENCHMARK_FILE = "benchmark.yaml"
@@ -160,9 +160,9 @@ def run_study(
     workers: int | None = None,
 ) -> int:
     """Run the study at ``profile_name``; returns a process exit code. ``executor``,
-    ``address``: where collection and evaluation route runs go (cogtf_bench/executor.py);
+    ``address``: where collection and evaluation route runs go (cogtf_bench/execution/executor.py);
     ``workers``: instead of the profile's (on Ray, 0 is one per cluster CPU)."""
-    from cogtf_bench.agent_config import load_agent_spec
+    from cogtf_bench.driving.config import load_agent_spec
 
     profile = load_study_profile(profile_name)
     workers = resolve_workers(profile.workers if workers is None else workers)

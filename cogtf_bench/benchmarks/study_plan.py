@@ -65,7 +65,7 @@ def _calibrate_collection(collection: str) -> tuple[float, float]:
     """(frames/s, bytes/frame) of one route run of ``collection``, in a temporary folder."""
     from cogtf_bench.benchmarks.study_budget import _folder_bytes
     from cogtf_bench.data.collection import collect_route, load_collection_profile, plan_jobs
-    from cogtf_bench.workers import release_worker_resource
+    from cogtf_bench.execution.workers import release_worker_resource
 
     with tempfile.TemporaryDirectory() as folder:
         jobs = plan_jobs(load_collection_profile(collection), Path(folder))
@@ -137,7 +137,7 @@ def _calibrate_evaluation(model_profile: str, threads: int, seconds: float) -> t
 
 def calibrate(profile, workers: int, log=print, eval_seconds: float = 3.0) -> Calibration:
     """The measurements of the module docstring (≈ 1–2 min on a 2-core CPU at paper size)."""
-    from cogtf_bench.executor import threads_per_worker
+    from cogtf_bench.execution.executor import threads_per_worker
 
     started = time.perf_counter()
     log("calibrating: collection (one route run) ...")
@@ -302,9 +302,9 @@ def h100_box_lines(profile, calibration: Calibration, needs, learned, frames) ->
 
 def run_plan(profile_name: str, workers: int | None = None, log=print) -> int:
     """Print the plan of the study ``profile_name``; returns the exit code (0)."""
-    from cogtf_bench.agent_config import load_agent_spec
     from cogtf_bench.benchmarks.study import load_study_profile, resolve_workers
     from cogtf_bench.benchmarks.study_budget import estimate_needs
+    from cogtf_bench.driving.config import load_agent_spec
 
     profile = load_study_profile(profile_name)
     workers = resolve_workers(profile.workers if workers is None else workers)

@@ -10,7 +10,7 @@ import math
 
 import numpy as np
 
-from cogtf_bench.agent_api import Agent
+from cogtf_bench.driving.agent import Agent
 from cogtf_bench.planning.dense_route import DenseRoute
 from cogtf_bench.world.ego import EgoVehicleConfig
 
@@ -57,7 +57,7 @@ class PurePursuitFollower:
 
 
 class PurePursuitAgent(Agent):
-    """:class:`PurePursuitFollower` as an :class:`~cogtf_bench.agent_api.Agent` (privileged)."""
+    """:class:`PurePursuitFollower` as an :class:`~cogtf_bench.driving.agent.Agent` (privileged)."""
 
     sensors = ("speed",)
     privileged = True

@@ -38,13 +38,13 @@ from cogtf_bench.data.format import (
     write_manifest,
 )
 from cogtf_bench.episode import EpisodeHook, SteerNoise, run_episode
-from cogtf_bench.executor import make_executor
+from cogtf_bench.execution.executor import make_executor
+from cogtf_bench.execution.interrupts import keep_on_interrupt
+from cogtf_bench.execution.progress import eta
+from cogtf_bench.execution.workers import release_worker_resource, worker_resource
 from cogtf_bench.geometry import point_to_ego
-from cogtf_bench.interrupts import keep_on_interrupt
 from cogtf_bench.planning.route_files import load_route_set
-from cogtf_bench.progress import eta
 from cogtf_bench.resources import envs_dir
-from cogtf_bench.workers import release_worker_resource, worker_resource
 
 COLLECTION_FILE = "collection.yaml"
 EVALUATION_TOWN = "Town05"
@@ -147,7 +147,7 @@ def plan_jobs(profile: CollectionProfile, root: Path) -> list[CollectionJob]:
 
 def _worker_env(town: str, route_set: str, profile: CollectionProfile):
     """The worker's environment, kept between jobs of the same town and route set."""
-    from cogtf_bench.env import CogTFEnv
+    from cogtf_bench.environments.sumo import CogTFEnv
 
     config = {
         "town": town,
@@ -182,7 +182,7 @@ class FrameRecorder(EpisodeHook):
 
 def collect_route(job: CollectionJob) -> dict[str, Any]:
     """Drive one route run with the expert and write its folder; returns its summary."""
-    from cogtf_bench.agent_config import build_agent, load_agent_spec
+    from cogtf_bench.driving.config import build_agent, load_agent_spec
 
     key, profile, root = job.key, job.profile, Path(job.root)
     if is_complete(root, key):
@@ -350,7 +350,7 @@ def collect(
 ) -> dict[str, Any]:
     """Collect a whole profile (a name in envs/collection.yaml, or a profile) into ``root``,
     resuming what an earlier run left; returns the manifest. ``executor``, ``address``: where
-    the route runs go (cogtf_bench/executor.py, make_executor)."""
+    the route runs go (cogtf_bench/execution/executor.py, make_executor)."""
     profile_name = profile if isinstance(profile, str) else "custom"
     if isinstance(profile, str):
         profile = load_collection_profile(profile)

@@ -9,11 +9,11 @@ row first, :func:`cogtf_bench.configuration.load_config_file`)::
     model: {architecture: transfuser, ...}     # a model row: read by cogtf_bench.models.registry
     profiles: {quick: {...}, paper: {}}        # a model row: per-profile overrides of ``model``
 
-Who reads which part: :mod:`cogtf_bench.agent_config` (``name``, ``class``, ``params``: the
+Who reads which part: :mod:`cogtf_bench.driving.config` (``name``, ``class``, ``params``: the
 driving agent), :mod:`cogtf_bench.models.registry` (``model``, ``profiles``: the network),
 :func:`cogtf_bench.expert.agent.load_expert_config` (the expert's ``params``). A model row
 without ``class`` is driven by the class the evaluation layer registers with
-:func:`cogtf_bench.agent_config.register_model_agent`.
+:func:`cogtf_bench.driving.config.register_model_agent`.
 """
 
 from __future__ import annotations

@@ -1,6 +1,6 @@
 """Agent configs in agents/: which class drives, with which parameters (one file per row).
 
-The file's schema and its reader are :mod:`cogtf_bench.agent_files`. ``class`` names any
+The file's schema and its reader are :mod:`cogtf_bench.driving.agent_files`. ``class`` names any
 importable Agent subclass (``module:Class``) and ``params`` its keyword arguments; a model row
 without ``class`` is driven by the class the evaluation layer registers with
 :func:`register_model_agent` (:class:`cogtf_bench.evaluation.model_agent.ModelAgent`: the trained
@@ -16,9 +16,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from cogtf_bench.agent_api import Agent
-from cogtf_bench.agent_files import read_agent_file
 from cogtf_bench.configuration import ConfigError
+from cogtf_bench.driving.agent import Agent
+from cogtf_bench.driving.agent_files import read_agent_file
 
 # The driver of the model rows without ``class``, registered by the layer that defines it.
 _MODEL_AGENT: dict[str, type[Agent]] = {}
@@ -98,7 +98,7 @@ def build_agent(spec: AgentSpec, **context: Any) -> Agent:
     cls = import_class(spec.class_path, str(spec.path)) if spec.class_path else model_agent_class()
     if not (isinstance(cls, type) and issubclass(cls, Agent)):
         raise ConfigError(
-            f"{spec.path}: {spec.class_path} is not a cogtf_bench.agent_api.Agent subclass"
+            f"{spec.path}: {spec.class_path} is not a cogtf_bench.driving.agent.Agent subclass"
         )
     class_path = spec.class_path or class_path_of(cls)
     signature = inspect.signature(cls.__init__)

@@ -13,7 +13,7 @@ from typing import Any
 
 import numpy as np
 
-from cogtf_bench.agent_api import OBSERVATION_KEYS, Agent
+from cogtf_bench.driving.agent import OBSERVATION_KEYS, Agent
 
 ALGORITHMS = ("PPO", "A2C", "SAC", "TD3", "DDPG")
 

@@ -20,8 +20,8 @@ from pathlib import Path
 from typing import Any
 
 from cogtf_bench.configuration import deep_merge
-from cogtf_bench.env import CogTFEnv
-from cogtf_bench.env_config import EnvConfig
+from cogtf_bench.environments.config import EnvConfig
+from cogtf_bench.environments.sumo import CogTFEnv
 from cogtf_bench.planning.route_files import load_scenarios
 from cogtf_bench.world.carla_assets import AssetError, carla_data_dir
 from cogtf_bench.world.carla_town import (
@@ -99,7 +99,7 @@ class CarlaTownEnv(CogTFEnv):
 
     Args:
         town, kind: ``Town05`` and ``long`` / ``short`` (what the registered ids pass).
-        config: EnvConfig overrides as for :class:`~cogtf_bench.env.CogTFEnv`; ``route_set``
+        config: EnvConfig overrides as for :class:`~cogtf_bench.environments.sumo.CogTFEnv`; ``route_set``
             (a path) replaces the converted set, ``None`` keeps it.
         carla_data: the data folder (else ``$COGTF_CARLA_DATA``).
         routes_dir: folder of the converted route sets (default ``<data>/converted``).

@@ -17,7 +17,7 @@ from cogtf_bench.configuration import (
     load_yaml,
     profile_section,
 )
-from cogtf_bench.criteria import CriteriaConfig
+from cogtf_bench.leaderboard.criteria import CriteriaConfig
 from cogtf_bench.planning.route_files import canonical_route_set, route_set_town
 from cogtf_bench.resources import envs_dir
 from cogtf_bench.sensors.suite import SensorsConfig
@@ -50,7 +50,7 @@ class EnvConfig:
         cycles through the route set in file order, ``random`` draws one with the env's seed.
     sumo_args: extra SUMO command-line arguments.
     towns_dir: folder holding the town folders instead of envs/ (None: envs/); the CARLA towns
-        (cogtf_bench/carla_env.py) point it at their built cache folder.
+        (cogtf_bench/environments/carla_towns.py) point it at their built cache folder.
     """
 
     town: str = "Town05"

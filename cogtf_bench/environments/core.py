@@ -20,9 +20,9 @@ step, step bookkeeping, the leaderboard criteria, the reward, the route record, 
 ==========================  =================================================================
 
 and optionally ``_make_criteria``, ``_steer_noise`` and ``_annotate_record``. The backends are
-:class:`cogtf_bench.env.CogTFEnv` (SUMO towns) and
+:class:`cogtf_bench.environments.sumo.CogTFEnv` (SUMO towns) and
 :class:`cogtf_bench.highway.env.HighwayCogTFEnv` (highway-env). Observation, ``info`` and
-reward are documented in :mod:`cogtf_bench.env`; frames and units in docs/conventions.md.
+reward are documented in :mod:`cogtf_bench.environments.sumo`; frames and units in docs/conventions.md.
 """
 
 from __future__ import annotations
@@ -37,9 +37,9 @@ import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
-from cogtf_bench import criteria as crit
-from cogtf_bench.criteria import CriteriaConfig
 from cogtf_bench.geometry import boxes_overlap, point_to_ego
+from cogtf_bench.leaderboard import criteria as crit
+from cogtf_bench.leaderboard.criteria import CriteriaConfig
 from cogtf_bench.planning.dense_route import DenseRoute
 from cogtf_bench.planning.road_option import RoadOption
 from cogtf_bench.sensors.suite import SensorsConfig, SensorSuite, choose_weather, sensor_spaces
@@ -281,7 +281,7 @@ class RouteDrivingEnv(gym.Env):
 
         Returns:
             ``(observation, info)``: the first observation (the ego at the route's first point,
-            standing) and ``info`` as at every step (:mod:`cogtf_bench.env`).
+            standing) and ``info`` as at every step (:mod:`cogtf_bench.environments.sumo`).
 
         Raises:
             ValueError: an unknown route id or an index out of range.

@@ -9,8 +9,8 @@ from __future__ import annotations
 
 import gymnasium
 
-ENV_ENTRY_POINT = "cogtf_bench.env:CogTFEnv"
-VECTOR_ENTRY_POINT = "cogtf_bench.vector:make_vector_env"
+ENV_ENTRY_POINT = "cogtf_bench.environments.sumo:CogTFEnv"
+VECTOR_ENTRY_POINT = "cogtf_bench.environments.vector:make_vector_env"
 
 
 def env_id(preset: str) -> str:
@@ -20,7 +20,7 @@ def env_id(preset: str) -> str:
 
 def register_environments() -> list[str]:
     """Register every preset (idempotent); returns the ids."""
-    from cogtf_bench.env_config import load_presets
+    from cogtf_bench.environments.config import load_presets
 
     ids = []
     for preset in load_presets():
@@ -42,11 +42,11 @@ def register_environments() -> list[str]:
 
 
 # --------------------------------------------------------------------------- CARLA towns
-CARLA_ENTRY_POINT = "cogtf_bench.carla_env:CarlaTownEnv"
+CARLA_ENTRY_POINT = "cogtf_bench.environments.carla_towns:CarlaTownEnv"
 
 
 def register_carla_environments() -> list[str]:
-    """Register CARLA's real towns (``CogTF-CarlaTown05Long-v0``, ...; cogtf_bench/carla_env.py);
+    """Register CARLA's real towns (``CogTF-CarlaTown05Long-v0``, ...; cogtf_bench/environments/carla_towns.py);
     idempotent. They need the user's CARLA data folder only when made."""
     ids = []
     for preset, (town, kind) in {"CarlaTown05Long": ("Town05", "long"),

@@ -2,7 +2,7 @@
 
 ``gymnasium.make("CogTF-Town05Short-v0")`` (ids in envs/presets.yaml). Each episode is one route
 of the preset's route set, with seeded background traffic and the route's scenarios, scored by
-the CARLA leaderboard 1.0 criteria (:mod:`cogtf_bench.criteria`).
+the CARLA leaderboard 1.0 criteria (:mod:`cogtf_bench.leaderboard.criteria`).
 
 Observation (what a learned agent may see, docs/design.md §3): ``rgb`` (256, 256, 3) uint8 front
 camera, ``lidar`` (2, 256, 256) float32 BEV histogram, ``speed`` (1,) m/s, ``target_point`` (2,)
@@ -34,9 +34,8 @@ from typing import Any
 
 import numpy as np
 
-from cogtf_bench import criteria as crit
-from cogtf_bench.env_config import EnvConfig, make_env_config
-from cogtf_bench.env_core import (
+from cogtf_bench.environments.config import EnvConfig, make_env_config
+from cogtf_bench.environments.core import (
     CONTACT_RANGE,
     EARLY_END_REWARD,
     INFRACTION_REWARD,
@@ -44,6 +43,7 @@ from cogtf_bench.env_core import (
     RouteDrivingEnv,
     check_render_mode,
 )
+from cogtf_bench.leaderboard import criteria as crit
 from cogtf_bench.planning.dense_route import DenseRoute, plan_route
 from cogtf_bench.planning.route_files import load_route_set, load_scenarios
 from cogtf_bench.sensors.scene import StaticScene

@@ -24,7 +24,7 @@ def _make_one(env_id: str, kwargs: dict[str, Any]) -> gymnasium.Env:
 def make_vector_env(num_envs: int = 1, preset: str = "Town05Short", **kwargs: Any):
     """An AsyncVectorEnv of ``num_envs`` copies of preset ``preset`` (``kwargs``: what
     ``gymnasium.make`` takes, e.g. ``config``), each in a spawned process."""
-    from cogtf_bench.registration import env_id
+    from cogtf_bench.environments.registration import env_id
 
     make = functools.partial(_make_one, env_id(preset), kwargs)
     # Spawned, not forked: a parent holding a SUMO simulation must not leak it into its children.

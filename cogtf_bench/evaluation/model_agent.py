@@ -18,11 +18,11 @@ import cv2
 import numpy as np
 import torch
 
-from cogtf_bench.agent_api import Agent
-from cogtf_bench.agent_config import register_model_agent
 from cogtf_bench.configuration import ConfigError, from_mapping
 from cogtf_bench.control.creep import CreepRule
 from cogtf_bench.control.waypoint_pid import WaypointController, WaypointControllerConfig
+from cogtf_bench.driving.agent import Agent
+from cogtf_bench.driving.config import register_model_agent
 from cogtf_bench.planning.dense_route import DenseRoute
 
 WEIGHT_FILE_KEYS = ("imagenet_weights", "ss_net_weights", "tl_net_weights")

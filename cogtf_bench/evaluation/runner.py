@@ -2,7 +2,7 @@
 
 Each (route, repetition) is an independent job dispatched by an executor (a local process pool by
 default; one SUMO per worker). Repetition r uses traffic seed ``seed + r``. After every finished
-route the results file (the leaderboard 1.0 checkpoint JSON, cogtf_bench/scoring.py) is
+route the results file (the leaderboard 1.0 checkpoint JSON, cogtf_bench/leaderboard/scoring.py) is
 rewritten atomically, so a rerun resumes from it, skipping what is recorded; a file of another
 agent or route selection is refused, never overwritten. A route whose simulation crashes is
 recorded as "Failed - Simulation crashed" (an exception of the environment: it could not be
@@ -12,11 +12,11 @@ the route completion reached, as the leaderboard), one whose agent cannot be bui
 ``RouteIndexer`` (whose progress does not pass a route whose simulation crashed), a rerun runs
 the simulation-crashed routes again and replaces their records; until then the finished entry is
 "Finished with missing data". The results file's ``sensors`` is the agent's sensor list in the
-leaderboard's icons (:func:`cogtf_bench.agent_api.sensor_icons`), written by the first route run
+leaderboard's icons (:func:`cogtf_bench.driving.agent.sensor_icons`), written by the first route run
 that built the agent. Bad input (a learned agent
 without a usable checkpoint of its own row, a results file that cannot be resumed) fails before
 any route runs, with a :class:`~cogtf_bench.configuration.ConfigError` or
-:class:`~cogtf_bench.scoring.ResultsError` naming the fix.
+:class:`~cogtf_bench.leaderboard.scoring.ResultsError` naming the fix.
 
 The record index is the leaderboard's ``RouteIndexer`` index: route position * repetitions +
 repetition.
@@ -36,17 +36,17 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from cogtf_bench import scoring
-from cogtf_bench.agent_api import Agent, rendered_sensors, sensor_icons
-from cogtf_bench.agent_config import AgentSpec, build_agent, load_agent_spec
 from cogtf_bench.configuration import ConfigError
+from cogtf_bench.driving.agent import Agent, rendered_sensors, sensor_icons
+from cogtf_bench.driving.config import AgentSpec, build_agent, load_agent_spec
 from cogtf_bench.episode import run_episode
-from cogtf_bench.executor import make_executor, threads_per_worker
-from cogtf_bench.infractions import RED_LIGHT
-from cogtf_bench.interrupts import keep_on_interrupt
+from cogtf_bench.execution.executor import make_executor, threads_per_worker
+from cogtf_bench.execution.interrupts import keep_on_interrupt
+from cogtf_bench.execution.progress import eta
+from cogtf_bench.execution.workers import release_worker_resource, worker_resource
+from cogtf_bench.leaderboard import scoring
+from cogtf_bench.leaderboard.infractions import RED_LIGHT
 from cogtf_bench.planning.route_files import load_route_set
-from cogtf_bench.progress import eta
-from cogtf_bench.workers import release_worker_resource, worker_resource
 
 # ModelAgent, this package's driver of the model rows (a user's row may name it as its class).
 MODEL_AGENT_CLASS = f"{__package__}.model_agent:ModelAgent"
@@ -205,7 +205,7 @@ def plan_evaluation(
 
 
 def build_row_agent(spec: AgentSpec, **context: Any) -> Agent:
-    """:func:`cogtf_bench.agent_config.build_agent`, with the model rows' driver registered
+    """:func:`cogtf_bench.driving.config.build_agent`, with the model rows' driver registered
     first (torch is imported only for a model row)."""
     if not spec.class_path:
         import cogtf_bench.evaluation.model_agent  # noqa: F401  (registers ModelAgent)
@@ -316,9 +316,9 @@ def evaluate_many(
 ) -> list[dict[str, Any]]:
     """Evaluate several (agent, route set) pairs with one pool of workers, so that every worker
     stays busy across agents; each task's results file is written and resumed on its own.
-    ``executor``, ``address``: where the route runs go (cogtf_bench/executor.py)."""
-    from cogtf_bench.carla_env import carla_preset_route_set, is_carla_env_id
-    from cogtf_bench.env_config import make_env_config
+    ``executor``, ``address``: where the route runs go (cogtf_bench/execution/executor.py)."""
+    from cogtf_bench.environments.carla_towns import carla_preset_route_set, is_carla_env_id
+    from cogtf_bench.environments.config import make_env_config
     from cogtf_bench.highway import default_route_set, is_highway_env_id
 
     states = []

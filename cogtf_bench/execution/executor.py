@@ -7,13 +7,13 @@ children), and a worker keeps its environment between jobs of the same town.
 
 A cluster executor implements the same two methods (``map_unordered`` and ``close``) and can be
 passed wherever an executor is taken; scoring and results files never see how jobs ran
-(``--executor ray``: cogtf_bench/ray_executor.py, docs/cluster.md).
+(``--executor ray``: cogtf_bench/execution/ray_executor.py, docs/cluster.md).
 
 ``on_lost(job, message) -> result`` stands in for the result of a job whose worker process died
 under it (SUMO taking it down, the OOM killer, a node lost) on its retry too (workers.py); the
 inline executor, which cannot lose a worker without losing the caller, ignores it. ``close()``
 after a map that was not run to its end (an interrupt, an exception in the caller) stops the
-workers at once instead of letting them finish (cogtf_bench/interrupts.py).
+workers at once instead of letting them finish (cogtf_bench/execution/interrupts.py).
 """
 
 from __future__ import annotations
@@ -27,7 +27,7 @@ from multiprocessing.pool import ExceptionWithTraceback
 from typing import Any, Protocol, TypeVar
 
 from cogtf_bench.configuration import ConfigError
-from cogtf_bench.workers import RETRIES, LostHandler, init_worker, lost_result
+from cogtf_bench.execution.workers import RETRIES, LostHandler, init_worker, lost_result
 
 J = TypeVar("J")
 R = TypeVar("R")
@@ -167,7 +167,7 @@ def make_executor(workers: int, kind: str = "local", address: str | None = None)
     otherwise) or ``ray`` (one Ray actor per worker; ``address`` None starts a local Ray,
     ``auto`` or ``HOST:PORT`` joins a running cluster, docs/cluster.md)."""
     if kind == "ray":
-        from cogtf_bench.ray_executor import RayExecutor
+        from cogtf_bench.execution.ray_executor import RayExecutor
 
         return RayExecutor(workers, address)
     if kind != "local":

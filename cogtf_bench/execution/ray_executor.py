@@ -26,7 +26,7 @@ from collections.abc import Callable, Iterable, Iterator
 from typing import Any
 
 from cogtf_bench.configuration import ConfigError
-from cogtf_bench.workers import RETRIES, LostHandler, init_worker, lost_result
+from cogtf_bench.execution.workers import RETRIES, LostHandler, init_worker, lost_result
 
 
 def import_ray():

@@ -1,4 +1,4 @@
-"""What every executor's worker processes share (cogtf_bench/executor.py, ray_executor.py): how a
+"""What every executor's worker processes share (cogtf_bench/execution/executor.py, ray_executor.py): how a
 worker process starts, the handler that stands in for a job whose worker died, and the one
 object a worker keeps between jobs (its environment, for evaluation its agent too)."""
 
@@ -8,7 +8,7 @@ import os
 from collections.abc import Callable, Hashable
 from typing import Any
 
-from cogtf_bench.interrupts import ignore_in_worker
+from cogtf_bench.execution.interrupts import ignore_in_worker
 
 LostHandler = Callable[[Any, str], Any]  # (job, message) -> the result that stands in for it
 

@@ -34,10 +34,10 @@ from typing import Any
 
 import numpy as np
 
-from cogtf_bench.agent_api import Agent
-from cogtf_bench.agent_files import read_agent_file
 from cogtf_bench.configuration import ConfigError, from_mapping
 from cogtf_bench.control.waypoint_pid import WindowPID
+from cogtf_bench.driving.agent import Agent
+from cogtf_bench.driving.agent_files import read_agent_file
 from cogtf_bench.planning.dense_route import DenseRoute
 from cogtf_bench.planning.road_option import RoadOption
 from cogtf_bench.world.actors import KIND_PEDESTRIAN, ActorSnapshot

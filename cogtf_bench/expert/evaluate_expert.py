@@ -14,11 +14,11 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
-from cogtf_bench import scoring
-from cogtf_bench.env import CogTFEnv
+from cogtf_bench.environments.sumo import CogTFEnv
 from cogtf_bench.episode import run_episode
 from cogtf_bench.expert.agent import ExpertAgent, ExpertConfig
-from cogtf_bench.infractions import INFRACTION_KEYS
+from cogtf_bench.leaderboard import scoring
+from cogtf_bench.leaderboard.infractions import INFRACTION_KEYS
 
 
 def evaluate_expert(

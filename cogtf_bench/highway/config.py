@@ -4,7 +4,7 @@
 dict, as highway-env users expect:
 
 * the fields of :class:`HighwayEnvConfig` (``route_set``, ``sensors``, ``ego``, ``criteria``, ...,
-  the same meaning as in :class:`cogtf_bench.env_config.EnvConfig`), and
+  the same meaning as in :class:`cogtf_bench.environments.config.EnvConfig`), and
 * highway-env's own documented keys of the scenario (``initial_vehicle_count``,
   ``spawn_probability``, ``duration``, ``other_vehicles_type``, ...), which are collected into
   ``HighwayEnvConfig.highway`` and passed to highway-env. docs/highway.md lists which of them
@@ -21,9 +21,9 @@ from dataclasses import dataclass, field, fields
 from typing import Any, Literal
 
 from cogtf_bench.configuration import ConfigError, deep_merge, from_mapping, profile_section
-from cogtf_bench.criteria import CriteriaConfig
-from cogtf_bench.env_config import validate_timing
+from cogtf_bench.environments.config import validate_timing
 from cogtf_bench.highway.presets import HIGHWAY_PRESETS, ROUTE_SET_SCENARIO, Scenario
+from cogtf_bench.leaderboard.criteria import CriteriaConfig
 from cogtf_bench.sensors.suite import SensorsConfig
 from cogtf_bench.world.ego import EgoVehicleConfig
 
@@ -45,7 +45,7 @@ class HighwayEnvConfig:
         (its two-lane roundabout).
     route_set: ``highway_intersection`` or ``highway_roundabout`` (must fit the scenario).
     highway: highway-env config keys for the scenario (see docs/highway.md for those honoured).
-    ego, criteria, sensors: as in :class:`~cogtf_bench.env_config.EnvConfig`.
+    ego, criteria, sensors: as in :class:`~cogtf_bench.environments.config.EnvConfig`.
     step_length: seconds per step; 0.05 (20 Hz) as every cogtf-bench environment.
     warmup: seconds of background traffic simulated before the ego starts.
     context_radius: actors within this many metres of the ego are reported and rendered.

@@ -2,14 +2,14 @@
 sensors and leaderboard criteria.
 
 ``gymnasium.make("CogTF-HighwayIntersection-v0")`` / ``"CogTF-HighwayRoundabout-v0"``. Both
-this environment and :class:`cogtf_bench.env.CogTFEnv` are backends of one core,
-:class:`cogtf_bench.env_core.RouteDrivingEnv`, so the interface is the same, key for key: the
+this environment and :class:`cogtf_bench.environments.sumo.CogTFEnv` are backends of one core,
+:class:`cogtf_bench.environments.core.RouteDrivingEnv`, so the interface is the same, key for key: the
 same action (steer, throttle, brake; CARLA conventions, positive steer turns right), the same
 observation Dict (``rgb``, ``lidar``, ``speed``, ``target_point``, ``command``) rendered by the
 same camera and LiDAR, the same ``info`` (``events``, ``time``, ``route_id``,
 ``route_completion``, ``status``, ``weather``, ``privileged`` with ``ego``, ``traffic_light``,
 ``actors``, ``route``), the same reward, and the same leaderboard route record at the end
-(:class:`cogtf_bench.criteria.RouteCriteria`, unchanged).
+(:class:`cogtf_bench.leaderboard.criteria.RouteCriteria`, unchanged).
 
 Differences, all due to the simulator (docs/highway.md): no traffic lights (the traffic-light
 state is always "proceed" and the record carries ``"red_light_applicable": false``), no
@@ -28,9 +28,8 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
-from cogtf_bench import criteria as crit
 from cogtf_bench.configuration import profile_section
-from cogtf_bench.env_core import RouteDrivingEnv, check_render_mode
+from cogtf_bench.environments.core import RouteDrivingEnv, check_render_mode
 from cogtf_bench.highway.config import HighwayEnvConfig, make_highway_config
 from cogtf_bench.highway.frames import to_highway
 from cogtf_bench.highway.presets import HIGHWAY_PRESETS
@@ -42,6 +41,7 @@ from cogtf_bench.highway.routes import (
 )
 from cogtf_bench.highway.scene import HighwayScene, RoadsideObjects
 from cogtf_bench.highway.traffic import HighwayEgoBody, HighwayWorld, highway_keys
+from cogtf_bench.leaderboard import criteria as crit
 from cogtf_bench.planning.dense_route import DenseRoute
 from cogtf_bench.world.actors import ActorSnapshot
 

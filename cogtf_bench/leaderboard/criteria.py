@@ -4,7 +4,7 @@ The environment computes the raw facts of each 0.05 s step (ego position and spe
 overlapping the ego, stop lines crossed, whether the ego is outside its route lanes) and passes
 them to :meth:`RouteCriteria.step`, which returns the events that happened at that step. At the
 end :meth:`RouteCriteria.record` gives the leaderboard 1.0 route record (see
-:mod:`cogtf_bench.scoring`).
+:mod:`cogtf_bench.leaderboard.scoring`).
 
 The monitors mirror scenario_runner's ``atomic_criteria`` as used by leaderboard 1.0:
 
@@ -30,7 +30,7 @@ give those criteria (where the ego is on the road network, which stop lines its 
 whether two lanes carry one direction on) come through the small
 :class:`~cogtf_bench.world.route_map.RouteMap` interface, answered for the SUMO towns by
 :class:`~cogtf_bench.world.sumo_route_map.SumoRouteMap` and in the tests by fake maps. The
-infraction keys are declared in :mod:`cogtf_bench.infractions`. Where this file departs from
+infraction keys are declared in :mod:`cogtf_bench.leaderboard.infractions`. Where this file departs from
 scenario_runner the docstring says so; docs/conventions.md lists every departure with its
 reason. The monitors' per-step path uses plain floats and lists (no numpy).
 """
@@ -43,9 +43,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from cogtf_bench import scoring
 from cogtf_bench.configuration import ConfigError
-from cogtf_bench.infractions import (
+from cogtf_bench.leaderboard import scoring
+from cogtf_bench.leaderboard.infractions import (
     COLLISIONS_LAYOUT,
     COLLISIONS_PEDESTRIAN,
     COLLISIONS_VEHICLE,

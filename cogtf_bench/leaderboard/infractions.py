@@ -2,7 +2,7 @@
 
 Every other place derives from :data:`INFRACTIONS`: the route record's ``infractions`` keys and
 their order (``RouteRecord``), the penalty factors (``PENALTY_*``), the checkpoint's ``labels``
-(:mod:`cogtf_bench.scoring`), the criteria's event kinds (:mod:`cogtf_bench.criteria`), the
+(:mod:`cogtf_bench.leaderboard.scoring`), the criteria's event kinds (:mod:`cogtf_bench.leaderboard.criteria`), the
 expert's summary and the report's breakdown. A new infraction criterion is one entry here and
 its monitor in criteria.py.
 """

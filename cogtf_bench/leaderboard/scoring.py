@@ -33,8 +33,8 @@ from typing import Any
 from cogtf_bench.atomic_files import write_json_atomic
 
 # The record's infraction keys (RouteRecord order) and their penalty factors per occurrence
-# (leaderboard 1.0 PENALTY_*) are declared once, in cogtf_bench/infractions.py.
-from cogtf_bench.infractions import INFRACTION_KEYS, INFRACTIONS, PENALTIES  # noqa: F401
+# (leaderboard 1.0 PENALTY_*) are declared once, in cogtf_bench/leaderboard/infractions.py.
+from cogtf_bench.leaderboard.infractions import INFRACTION_KEYS, INFRACTIONS, PENALTIES  # noqa: F401
 
 SCORE_KEYS = ("score_route", "score_penalty", "score_composed")
 

@@ -1,6 +1,6 @@
 """Model configs in agents/, the architectures, and the one place that turns them into modules.
 
-The file is read by :mod:`cogtf_bench.agent_files` (the one reader of agents/); the model part of
+The file is read by :mod:`cogtf_bench.driving.agent_files` (the one reader of agents/); the model part of
 an agents/<row>.yaml (after its ``base``, e.g. agents/shared/transfuser.yaml, is deep-merged under
 it: :func:`cogtf_bench.configuration.load_config_file`)::
 
@@ -32,8 +32,8 @@ from typing import Any
 
 import torch.nn as nn
 
-from cogtf_bench.agent_files import list_agent_files, read_agent_file
 from cogtf_bench.configuration import ConfigError, deep_merge, from_mapping, profile_section
+from cogtf_bench.driving.agent_files import list_agent_files, read_agent_file
 from cogtf_bench.models.aim import AIM, AIMConfig
 from cogtf_bench.models.cilrs import CILRS, CILRSConfig
 from cogtf_bench.models.transfuser import TransFuser, TransFuserConfig
@@ -109,7 +109,7 @@ def list_model_configs() -> list[str]:
 
 
 def read_model_file(path_or_name: str | Path) -> tuple[Path, dict[str, Any]]:
-    """The checked top level of a model row's file (cogtf_bench.agent_files, the one reader),
+    """The checked top level of a model row's file (cogtf_bench.driving.agent_files, the one reader),
     which must have a ``name`` and a ``model`` section."""
     file = read_agent_file(model_config_path(path_or_name))
     for key in ("name", "model"):

@@ -20,7 +20,7 @@ from typing import Any
 
 import numpy as np
 
-from cogtf_bench import scoring
+from cogtf_bench.leaderboard import scoring
 from cogtf_bench.report import significance as sig
 from cogtf_bench.report.data import (
     BASELINE_KEY,

@@ -8,7 +8,7 @@ Layout of a results folder::
     <results>/videos/<agent_key>__<route_set>__<route_id>.mp4   optional per-route videos
 
 ``agent_key`` is the stem of the agent's config in agents/ (its ``name`` is the row label).
-Every number is recomputed from the records with :func:`cogtf_bench.scoring.global_record`
+Every number is recomputed from the records with :func:`cogtf_bench.leaderboard.scoring.global_record`
 (the same maths that wrote the file's ``global_record``), so a file written by another
 leaderboard version, whose per-km rates were sums of per-route rates, is still summarised by
 this project's definition.
@@ -25,8 +25,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from cogtf_bench import scoring
-from cogtf_bench.infractions import COLLISION_KEYS
+from cogtf_bench.leaderboard import scoring
+from cogtf_bench.leaderboard.infractions import COLLISION_KEYS
 
 # The leaderboard route sets; every other route set goes to the "transfer" table.
 SHORT = "town05_short"
@@ -199,8 +199,8 @@ def natural_key(text: str) -> list:
 
 def _agent_label(key: str, records: Sequence[Mapping[str, Any]]) -> str:
     """The row label: ``name`` of agents/<key>.yaml, else the records' ``agent``, else the key."""
-    from cogtf_bench.agent_config import load_agent_spec
     from cogtf_bench.configuration import ConfigError
+    from cogtf_bench.driving.config import load_agent_spec
 
     try:
         return load_agent_spec(key).name

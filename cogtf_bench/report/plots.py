@@ -11,7 +11,7 @@ import base64
 import io
 from collections.abc import Sequence
 
-from cogtf_bench.infractions import INFRACTIONS
+from cogtf_bench.leaderboard.infractions import INFRACTIONS
 from cogtf_bench.report.data import LEADERBOARD_SETS, ReportData
 
 # (infraction key, legend label) stacked in the breakdown: the infractions with a legend.

@@ -19,7 +19,7 @@ import io
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
-from cogtf_bench.infractions import RED_LIGHT
+from cogtf_bench.leaderboard.infractions import RED_LIGHT
 from cogtf_bench.report.comparisons import Comparisons, build_comparisons
 from cogtf_bench.report.data import (
     BASELINE_KEY,

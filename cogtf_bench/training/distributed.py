@@ -19,7 +19,7 @@ from collections.abc import Callable
 from pathlib import Path
 
 from cogtf_bench.configuration import ConfigError
-from cogtf_bench.interrupts import keep_on_interrupt
+from cogtf_bench.execution.interrupts import keep_on_interrupt
 from cogtf_bench.training.loop import training_kept
 
 

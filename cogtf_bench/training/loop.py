@@ -36,7 +36,7 @@ DistributedDataParallel with BatchNorm over the global batch (training/sync_batc
 ``r`` takes every N-th sample of the same permutation, so N processes at batch B train on the
 batches one process at batch N × B trains on; the epoch's losses are averaged over every rank,
 validation runs on rank 0 only and only rank 0 writes files. An interrupt keeps the last complete
-epoch (cogtf_bench/interrupts.py).
+epoch (cogtf_bench/execution/interrupts.py).
 """
 
 from __future__ import annotations
@@ -59,8 +59,8 @@ from torch.utils.data import DataLoader, Dataset, DistributedSampler
 
 from cogtf_bench.atomic_files import write_bytes_atomic, write_text_atomic
 from cogtf_bench.configuration import ConfigError, to_mapping
-from cogtf_bench.interrupts import keep_on_interrupt
-from cogtf_bench.progress import duration, eta
+from cogtf_bench.execution.interrupts import keep_on_interrupt
+from cogtf_bench.execution.progress import duration, eta
 from cogtf_bench.training.checkpoint import (
     environment_info,
     load_training_checkpoint,

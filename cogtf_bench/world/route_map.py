@@ -1,7 +1,7 @@
 """The map queries the leaderboard criteria need, as a small interface (no simulator here).
 
 CARLA's criteria ask its map where the ego is (``map.get_waypoint``) and which traffic-light
-stop lines its tail crosses; :mod:`cogtf_bench.criteria` takes those answers as facts and never
+stop lines its tail crosses; :mod:`cogtf_bench.leaderboard.criteria` takes those answers as facts and never
 reads a road network itself. A backend answers them through a :class:`RouteMap`: the SUMO towns
 with :class:`cogtf_bench.world.sumo_route_map.SumoRouteMap`; a test with a fake one. Frames and
 units: world frame x/y in metres, yaw in radians CCW from +x (docs/conventions.md).

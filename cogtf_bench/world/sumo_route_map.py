@@ -2,7 +2,7 @@
 
 It answers the :class:`~cogtf_bench.world.route_map.RouteMap` questions from the
 :class:`~cogtf_bench.world.road_network.RoadNetwork` of a SUMO net, as CARLA's map queries answer
-them for scenario_runner's criteria (:mod:`cogtf_bench.criteria` holds the rules): where the ego
+them for scenario_runner's criteria (:mod:`cogtf_bench.leaderboard.criteria` holds the rules): where the ego
 is (the nearest driving lane, inside a junction or not, off the road or not), whether two lanes
 carry one direction on across a node that only joins two roads, and which traffic-light stop
 lines the ego's tail crosses with the signal its lane shows. Where these answers depart from

@@ -1,0 +1,6 @@
+"""Moved to :mod:`cogtf_bench.leaderboard.infractions`: this alias warns and goes in the next release."""
+
+from cogtf_bench import moved
+from cogtf_bench.leaderboard import infractions as _new
+
+moved.reexport(__name__, _new, globals())
