@@ -168,6 +168,15 @@ def test_the_contract_sees_an_upward_import(tmp_path: Path) -> None:
     assert RANK["environments.core"] < RANK["highway"] < RANK["environments.registration"]
 
 
+def test_the_design_names_every_group_in_its_layer_list() -> None:
+    # docs/design.md §2's layer list is this test's LAYERS in words: each group in backticks.
+    design = (PACKAGE.parent / "docs" / "design.md").read_text(encoding="utf-8")
+    layers = design[design.index("**Layers**") : design.index("**The environments.**")]
+    named = set(re.findall(r"`([\w.]+)`", layers))
+    missing = sorted(set(RANK) - named)
+    assert not missing, f"name {missing} in docs/design.md §2's layer list"
+
+
 SIMULATOR_MODULES = ("sumolib", "traci", "libsumo", "highway_env")
 
 
