@@ -1,4 +1,4 @@
-"""Moved to :mod:`cogtf_bench.driving.agent`: this alias warns and goes in the next release."""
+"""Old path of :mod:`cogtf_bench.driving.agent`: an alias that warns, for one release."""
 
 from cogtf_bench import moved
 from cogtf_bench.driving import agent as _new

@@ -1,4 +1,4 @@
-"""Moved to :mod:`cogtf_bench.driving.agent_files`: this alias warns and goes in the next release."""
+"""Old path of :mod:`cogtf_bench.driving.agent_files`: an alias that warns, for one release."""
 
 from cogtf_bench import moved
 from cogtf_bench.driving import agent_files as _new

@@ -1,4 +1,4 @@
-"""Moved to :mod:`cogtf_bench.leaderboard.criteria`: this alias warns and goes in the next release."""
+"""Old path of :mod:`cogtf_bench.leaderboard.criteria`: an alias that warns, for one release."""
 
 from cogtf_bench import moved
 from cogtf_bench.leaderboard import criteria as _new

@@ -1,4 +1,4 @@
-"""Moved to :mod:`cogtf_bench.environments.config`: this alias warns and goes in the next release."""
+"""Old path of :mod:`cogtf_bench.environments.config`: an alias that warns, for one release."""
 
 from cogtf_bench import moved
 from cogtf_bench.environments import config as _new

@@ -1,4 +1,4 @@
-"""Moved to :mod:`cogtf_bench.execution.executor`: this alias warns and goes in the next release."""
+"""Old path of :mod:`cogtf_bench.execution.executor`: an alias that warns, for one release."""
 
 from cogtf_bench import moved
 from cogtf_bench.execution import executor as _new

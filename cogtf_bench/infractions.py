@@ -1,4 +1,4 @@
-"""Moved to :mod:`cogtf_bench.leaderboard.infractions`: this alias warns and goes in the next release."""
+"""Old path of :mod:`cogtf_bench.leaderboard.infractions`: an alias that warns, for one release."""
 
 from cogtf_bench import moved
 from cogtf_bench.leaderboard import infractions as _new

@@ -1,4 +1,4 @@
-"""Moved to :mod:`cogtf_bench.leaderboard.scoring`: this alias warns and goes in the next release."""
+"""Old path of :mod:`cogtf_bench.leaderboard.scoring`: an alias that warns, for one release."""
 
 from cogtf_bench import moved
 from cogtf_bench.leaderboard import scoring as _new

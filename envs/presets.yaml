@@ -1,5 +1,5 @@
 # Environment presets. Each entry registers the Gymnasium id "CogTF-<name>-v0" with these
-# EnvConfig fields (cogtf_bench/env_config.py documents every field and its default); `town`
+# EnvConfig fields (cogtf_bench/environments/config.py documents every field and its default); `town`
 # follows the route set. Pass `config={...}` to gymnasium.make to override any of them, e.g.
 # {"route_set": "town01_tiny"}.
 Town05Short: {route_set: town05_short}
