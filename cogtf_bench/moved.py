@@ -1,19 +1,24 @@
 """The old import paths of the modules that moved into sub-packages (kept for one release).
 
-``cogtf_bench/env.py`` and its siblings are aliases: each warns once, on import, with a
-:class:`MovedModuleWarning` (a FutureWarning) naming the new path, and re-exports the new module's
-public names (the same objects, so ``cogtf_bench.env:CogTFEnv`` entry points, pickles naming an old
-path and ``isinstance`` checks keep working). Nothing inside the package imports an alias
-(tests/test_layering.py puts them above every layer).
+``import cogtf_bench.env`` (and its siblings in :data:`MOVED`) still works: :class:`MovedFinder`,
+installed by ``import cogtf_bench``, answers an old name with the new module itself (the same
+object, so ``cogtf_bench.env:CogTFEnv`` entry points, pickles naming an old path, ``isinstance``
+checks and monkeypatching keep working) and warns once, on that first import, with a
+:class:`MovedModuleWarning` (a FutureWarning) naming the new path. No file stays at an old path,
+so git sees each move as a rename (merges of edits made at the old path follow it). Nothing
+inside the package imports an old path (tests/test_moved_modules.py).
 """
 
 from __future__ import annotations
 
+import importlib
+import importlib.abc
+import importlib.machinery
+import sys
 import warnings
 from types import ModuleType
-from typing import Any
 
-# old module (under cogtf_bench.) -> new module; the aliases at the old paths read this.
+# old module (under cogtf_bench.) -> new module
 MOVED: dict[str, str] = {
     "env": "environments.sumo",
     "env_core": "environments.core",
@@ -40,15 +45,39 @@ class MovedModuleWarning(FutureWarning):
     """An old import path of a moved module was used; it goes in the next release."""
 
 
-def reexport(old_name: str, new: ModuleType, namespace: dict[str, Any]) -> None:
-    """Warn that ``old_name`` moved to ``new`` and fill the alias's ``namespace`` with ``new``'s
-    public names (every name not starting with ``_``; ``__all__`` as ``new`` declares it)."""
-    warnings.warn(
-        f"{old_name} moved to {new.__name__}; import it from there "
-        f"({old_name} goes in the next release)",
-        MovedModuleWarning,
-        stacklevel=3,
-    )
-    namespace.update({k: v for k, v in vars(new).items() if not k.startswith("_")})
-    if hasattr(new, "__all__"):
-        namespace["__all__"] = list(new.__all__)
+class _MovedLoader(importlib.abc.Loader):
+    """Loads an old name as its new module (imported first), warning that it moved."""
+
+    def __init__(self, old_name: str, new_name: str) -> None:
+        self.old_name, self.new_name = old_name, new_name
+
+    def create_module(self, spec: importlib.machinery.ModuleSpec) -> ModuleType:
+        return importlib.import_module(self.new_name)
+
+    def exec_module(self, module: ModuleType) -> None:
+        warnings.warn(
+            f"{self.old_name} moved to {self.new_name}; import it from there "
+            f"({self.old_name} goes in the next release)",
+            MovedModuleWarning,
+            stacklevel=2,
+        )
+
+
+_OLD_TO_NEW = {f"cogtf_bench.{old}": f"cogtf_bench.{new}" for old, new in MOVED.items()}
+
+
+class MovedFinder(importlib.abc.MetaPathFinder):
+    """Finds the old names of :data:`MOVED` (``cogtf_bench.env``, ...), and nothing else."""
+
+    def find_spec(self, fullname: str, path=None, target=None):
+        new_name = _OLD_TO_NEW.get(fullname)
+        if new_name is None:
+            return None
+        return importlib.machinery.ModuleSpec(fullname, _MovedLoader(fullname, new_name))
+
+
+def install() -> None:
+    """Put :class:`MovedFinder` on ``sys.meta_path`` (once; after the path finders, so a real
+    module always wins)."""
+    if not any(isinstance(finder, MovedFinder) for finder in sys.meta_path):
+        sys.meta_path.append(MovedFinder())

@@ -56,28 +56,6 @@ LAYERS: list[tuple[str, ...]] = [
     ("video", "benchmarks"),
     ("cli",),
     ("__init__",),
-    # The old paths of the moved modules (cogtf_bench/moved.py): above everything, so nothing in
-    # the package imports them.
-    (
-        "env",
-        "env_core",
-        "env_config",
-        "carla_env",
-        "registration",
-        "vector",
-        "agent_api",
-        "agent_config",
-        "agent_files",
-        "sb3_agent",
-        "executor",
-        "ray_executor",
-        "workers",
-        "interrupts",
-        "progress",
-        "criteria",
-        "scoring",
-        "infractions",
-    ),  # fmt: skip
 ]
 RANK = {group: rank for rank, layer in enumerate(LAYERS) for group in layer}
 

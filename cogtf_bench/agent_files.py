@@ -1,6 +1,0 @@
-"""Old path of :mod:`cogtf_bench.driving.agent_files`: an alias that warns, for one release."""
-
-from cogtf_bench import moved
-from cogtf_bench.driving import agent_files as _new
-
-moved.reexport(__name__, _new, globals())

@@ -1,6 +1,0 @@
-"""Old path of :mod:`cogtf_bench.execution.executor`: an alias that warns, for one release."""
-
-from cogtf_bench import moved
-from cogtf_bench.execution import executor as _new
-
-moved.reexport(__name__, _new, globals())

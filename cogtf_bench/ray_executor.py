@@ -1,6 +1,0 @@
-"""Old path of :mod:`cogtf_bench.execution.ray_executor`: an alias that warns, for one release."""
-
-from cogtf_bench import moved
-from cogtf_bench.execution import ray_executor as _new
-
-moved.reexport(__name__, _new, globals())
