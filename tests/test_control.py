@@ -109,8 +109,8 @@ def test_the_model_agents_pid_follows_recorded_expert_waypoints_through_a_juncti
         poses, record = drive_expert(env, "2")
         route = env.route
         expert = turn_errors(route, poses)
-        replay, replay_record = drive_replay(env, "2", poses, pid_every_step=True)
-        repeated, _ = drive_replay(env, "2", poses)  # today's: the action repeated between steps
+        replay, replay_record = drive_replay(env, "2", poses)  # the default: PID every step
+        repeated, _ = drive_replay(env, "2", poses, pid_every_step=False)  # action repeated
     finally:
         env.close()
     assert record["status"] == replay_record["status"] == "Completed"
