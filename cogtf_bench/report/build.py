@@ -172,11 +172,26 @@ def build_report(
         ReportError: a results or auxiliary-metrics file is corrupt (the message names it).
     """
     data = load_report_data(results_dir, show_missing_rows=show_missing_rows)
+    return write_report(data, out_dir, title, machine, date, embed_videos=embed_videos)
+
+
+def write_report(
+    data: ReportData,
+    out_dir: str | os.PathLike,
+    title: str = DEFAULT_TITLE,
+    machine: str | None = None,
+    date: str | None = None,
+    *,
+    embed_videos: bool = False,
+    comparisons: Comparisons | None = None,
+) -> dict[str, Path]:
+    """:func:`build_report` on loaded ``data`` (and its paired ``comparisons``, built here
+    unless given, so a caller that prints them too bootstraps once)."""
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     machine = machine or default_machine()
     date = date or datetime.date.today().isoformat()
-    comparisons = build_comparisons(data)
+    comparisons = build_comparisons(data) if comparisons is None else comparisons
     rows = tables.leaderboard_rows(data, comparisons)
     html = render_html(data, rows, all_plots(data), out_dir, title, machine, date, embed_videos,
                        comparisons)  # fmt: skip
@@ -192,7 +207,9 @@ def build_report(
 
 
 def format_console_table(
-    source: ReportData | str | os.PathLike, show_missing_rows: bool = False
+    source: ReportData | str | os.PathLike,
+    show_missing_rows: bool = False,
+    comparisons: Comparisons | None = None,
 ) -> str:
     """The leaderboard as plain text, one line per agent (best marked *, second +, only where
     the paired CI separates the row from TransFuser), then the design line(s)."""
@@ -200,7 +217,7 @@ def format_console_table(
         data = source
     else:
         data = load_report_data(source, show_missing_rows=show_missing_rows)
-    comparisons = build_comparisons(data)
+    comparisons = build_comparisons(data) if comparisons is None else comparisons
     text = tables.console_table(tables.leaderboard_rows(data, comparisons))
     legend = ("* best, + second among the rows whose paired 95 % CI separates them from "
               "TransFuser (learned agents only); mean ± std over routes × repetitions")  # fmt: skip
@@ -225,19 +242,14 @@ def report_command(
     out = Path(out_dir) if out_dir is not None else Path(results_dir) / "report"
     try:
         data = load_report_data(results_dir, show_missing_rows=show_missing_rows)
-        paths = build_report(
-            results_dir,
-            out,
-            title,
-            machine,
-            date,
-            show_missing_rows=show_missing_rows,
-            embed_videos=embed_videos,
+        comparisons = build_comparisons(data)
+        paths = write_report(
+            data, out, title, machine, date, embed_videos=embed_videos, comparisons=comparisons
         )
     except ReportError as error:
         print(f"cogtf-bench report: {error}", file=sys.stderr)
         return 2
-    log(format_console_table(data))
+    log(format_console_table(data, comparisons=comparisons))
     for note in data.notes:
         log(f"note: {note}")
     for kind, path in paths.items():
