@@ -13,10 +13,12 @@ quick:  # a laptop CPU in under an hour: every agent, a documented subset of the
   agents: [expert, cilrs, aim, transfuser, early_fusion_tl, late_fusion_tl, early_fusion_ss,
            all_fusion_ss, aux_head_tl, aux_head_ss, aux_head_tl_ss, cogtf]
   evaluations:
-    # 8 of the 32 Short routes (ids cycle straight / left / right: 3 straight, 3 left, 2 right
-    # turns, spread over the town) and 2 of the 10 Long routes (485 m and 1064 m).
-    - {route_set: town05_short, env: CogTF-Town05Short-v0, routes: ["0", "4", "8", "12", "16", "20", "24", "28"], repetitions: 1}
-    - {route_set: town05_long, env: CogTF-Town05Long-v0, routes: ["0", "5"], repetitions: 1}
+    # 20 of the 32 Short routes (ids cycle straight / left / right; every 4th, every 4th from 2,
+    # and 1, 9, 17, 25: spread over the town) and 1 of the 10 Long routes (485 m). The paired
+    # design detects ≈ 18 DS on Short with one seed where 8 routes detected 32 (docs/benchmarks.md,
+    # "The quick profile within the hour"); a Long run costs a worker ≈ 10 Short runs, so one.
+    - {route_set: town05_short, env: CogTF-Town05Short-v0, routes: ["0", "1", "2", "4", "6", "8", "9", "10", "12", "14", "16", "17", "18", "20", "22", "24", "25", "26", "28", "30"], repetitions: 1}
+    - {route_set: town05_long, env: CogTF-Town05Long-v0, routes: ["0"], repetitions: 1}
   transfer:
     - {route_set: highway_intersection, env: CogTF-HighwayIntersection-v0, routes: [south_left, east_straight], repetitions: 1}
 

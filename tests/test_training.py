@@ -549,8 +549,7 @@ def test_idle_frames_are_thinned_and_moving_ones_all_kept(data_root):
 
 
 def test_a_bf16_run_says_so_and_a_float32_one_does_not(data_root, tmp_path):
-    # The precision changes the numbers a run gives, so the log names it; quick trains float32.
-    assert load_training_config("quick").bf16 is False
+    # The precision changes the numbers a run gives, so the log and best.pt name it.
     for bf16 in (True, False):
         lines = []
         result = train("transfuser", data_root, tmp_path / str(bf16), device="cpu",
@@ -558,6 +557,30 @@ def test_a_bf16_run_says_so_and_a_float32_one_does_not(data_root, tmp_path):
                        log=lines.append)  # fmt: skip
         assert ("[transfuser] bfloat16 autocast on cpu" in lines) is bf16
         assert np.isfinite(result.best_val_loss)
+        environment = torch.load(result.best, weights_only=False)["metadata"]["environment"]
+        assert environment["autocast"] == ("bfloat16" if bf16 else "off")
+
+
+def test_bf16_auto_follows_the_cpus_native_bfloat16(monkeypatch):
+    # quick's driving rows: bf16 where the CPU has it (AVX512-BF16 / AMX), float32 where oneDNN
+    # would emulate it (a Zen 2: 10x slower); the auxiliary networks stay float32.
+    from cogtf_bench.training import loop
+
+    quick = load_training_config("quick")
+    assert quick.bf16 == "auto" and quick.channels_last
+    assert load_training_config("quick", "ss").bf16 is False
+    cpu = torch.device("cpu")
+    for flags, expected in ((set(), False), ({"avx512f", "avx2"}, False),
+                            ({"avx512f", "avx512_bf16"}, True), ({"amx_bf16"}, True)):  # fmt: skip
+        monkeypatch.setattr(loop, "_cpu_flags", lambda flags=flags: frozenset(flags))
+        assert loop.cpu_has_native_bfloat16() is expected
+        assert loop.autocast_settings(quick, cpu) == (torch.bfloat16, expected)
+        assert loop.autocast_settings(replace(quick, bf16=False), cpu)[1] is False
+        assert loop.autocast_settings(replace(quick, bf16=True), cpu)[1] is True
+    # The real machine's answer is its /proc/cpuinfo's
+    monkeypatch.undo()
+    flags = loop._cpu_flags()
+    assert loop.cpu_has_native_bfloat16() is bool(flags & {"avx512_bf16", "amx_bf16"})
 
 
 def test_tl_label_frames_head_in_view_masks_the_tl_loss_of_rows_with_a_tl_head(data_root, tmp_path):

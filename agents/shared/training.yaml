@@ -7,9 +7,13 @@
 quick:  # minutes on a 2-core laptop CPU: ~17k frames, 128 px inputs, width x0.25
   model:
     # 2 x 100 steps of batch 64 = 12.8k samples (≈0.8 of a pass over ≈15.8k training frames),
-    # best.pt by the waypoint L1 of the two. Float32: bf16 autocast trains ≈1.5x the samples/s
-    # here but its validation L1 ended higher at equal samples, and a CPU without native bfloat16
-    # would run it slower; measured in docs/benchmarks.md, "The quick profile, fourth session".
+    # best.pt by the waypoint L1 of the two. bf16 autocast where the CPU has native bfloat16
+    # (AVX512-BF16/AMX: 1.32x on top of channels_last; emulated on a Zen 2 it is 10x slower, so
+    # float32 there), and NHWC: the hour's training budget (docs/benchmarks.md, "The quick
+    # profile within the hour"). At 12.8k samples bf16 drove as float32 within the noise (Short-8
+    # DS 57.60 vs 58.90, "The quick profile, fourth session").
+    bf16: auto
+    channels_last: true
     epochs: 2
     max_steps_per_epoch: 100
     batch_size: 64

@@ -297,6 +297,12 @@ def paper_plan(
                 components = sig.DEFAULT_COMPONENTS
         if "seed" not in components.measured and components is not sig.DEFAULT_COMPONENTS:
             components = dataclasses.replace(components, sd_seed=sig.DEFAULT_COMPONENTS.sd_seed)
+        if d.n_routes < 2:  # one route: no spread over routes to test a difference against
+            lines.append(
+                f"{SET_NAMES.get(route_set, route_set)}: {d.text()}; no paired test (a design "
+                "needs ≥ 2 routes): its cells are descriptive"
+            )
+            continue
         mde = sig.planned_mde(d.n_routes, d.n_reps, d.n_seeds, components)
         lines.append(
             f"{SET_NAMES.get(route_set, route_set)}: {d.text()}; expected detectable Δ DS at 80 % "

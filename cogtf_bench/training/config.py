@@ -42,7 +42,11 @@ class TrainingConfig:
     threads: torch CPU threads (0: torch's default).
     amp: mixed precision when on CUDA: bfloat16 autocast where the GPU supports it
         (``torch.cuda.is_bf16_supported()``), else float16 + GradScaler; ignored on CPU.
-    bf16: bfloat16 autocast on the CPU (AMX-BF16); ignored on CUDA (``amp`` applies there).
+    bf16: bfloat16 autocast on the CPU: ``True``, ``False`` or ``"auto"`` (on where the CPU
+        computes bfloat16 natively — AVX512-BF16 or AMX-BF16, training.loop.
+        cpu_has_native_bfloat16 — and off elsewhere: emulated, it trains 10× slower than
+        float32; docs/benchmarks.md). Ignored on CUDA (``amp`` applies there). Its numbers
+        differ from float32's, so a table is reproducible per CPU family, as before.
     in_memory: decode the dataset once into memory (data.dataset.InMemoryDataset) instead of
         reading PNGs every step; driving models only.
     channels_last: model and image/LiDAR batches in NHWC memory order; driving models only.
@@ -88,7 +92,7 @@ class TrainingConfig:
     workers: int = 0
     threads: int = 0
     amp: bool = True
-    bf16: bool = False
+    bf16: bool | Literal["auto"] = False
     in_memory: bool = False
     channels_last: bool = False
     memory_gib: float = 8.0

@@ -282,14 +282,43 @@ def _global_sums(
     return dict(zip(keys, packed[:-1], strict=True)), int(packed[-1].item())
 
 
+def _cpu_flags() -> frozenset[str]:
+    """The CPU's feature flags as Linux's /proc/cpuinfo names them (empty elsewhere)."""
+    try:
+        text = Path("/proc/cpuinfo").read_text()
+    except OSError:
+        return frozenset()
+    for line in text.splitlines():
+        if line.startswith("flags"):
+            return frozenset(line.partition(":")[2].split())
+    return frozenset()
+
+
+NATIVE_BF16_FLAGS = ("avx512_bf16", "amx_bf16")
+
+
+def cpu_has_native_bfloat16() -> bool:
+    """Whether this CPU has bfloat16 arithmetic instructions (x86 AVX512-BF16 or AMX-BF16).
+
+    The quick profile's ``bf16: auto`` trains in bfloat16 autocast only then: measured 1.32× on
+    top of channels_last on a Xeon (AMX) and a Zen 4 (AVX512-BF16), 0.10× on a Zen 2, where
+    oneDNN emulates it (docs/benchmarks.md, "Training and closed-loop throughput"). Other
+    platforms (no /proc/cpuinfo) answer False: float32, the safe choice.
+    """
+    return any(flag in _cpu_flags() for flag in NATIVE_BF16_FLAGS)
+
+
 def autocast_settings(config: TrainingConfig, device: torch.device) -> tuple[torch.dtype, bool]:
     """(dtype, enabled) of the training autocast: on CUDA with ``amp`` bfloat16 where the GPU
-    supports it (no loss scaling needed), else float16; bfloat16 on the CPU with ``bf16``; off
-    otherwise."""
+    supports it (no loss scaling needed), else float16; on the CPU bfloat16 with ``bf16: true``,
+    or with ``bf16: auto`` where the CPU has native bfloat16; off otherwise."""
     if device.type == "cuda":
         bf16 = torch.cuda.is_bf16_supported()
         return (torch.bfloat16 if bf16 else torch.float16), config.amp
-    return torch.bfloat16, config.bf16 and device.type == "cpu"
+    if device.type != "cpu":
+        return torch.bfloat16, False
+    enabled = config.bf16 is True or (config.bf16 == "auto" and cpu_has_native_bfloat16())
+    return torch.bfloat16, enabled
 
 
 @torch.no_grad()
@@ -587,7 +616,11 @@ def _checkpoint(run: _Run, epoch: int, val: dict[str, Any]) -> dict[str, Any]:
         "training_config": to_mapping(run.config),
         "metadata": {
             **run.task.metadata,
-            "environment": {**environment_info(run.device), "world_size": run.world},
+            "environment": {
+                **environment_info(run.device),
+                "world_size": run.world,
+                "autocast": str(run.amp_dtype).removeprefix("torch.") if run.use_amp else "off",
+            },
             "val": val,
         },
     }
