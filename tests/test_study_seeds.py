@@ -29,3 +29,26 @@ def test_extra_seeds_get_their_own_runs_and_results(tmp_path: Path):
     outs = {t.out.relative_to(tmp_path).as_posix() for t in tasks}
     assert "seeds/cogtf__town05_long__seed2.json" in outs
     assert all(t.checkpoint.endswith(("-1.pt", "-2.pt")) for t in tasks)
+
+
+def test_the_evaluation_hands_out_the_longest_routes_first():
+    # Longest-processing-time first: the quick Long run (485 m) starts before the 72-100 m Short
+    # runs, so no long run finishes alone on one worker at the end; agents keep their order.
+    from cogtf_bench.benchmarks.study import longest_routes_first
+    from cogtf_bench.evaluation.runner import EvaluationTask
+
+    profile = load_study_profile("quick")
+    tasks = [
+        EvaluationTask(
+            agent, f"{agent}__{e.route_set}.json", e.env, e.route_set, 1, routes=e.routes
+        )
+        for e in profile.evaluations
+        for agent in ("transfuser", "cogtf")
+    ]
+    assert [t.route_set for t in tasks][:2] == ["town05_short", "town05_short"]
+    ordered = longest_routes_first(tasks)
+    assert [(t.agent, t.route_set) for t in ordered] == [
+        ("transfuser", "town05_long"), ("cogtf", "town05_long"),
+        ("transfuser", "town05_short"), ("cogtf", "town05_short"),
+    ]  # fmt: skip
+    assert sorted(map(id, ordered)) == sorted(map(id, tasks))

@@ -335,7 +335,7 @@ def _stage_evaluate(profile, checkpoints, results: Path, workers: int, executor:
         for name in agents
     ] + seed_tasks(profile, checkpoints, results)  # fmt: skip
     evaluate_many(
-        tasks,
+        longest_routes_first(tasks),
         profile.model_profile,
         workers,
         log=lambda line: print(f"   {line}", flush=True),
@@ -343,6 +343,25 @@ def _stage_evaluate(profile, checkpoints, results: Path, workers: int, executor:
         address=address,
     )
     stage.done()
+
+
+def longest_routes_first(tasks: list) -> list:
+    """``tasks`` with the longest mean route first (stable: an agent's tasks of one set stay in
+    order). The pool hands out route runs in this order, so the long runs (a Long route costs a
+    worker ≈ 6× a Short one) start first and the short ones fill the workers' ends, instead
+    of a few long runs finishing alone on one worker (longest-processing-time first). Each run
+    is seeded on its own, so the order changes no record."""
+    from cogtf_bench.benchmarks.study_plan import route_metres
+    from cogtf_bench.planning.route_files import load_route_set
+
+    def mean_metres(task) -> float:
+        if task.route_set is None:  # the env's own set: unknown here, so last
+            return 0.0
+        ids = task.routes or [route.id for route in load_route_set(task.route_set)]
+        return route_metres(task.route_set, ids) / max(len(ids), 1)
+
+    lengths = {task.route_set: mean_metres(task) for task in tasks}
+    return sorted(tasks, key=lambda task: -lengths[task.route_set])
 
 
 def _stage_report(profile_name: str, results: Path) -> None:

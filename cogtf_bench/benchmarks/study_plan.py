@@ -166,7 +166,8 @@ def calibrate(profile, workers: int, log=print, eval_seconds: float = 3.0) -> Ca
                        time.perf_counter() - started, notes)  # fmt: skip
 
 
-def _route_metres(route_set: str, routes: list[str] | None) -> float:
+def route_metres(route_set: str, routes: list[str] | None) -> float:
+    """Summed keypoint-polyline length of ``routes`` of ``route_set`` (None: all), metres."""
     from cogtf_bench.benchmarks.collect_bench import _keypoint_length
     from cogtf_bench.planning.route_files import load_route_set
 
@@ -187,7 +188,7 @@ def simulated_seconds(profile, learned: list[str]) -> tuple[float, float]:
 
         for route in load_route_set(spec.route_set):
             if spec.routes is None or route.id in spec.routes:
-                seconds = _route_metres(spec.route_set, [route.id]) / EXPERT_MEAN_SPEED
+                seconds = route_metres(spec.route_set, [route.id]) / EXPERT_MEAN_SPEED
                 per_route.append(min(seconds, spec.max_seconds or math.inf))
         total = sum(per_route) * spec.repetitions
         rows = [a for a in agents if a in learned]
