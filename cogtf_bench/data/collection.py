@@ -21,7 +21,7 @@ import time
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, Literal
 
 import cv2
 import numpy as np
@@ -43,7 +43,7 @@ from cogtf_bench.execution.interrupts import keep_on_interrupt
 from cogtf_bench.execution.progress import eta
 from cogtf_bench.execution.workers import release_worker_resource, worker_resource
 from cogtf_bench.geometry import point_to_ego
-from cogtf_bench.planning.route_files import load_route_set
+from cogtf_bench.planning.route_files import RouteDefinition, load_route_set
 from cogtf_bench.resources import envs_dir
 
 COLLECTION_FILE = "collection.yaml"
@@ -52,13 +52,17 @@ EVALUATION_TOWN = "Town05"
 
 @dataclass(frozen=True)
 class RouteSetSelection:
-    """Which routes of one route set a profile drives. ``routes``: how many, from the start of the
-    file (None: all)."""
+    """Which routes of one route set a profile drives. ``routes``: how many (None: all).
+    ``order``: which ones: ``file`` the first ``routes`` of the file; ``signalised`` the
+    ``routes`` that pass the most signalised junctions (crossings of a junction with a traffic
+    light on the route's approach, :func:`signalised_crossings`), ties in file order; either way
+    they are driven in file order."""
 
     town: str
     route_set: str
     routes: int | None = None
     split: str = "train"  # "train" or "val"
+    order: Literal["file", "signalised"] = "file"
 
 
 @dataclass(frozen=True)
@@ -75,6 +79,9 @@ class CollectionProfile:
     seconds_per_metre: the route timeout while collecting (the leaderboard's 0.8 s/m + 5 s ends
     tiny routes that start at a red light before the expert has crossed the junction; data runs
     are not scored, so they get more time).
+    light_offsets: the environment's ``light_offsets`` (``program``: the nets' programs from time
+    0, as before; ``seeded``: each junction's phase offset drawn from the run's seed,
+    cogtf_bench/environments/config.py).
     """
 
     route_sets: list[RouteSetSelection]
@@ -88,6 +95,7 @@ class CollectionProfile:
     raw_points: bool = False
     traffic: dict[str, Any] = field(default_factory=dict)
     seconds_per_metre: float = 2.5
+    light_offsets: Literal["program", "seeded"] = "program"
 
     def validate(self) -> None:
         if not self.route_sets:
@@ -132,9 +140,7 @@ def plan_jobs(profile: CollectionProfile, root: Path) -> list[CollectionJob]:
         weather_preset(name)  # fails early, naming a bad weather
     jobs = []
     for selection in profile.route_sets:
-        routes = load_route_set(selection.route_set)
-        routes = routes if selection.routes is None else routes[: selection.routes]
-        for route_number, route in enumerate(routes):
+        for route_number, route in enumerate(selected_routes(selection)):
             for k in range(profile.weathers_per_route):
                 weather = profile.weathers[
                     (route_number * profile.weathers_per_route + k) % len(profile.weathers)
@@ -143,6 +149,29 @@ def plan_jobs(profile: CollectionProfile, root: Path) -> list[CollectionJob]:
                     key = RunKey(selection.town, selection.route_set, route.id, weather, seed)
                     jobs.append(CollectionJob(key, selection.split, str(root), profile))
     return jobs
+
+
+def selected_routes(selection: RouteSetSelection) -> list[RouteDefinition]:
+    """The routes of ``selection`` (its ``routes`` and ``order``), in file order."""
+    routes = load_route_set(selection.route_set)
+    count = len(routes) if selection.routes is None else selection.routes
+    if selection.order == "file":
+        return routes[:count]
+    from cogtf_bench.environments.config import make_env_config
+    from cogtf_bench.planning.dense_route import plan_route
+    from cogtf_bench.world.road_network import RoadNetwork
+
+    network = RoadNetwork.load(make_env_config(None, {"route_set": selection.route_set}).net_path)
+    crossings = [signalised_crossings(network, plan_route(network, r.keypoints)) for r in routes]
+    ranked = sorted(range(len(routes)), key=lambda k: (-crossings[k], k))[:count]
+    return [routes[k] for k in sorted(ranked)]
+
+
+def signalised_crossings(network, route) -> int:
+    """How many junction crossings of a dense route have a traffic light on their approach."""
+    from cogtf_bench.planning.route_generation import junction_crossings
+
+    return sum(crossing.signalised for crossing in junction_crossings(network, route))
 
 
 def _worker_env(town: str, route_set: str, profile: CollectionProfile):
@@ -155,9 +184,10 @@ def _worker_env(town: str, route_set: str, profile: CollectionProfile):
         "sensors": {"observations": []},
         "traffic": dict(profile.traffic),
         "criteria": {"seconds_per_metre": profile.seconds_per_metre},
+        "light_offsets": profile.light_offsets,
     }
-    return worker_resource(("collect", town, route_set), lambda: CogTFEnv(config=config),
-                           lambda env: env.close())  # fmt: skip
+    key = ("collect", town, route_set, profile.light_offsets)
+    return worker_resource(key, lambda: CogTFEnv(config=config), lambda env: env.close())
 
 
 class FrameRecorder(EpisodeHook):
@@ -239,6 +269,17 @@ MOVING_SPEED = 0.1  # m/s: at or above it a frame "moves" (the dataset's idle th
 APPROACH_RESET_M = 5.0  # m: the next light's distance jumps up by more than this (line passed)
 
 
+def red_visible(frame: Mapping[str, Any]) -> bool | None:
+    """Whether a recorded frame is red-visible: its label says ``stop`` (a red, yellow or
+    red-yellow light governs the route within 30 m), the governing head is in the camera image
+    (``traffic_light_in_view`` true) and the ego moves (speed >= :data:`MOVING_SPEED`). None for
+    data collected before ``traffic_light_in_view``."""
+    if "traffic_light_in_view" not in frame:
+        return None
+    return (frame["traffic_light_state"] == "stop" and frame["traffic_light_in_view"] is True
+            and frame["speed"] >= MOVING_SPEED)  # fmt: skip
+
+
 def light_counts(runs: Sequence[Sequence[Mapping[str, Any]]]) -> dict[str, int | None]:
     """Red/yellow approaches and red-visible frames of recorded runs (lists of measurements).
 
@@ -246,8 +287,7 @@ def light_counts(runs: Sequence[Sequence[Mapping[str, Any]]]) -> dict[str, int |
     (``traffic_light_distance`` not null) whose distance does not jump up by more than
     :data:`APPROACH_RESET_M` (a jump: the ego passed a stop line and the next light governs); a
     red/yellow approach is one with at least one ``stop`` frame (red, yellow or red-yellow on
-    the route's link). A red-visible frame says ``stop``, shows the governing head
-    (``traffic_light_in_view`` true) and moves (speed >= :data:`MOVING_SPEED`). Returns
+    the route's link). Red-visible frames: :func:`red_visible`. Returns
     ``{"frames", "approaches", "red_approaches", "red_visible_frames"}``; the last is None for
     data collected before ``traffic_light_in_view``.
     """
@@ -267,11 +307,8 @@ def light_counts(runs: Sequence[Sequence[Mapping[str, Any]]]) -> dict[str, int |
             counts["approaches"] += new
             red = red or (distance is not None and stop)
             previous = distance
-            if "traffic_light_in_view" not in frame:
-                visible = None
-            elif visible is not None:
-                moving = frame["speed"] >= MOVING_SPEED
-                visible += stop and frame["traffic_light_in_view"] is True and moving
+            seen = red_visible(frame)
+            visible = None if seen is None or visible is None else visible + seen
         counts["red_approaches"] += red
         counts["frames"] += len(records)
     return {**counts, "red_visible_frames": visible}

@@ -39,7 +39,7 @@ import torch
 from torch.utils.data import Dataset, default_collate
 
 from cogtf_bench.atomic_files import write_stream_atomic
-from cogtf_bench.data.collection import frame_targets, read_measurements
+from cogtf_bench.data.collection import frame_targets, read_measurements, red_visible
 from cogtf_bench.data.format import MANIFEST, DatasetError, read_manifest
 from cogtf_bench.labels import TL_STATES
 
@@ -55,6 +55,9 @@ class _Sample:
 
 
 IDLE_SPEED = 0.1  # m/s: below it at a frame and over its horizon, the frame is idle
+# m/s²: a frame whose speed falls by at least this much per second over its waypoint horizon
+# (2 s at 2 Hz) decelerates (the expert braking for a light, a queue or a turn).
+DECELERATION = 1.0
 
 
 def _kept_frames(records: list[dict[str, Any]], keep_every: int) -> list[int]:
@@ -140,6 +143,20 @@ class DrivingDataset(Dataset):
 
     def __len__(self) -> int:
         return len(self.samples)
+
+    def frame_classes(self) -> tuple[np.ndarray, np.ndarray]:
+        """Per sample, two bool arrays: red-visible (:func:`~cogtf_bench.data.collection.red_visible`;
+        False in data collected before ``traffic_light_in_view``) and decelerating (the speed
+        falls by at least :data:`DECELERATION` m/s² over the sample's :data:`HORIZON` frames)."""
+        red = np.zeros(len(self.samples), dtype=bool)
+        slowing = np.zeros(len(self.samples), dtype=bool)
+        for k, sample in enumerate(self.samples):
+            records = self.measurements[sample.run]
+            now, later = records[sample.frame], records[sample.frame + HORIZON]
+            red[k] = red_visible(now) is True
+            seconds = max(later["time"] - now["time"], 1e-6)
+            slowing[k] = now["speed"] - later["speed"] >= DECELERATION * seconds
+        return red, slowing
 
     def decode_key(self) -> str:
         """A name for this split as decoded: the manifest's sha256 (as read when the dataset

@@ -51,6 +51,11 @@ class EnvConfig:
     sumo_args: extra SUMO command-line arguments.
     towns_dir: folder holding the town folders instead of envs/ (None: envs/); the CARLA towns
         (cogtf_bench/environments/carla_towns.py) point it at their built cache folder.
+    light_offsets: ``program`` (default): every traffic light runs its net's program from time
+        0, so every run of a route meets its junctions at the same phases (give or take the
+        traffic); ``seeded``: after the warm-up each junction jumps to where its program is
+        an offset later, the offset drawn from the episode's world seed per junction, uniform
+        over its cycle (cogtf_bench/world/light_phases.py; the CARLA towns always do this).
     """
 
     town: str = "Town05"
@@ -67,6 +72,7 @@ class EnvConfig:
     route_order: Literal["sequential", "random"] = "sequential"
     sumo_args: list[str] = field(default_factory=list)
     towns_dir: str | None = None
+    light_offsets: Literal["program", "seeded"] = "program"
 
     def validate(self) -> None:
         validate_timing(self.step_length, self.warmup, self.context_radius)

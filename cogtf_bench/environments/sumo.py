@@ -50,6 +50,7 @@ from cogtf_bench.sensors.scene import StaticScene
 from cogtf_bench.world.actors import ActorSnapshot, SimulationError
 from cogtf_bench.world.body import SumoEgoBody
 from cogtf_bench.world.layout import StaticLayout
+from cogtf_bench.world.light_phases import apply_program_offsets
 from cogtf_bench.world.road_network import RoadNetwork
 from cogtf_bench.world.scenarios import ScenarioPlayer, scenario_definitions
 from cogtf_bench.world.simulation import SumoSimulation
@@ -132,6 +133,8 @@ class CogTFEnv(RouteDrivingEnv):
                 self.sim.move_ego(start_x, start_y, start_yaw)
                 self.sim.step()
                 self.traffic.maintain((start_x, start_y))
+            if cfg.light_offsets == "seeded":  # after the warm-up, as the CARLA towns
+                apply_program_offsets(self.sim.api, seed, self.sim.time)
         except SimulationError:
             self.sim.close()
             raise

@@ -69,6 +69,15 @@ class TrainingConfig:
         where a light governs the route but none of its heads is in the camera image, the
         measurement ``traffic_light_in_view``; docs/conventions.md). Rows without a TL head
         ignore it.
+    sampler: driving models only: ``shuffle`` (default: each epoch a permutation of the
+        training split) or ``balanced`` (each epoch draws as many samples with replacement,
+        frame ``i`` with probability proportional to its weight: ``red_visible_weight`` for a
+        red-visible frame (a red/yellow governing head in view while the ego moves),
+        ``decelerating_weight`` for a frame whose speed falls by ≥ 1 m/s² over its 2 s horizon,
+        the larger of the two for a frame that is both, 1 otherwise; training/sampling.py). The
+        draw is seeded with the run's seed + epoch, so a run stays reproducible and resumes
+        exactly; validation is never resampled.
+    red_visible_weight, decelerating_weight: the ``balanced`` sampler's weights (>= 1).
     max_steps_per_epoch, max_val_batches: caps for smoke tests (0: the whole split).
     log_every: a progress line every this many optimiser steps.
     image_size: auxiliary networks only: input side, px (None: the recorded 256). Train it at
@@ -98,6 +107,9 @@ class TrainingConfig:
     keep_last: bool = True
     idle_keep_every: int = 1
     tl_label_frames: Literal["all", "head_in_view"] = "all"
+    sampler: Literal["shuffle", "balanced"] = "shuffle"
+    red_visible_weight: float = 5.0
+    decelerating_weight: float = 2.0
     max_steps_per_epoch: int = 0
     max_val_batches: int = 0
     log_every: int = 20
@@ -119,6 +131,9 @@ class TrainingConfig:
             raise ConfigError("weight_decay, grad_clip and detail_weight must be >= 0")
         if not 0 < self.step_gamma <= 1:
             raise ConfigError(f"step_gamma must be in (0, 1], got {self.step_gamma}")
+        for name in ("red_visible_weight", "decelerating_weight"):
+            if not getattr(self, name) >= 1:
+                raise ConfigError(f"{name} must be >= 1, got {getattr(self, name)}")
         if self.image_size is not None and (self.image_size < 32 or self.image_size % 32):
             raise ConfigError(f"image_size must be a multiple of 32, got {self.image_size}")
 

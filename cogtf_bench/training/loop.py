@@ -70,6 +70,7 @@ from cogtf_bench.training.checkpoint import (
     set_rng_states,
 )
 from cogtf_bench.training.config import TrainingConfig
+from cogtf_bench.training.sampling import BalancedSampler
 from cogtf_bench.training.sync_batchnorm import sync_batchnorm
 
 CHECKPOINT_FORMAT = "cogtf-checkpoint/1"
@@ -101,6 +102,8 @@ class Task:
     identity: stored in the checkpoint; a resumed run must match it (agent, profile, config).
     metadata: stored under the checkpoint's ``metadata``.
     select: the validation term (a key of ``terms``) that picks ``best.pt``, lower is better.
+    sample_weights: per training sample, the ``balanced`` sampler's weights (training/sampling.py);
+        None: each epoch shuffles the training split.
     """
 
     name: str
@@ -114,6 +117,7 @@ class Task:
     identity: dict[str, Any] = field(default_factory=dict)
     metadata: dict[str, Any] = field(default_factory=dict)
     select: str = "loss"
+    sample_weights: torch.Tensor | None = None
 
 
 @dataclass
@@ -190,12 +194,16 @@ def make_loader(
     epoch: int = 0,
     world: int = 1,
     rank: int = 0,
+    weights: torch.Tensor | None = None,
 ) -> DataLoader:
-    """One epoch's loader. The order depends on (seed, epoch) only, never on the global RNG."""
+    """One epoch's loader. The order depends on (seed, epoch) only, never on the global RNG;
+    ``weights`` (with ``shuffle``): a weighted draw with replacement instead of a permutation."""
     # Training drops a ragged last batch: BatchNorm after global pooling fails on one sample.
     drop_last = shuffle and len(dataset) > config.batch_size
     sampler = None
-    if world > 1 or shuffle:
+    if shuffle and weights is not None:
+        sampler = BalancedSampler(weights, seed, epoch, world, rank)
+    elif world > 1 or shuffle:
         # One sampler for one process and for N: rank r takes every N-th index of the same
         # permutation (torch.randperm with seed + epoch), so N processes at batch B train on the
         # batches one process at batch N x B trains on (the DDP test compares them).
@@ -483,7 +491,8 @@ def _train_epoch(run: _Run, epoch: int) -> tuple[dict[str, torch.Tensor], int, f
     """One epoch's optimiser steps: (summed loss terms × samples, samples, seconds)."""
     task, config = run.task, run.config
     loader = make_loader(task.train_set, config, task.collate, run.device, shuffle=True,
-                         seed=run.seed, epoch=epoch, world=run.world, rank=run.rank)  # fmt: skip
+                         seed=run.seed, epoch=epoch, world=run.world, rank=run.rank,
+                         weights=task.sample_weights)  # fmt: skip
     n_steps = len(loader)
     if config.max_steps_per_epoch:
         n_steps = min(n_steps, config.max_steps_per_epoch)

@@ -41,6 +41,7 @@ from cogtf_bench.models.registry import model_row_name as _row_name
 from cogtf_bench.training.checkpoint import dataset_fingerprint, seed_everything
 from cogtf_bench.training.config import TrainingConfig, load_training_config
 from cogtf_bench.training.loop import Meter, Task, TrainResult, fit, resolve_device
+from cogtf_bench.training.sampling import balanced_weights
 
 if TYPE_CHECKING:
     from typing import Unpack
@@ -230,6 +231,8 @@ def train(
     model = _build(model_config, config, image_init)
     task = _task(agent, agent_name, profile, model, model_config, config, aux_used,
                  (train_set, val_set), data_root)  # fmt: skip
+    if config.sampler == "balanced":
+        task.sample_weights = _balanced_weights(data_root, config, len(train_set), log, agent_name)
     log(f"[{agent_name}] {task.metadata['row']} ({profile}): {len(train_set)} train / "
         f"{len(val_set)} val frames, batch {config.batch_size}, {config.epochs} epoch(s), "
         f"{sum(p.numel() for p in model.parameters() if p.requires_grad):,} trainable parameters, "
@@ -275,6 +278,23 @@ def _dataset(data_root, split: str, model_config, config: TrainingConfig) -> Dat
     data = decoded_dataset(whole, **decode)
     keys = tuple(DrivingDataset(data_root, split, **options)[0])
     return KeySubset(data, keys)
+
+
+def _balanced_weights(data_root, config: TrainingConfig, samples: int, log, name: str):
+    """The ``balanced`` sampler's weights of the training split (its frames in the order every
+    view of the split has: a decoded copy keeps the DrivingDataset's order)."""
+    frames = DrivingDataset(data_root, "train", with_semantic=False, with_lidar=False,
+                            idle_keep_every=config.idle_keep_every)  # fmt: skip
+    if len(frames) != samples:  # a decoded copy of another selection: would mis-weight silently
+        raise ConfigError(f"{data_root}: {len(frames)} weighted frames for {samples} samples")
+    weights = balanced_weights(frames, config)
+    red, slowing = frames.frame_classes()
+    share = float(weights[torch.from_numpy(red)].sum() / weights.sum())
+    log(f"[{name}] balanced sampler: {int(red.sum())} red-visible frames (x"
+        f"{config.red_visible_weight:g}), {int((slowing & ~red).sum())} other decelerating (x"
+        f"{config.decelerating_weight:g}) of {samples}; red-visible share of the draws "
+        f"{share:.1%} (uniform: {red.mean():.1%})")  # fmt: skip
+    return weights
 
 
 def _build(model_config, config: TrainingConfig, image_init) -> nn.Module:

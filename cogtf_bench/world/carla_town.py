@@ -37,6 +37,7 @@ from cogtf_bench.atomic_files import write_json_atomic
 from cogtf_bench.world.carla_assets import carla_data_dir, carla_net_path
 from cogtf_bench.world.carla_lights import GREEN_S, RED_S, YELLOW_S, JunctionCycle, junction_cycles
 from cogtf_bench.world.layout import build_layout
+from cogtf_bench.world.light_phases import program_phase_at
 from cogtf_bench.world.sumo_install import sumo_binary, sumo_subprocess_env
 from cogtf_bench.world.town_spec import LayoutSpec, TownSpec, TrafficSpec
 
@@ -202,15 +203,8 @@ def load_controllers(town_dir: Path) -> dict[str, int]:
 
 def phase_at(cycle: JunctionCycle, time: float) -> tuple[int, float]:
     """(SUMO phase index, seconds left in it) of :func:`carla_tls_program`'s phases at ``time``."""
-    import math
-
-    phase = math.fmod(time + cycle.offset, cycle.period)
-    phase += cycle.period if phase < 0 else 0.0
-    running = min(int(phase // cycle.stage_period), cycle.controllers - 1)
-    within = phase - running * cycle.stage_period
-    ends = (cycle.green, cycle.green + cycle.yellow, cycle.stage_period)
-    stage = next((k for k, end in enumerate(ends) if within < end), 2)
-    return 3 * running + stage, max(ends[stage] - within, 1e-3)
+    durations = (cycle.green, cycle.yellow, cycle.red) * cycle.controllers
+    return program_phase_at(durations, time + cycle.offset)
 
 
 def apply_seeded_offsets(api, controllers: dict[str, int], seed: int, time: float) -> None:

@@ -1,0 +1,55 @@
+"""Where a cyclic traffic-light program is at a given time, and seeded per-junction offsets.
+
+A SUMO static program cycles through its phases (durations in seconds) from time 0 unless the
+net gives an offset; the stand-in towns' nets give none, so every route run on a route meets its
+junctions at the same phases. :func:`apply_program_offsets` puts each traffic light of a running
+simulation where its program is ``offset`` seconds later, the offset drawn per (seed, junction)
+by :func:`cogtf_bench.world.carla_lights.junction_offset` (uniform over the program's cycle), the
+same draw the CARLA towns' light cycle uses.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from typing import Any
+
+from cogtf_bench.world.carla_lights import junction_offset
+
+
+def program_phase_at(durations: Sequence[float], time: float) -> tuple[int, float]:
+    """(phase index, seconds left in it) of a program cycling through phases of ``durations`` (s)
+    at ``time`` s after the start of its first phase (any real time: the cycle repeats)."""
+    period = sum(durations)
+    if period <= 0:
+        raise ValueError(f"a program needs a cycle longer than 0 s, got durations {durations}")
+    phase = math.fmod(time, period)
+    phase += period if phase < 0 else 0.0
+    end = 0.0
+    for index, duration in enumerate(durations):
+        end += duration
+        if phase < end:
+            return index, max(end - phase, 1e-3)
+    return len(durations) - 1, 1e-3  # rounding at the very end of the cycle
+
+
+def apply_program_offsets(api: Any, seed: int, time: float) -> dict[str, float]:
+    """Put every traffic light of a running SUMO (``api``: libsumo or a TraCI connection) at the
+    phase its current program has ``offset`` s after sim ``time`` (s), each junction's offset
+    drawn from ``seed``; returns ``{tls id: offset}`` (s). Programs of one phase are left."""
+    offsets = {}
+    for tls_id in api.trafficlight.getIDList():
+        program = api.trafficlight.getProgram(tls_id)
+        logic = next(
+            logic
+            for logic in api.trafficlight.getAllProgramLogics(tls_id)
+            if logic.programID == program
+        )
+        durations = [phase.duration for phase in logic.phases]
+        if len(durations) < 2:
+            continue
+        offsets[tls_id] = junction_offset(seed, tls_id, sum(durations))
+        index, left = program_phase_at(durations, time + offsets[tls_id])
+        api.trafficlight.setPhase(tls_id, index)
+        api.trafficlight.setPhaseDuration(tls_id, left)
+    return offsets
