@@ -108,7 +108,7 @@ class TrainingConfig:
     idle_keep_every: int = 1
     tl_label_frames: Literal["all", "head_in_view"] = "all"
     sampler: Literal["shuffle", "balanced"] = "shuffle"
-    red_visible_weight: float = 5.0
+    red_visible_weight: float = 6.0
     decelerating_weight: float = 2.0
     max_steps_per_epoch: int = 0
     max_val_batches: int = 0
