@@ -70,11 +70,14 @@ paper-smoke:  # the paper profile's recording (256 px, steer noise) on three rou
   noise_duration: 1.0
   traffic: {vehicles: 10, pedestrians: 5}
 
-quick-lights:  # quick's route counts, weathers and budget, weighted towards the lights (issue 21):
-  # of every training route set the routes passing the most signalised junctions instead of the
-  # first ones, and each junction's light phase offset drawn from the run's seed (the stand-in
-  # nets start every program at time 0). Measured against quick in docs/benchmarks.md, "Data
-  # where lights matter (issue 21 item 3)". Town05 (validation) keeps quick's routes.
+quick-lights:  # ≈ quick's 17k frames, weighted towards the lights (issue 21 item 3): of every
+  # training route set the routes passing the most signalised junctions instead of the first
+  # ones, and each junction's light phase offset drawn from the run's seed (the stand-in nets
+  # start every program at time 0). Such routes wait at more reds: measured at quick's route
+  # counts they record ≈ 1.8x quick's frames (short routes ≈ 260 frames against quick's 122),
+  # so 6 short routes a town instead of 16 (an estimate: ≈ 4.9k tiny + 11k short + 0.6k val
+  # frames; not collected in full). Town05 (validation) keeps quick's routes. Measured against
+  # quick in docs/benchmarks.md, "Data where lights matter (issue 21 item 3)".
   route_sets:
     - {town: Town01, route_set: town01_tiny, routes: 10, order: signalised}
     - {town: Town02, route_set: town02_tiny, routes: 10, order: signalised}
@@ -83,13 +86,13 @@ quick-lights:  # quick's route counts, weathers and budget, weighted towards the
     - {town: Town06, route_set: town06_tiny, routes: 10, order: signalised}
     - {town: Town07, route_set: town07_tiny, routes: 10, order: signalised}
     - {town: Town10, route_set: town10_tiny, routes: 10, order: signalised}
-    - {town: Town01, route_set: town01_short, routes: 16, order: signalised}
-    - {town: Town02, route_set: town02_short, routes: 16, order: signalised}
-    - {town: Town03, route_set: town03_short, routes: 16, order: signalised}
-    - {town: Town04, route_set: town04_short, routes: 16, order: signalised}
-    - {town: Town06, route_set: town06_short, routes: 16, order: signalised}
-    - {town: Town07, route_set: town07_short, routes: 16, order: signalised}
-    - {town: Town10, route_set: town10_short, routes: 16, order: signalised}
+    - {town: Town01, route_set: town01_short, routes: 6, order: signalised}
+    - {town: Town02, route_set: town02_short, routes: 6, order: signalised}
+    - {town: Town03, route_set: town03_short, routes: 6, order: signalised}
+    - {town: Town04, route_set: town04_short, routes: 6, order: signalised}
+    - {town: Town06, route_set: town06_short, routes: 6, order: signalised}
+    - {town: Town07, route_set: town07_short, routes: 6, order: signalised}
+    - {town: Town10, route_set: town10_short, routes: 6, order: signalised}
     - {town: Town05, route_set: town05_short, routes: 8, split: val}
   weathers: [ClearNoon, CloudySunset, WetNoon, HardRainNoon]
   weathers_per_route: 1

@@ -127,7 +127,7 @@ def _town01_net():
     return make_env_config(None, {"route_set": "town01_tiny"}).net_path
 
 
-def test_quick_plans_the_same_jobs_and_quick_lights_the_same_budget():
+def test_quick_plans_the_same_jobs_and_quick_lights_weights_the_lights():
     quick = load_collection_profile("quick")
     assert quick.light_offsets == "program"
     assert all(s.order == "file" for s in quick.route_sets)
@@ -137,9 +137,10 @@ def test_quick_plans_the_same_jobs_and_quick_lights_the_same_budget():
     assert [(j.key.route_set, j.key.route_id) for j in jobs] == expected
     lights = load_collection_profile("quick-lights")
     assert lights.light_offsets == "seeded"
-    assert len(plan_jobs(lights, root=None)) == len(jobs)
-    assert [(s.route_set, s.routes) for s in lights.route_sets] == [
-        (s.route_set, s.routes) for s in quick.route_sets
+    train = [s for s in lights.route_sets if s.split == "train"]
+    assert train and all(s.order == "signalised" for s in train)
+    assert [s for s in lights.route_sets if s.split == "val"] == [
+        s for s in quick.route_sets if s.split == "val"
     ]
 
 
