@@ -113,9 +113,7 @@ def test_signalised_order_picks_the_routes_through_the_most_lights():
     assert [r.id for r in first] == [r.id for r in routes[:10]]  # the default: the file's first
     picked = selected_routes(RouteSetSelection("Town01", "town01_tiny", 10, order="signalised"))
     assert len(picked) == 10 and sum(counts[r.id] for r in first) == 0
-    assert min(counts[r.id] for r in picked) >= max(
-        counts[r.id] for r in routes if r not in picked
-    )
+    assert min(counts[r.id] for r in picked) >= max(counts[r.id] for r in routes if r not in picked)
     assert sum(counts[r.id] for r in picked) >= 10
     ids = [r.id for r in routes]
     assert [ids.index(r.id) for r in picked] == sorted(ids.index(r.id) for r in picked)
