@@ -21,7 +21,7 @@ import time
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Literal
+from typing import TYPE_CHECKING, Any, Literal
 
 import cv2
 import numpy as np
@@ -45,6 +45,10 @@ from cogtf_bench.execution.workers import release_worker_resource, worker_resour
 from cogtf_bench.geometry import point_to_ego
 from cogtf_bench.planning.route_files import RouteDefinition, load_route_set
 from cogtf_bench.resources import envs_dir
+
+if TYPE_CHECKING:
+    from cogtf_bench.planning.dense_route import DenseRoute
+    from cogtf_bench.world.road_network import RoadNetwork
 
 COLLECTION_FILE = "collection.yaml"
 EVALUATION_TOWN = "Town05"
@@ -167,7 +171,7 @@ def selected_routes(selection: RouteSetSelection) -> list[RouteDefinition]:
     return [routes[k] for k in sorted(ranked)]
 
 
-def signalised_crossings(network, route) -> int:
+def signalised_crossings(network: RoadNetwork, route: DenseRoute) -> int:
     """How many junction crossings of a dense route have a traffic light on their approach."""
     from cogtf_bench.planning.route_generation import junction_crossings
 

@@ -73,7 +73,7 @@ class TrainingConfig:
         training split) or ``balanced`` (each epoch draws as many samples with replacement,
         frame ``i`` with probability proportional to its weight: ``red_visible_weight`` for a
         red-visible frame (a red/yellow governing head in view while the ego moves),
-        ``decelerating_weight`` for a frame whose speed falls by ≥ 1 m/s² over its 2 s horizon,
+        ``decelerating_weight`` for a frame whose speed falls at ≥ 1 m/s² over its 2 s horizon,
         the larger of the two for a frame that is both, 1 otherwise; training/sampling.py). The
         draw is seeded with the run's seed + epoch, so a run stays reproducible and resumes
         exactly; validation is never resampled.
