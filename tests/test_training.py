@@ -659,3 +659,39 @@ def test_tl_head_accuracy_is_the_argmax_against_the_stop_proceed_label():
     meter.update({"tl_logits": logits}, {"tl_state": torch.tensor([0, 1, 1])})
     meter.update({"tl_logits": torch.tensor([[0.0, 1.0]])}, {"tl_state": torch.tensor([1])})
     assert meter.compute() == {"tl_accuracy": 0.75, "tl_frames": 4}
+
+
+def test_self_supervised_encoder_learns_without_labels_and_reproduces(data_root, tmp_path):
+    """The masked-patch pre-training on the tiny collection with its semantic labels removed:
+    the validation loss falls, a rerun at the seed is bit-identical, another seed is not, and
+    the file initialises a row (its metadata names the objective)."""
+    import shutil
+
+    from cogtf_bench.training.pretrain import pretrain_image_encoder
+
+    unlabelled = tmp_path / "data"
+    shutil.copytree(data_root, unlabelled)
+    removed = [p for p in unlabelled.rglob("semantic") if p.is_dir()]
+    assert removed
+    for folder in removed:
+        shutil.rmtree(folder)
+    config = replace(TINY, epochs=3, max_steps_per_epoch=4, lr=1e-3)
+
+    def pretrain(out, seed=0):
+        path, result = pretrain_image_encoder(unlabelled, tmp_path / out, training_config=config,
+                                              device="cpu", seed=seed, objective="masked", **QUIET)  # fmt: skip
+        return torch.load(path, weights_only=True), result
+
+    first, result = pretrain("a")
+    losses = [row["val_loss"] for row in result.history]
+    assert len(losses) == 3 and losses[-1] < 0.9 * losses[0], losses
+    assert first["objective"] == "masked" and first["encoder"]["image_size"] == 128
+    again, _ = pretrain("b")
+    assert first["state_dict"].keys() == again["state_dict"].keys()
+    assert all(torch.equal(v, again["state_dict"][k]) for k, v in first["state_dict"].items())
+    other, _ = pretrain("c", seed=1)
+    assert not torch.equal(first["state_dict"]["conv1.weight"], other["state_dict"]["conv1.weight"])
+    run = train("transfuser", data_root, tmp_path / "tf", device="cpu", training_config=TINY,
+                image_init=tmp_path / "a" / "image_encoder.pt", **QUIET)  # fmt: skip
+    described = _state(run.last)["metadata"]["weights"]["image_encoder"]
+    assert described.startswith("self-supervised (masked-patch reconstruction, no labels)")

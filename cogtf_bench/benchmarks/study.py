@@ -69,7 +69,11 @@ class StudyProfile:
     ``transfer_agents``. seeds: training seeds per learned row (quick 1, paper 3): seed 0 trains
     into ``<runs>/<row>`` and writes the main results files, seed s ≥ 1 into
     ``<runs>/<row>__seed<s>`` and ``<results>/seeds/`` (the report's training-seed table,
-    cogtf_bench/report/seeds.py); the transfer sets use seed 0 only.
+    cogtf_bench/report/seeds.py); the transfer sets use seed 0 only. encoder_objective: what
+    the image encoder every row starts from is pre-trained on in stage 3 (training/pretrain.py):
+    ``semantic`` (the collection's semantic labels) or ``masked`` (self-supervised, the images
+    alone), into ``<runs>/aux/image_encoder`` or ``<runs>/aux/image_encoder_masked``; None: the
+    training settings' ``encoder`` ``objective`` (agents/shared/training.yaml: semantic).
     """
 
     collection: str
@@ -85,6 +89,7 @@ class StudyProfile:
     transfer: list[EvaluationSpec] = field(default_factory=list)
     transfer_agents: list[str] = field(default_factory=lambda: ["expert", "transfuser", "cogtf"])
     seeds: int = 1
+    encoder_objective: Literal["semantic", "masked"] | None = None
 
     def validate(self) -> None:
         if self.model_profile not in ("quick", "paper"):
@@ -233,7 +238,7 @@ def _stage_aux(profile, data: Path, runs: Path, results: Path) -> Path:
         3, _STAGES, "auxiliary networks (segmentation, traffic-light detector) and image encoder"
     )
     from cogtf_bench.training import train_aux
-    from cogtf_bench.training.pretrain import pretrain_image_encoder
+    from cogtf_bench.training.pretrain import encoder_dir_name, pretrain_image_encoder
 
     aux_dir = runs / "aux"
     (results / "aux_metrics").mkdir(parents=True, exist_ok=True)
@@ -246,14 +251,27 @@ def _stage_aux(profile, data: Path, runs: Path, results: Path) -> Path:
             write_text_atomic(
                 results / "aux_metrics" / f"{kind}.json", metrics.read_text(encoding="utf-8")
             )
+    objective = encoder_objective(profile)
     image_init, _ = pretrain_image_encoder(
         data,
-        aux_dir / "image_encoder",
+        aux_dir / encoder_dir_name(objective),
         profile=profile.model_profile,
         training_config=configs.get("encoder"),
+        objective=objective,
     )
-    stage.done()
+    stage.done(f"(image encoder: {objective})")
     return image_init
+
+
+def encoder_objective(profile: StudyProfile) -> str:
+    """The image encoder's pre-training objective: the profile's ``encoder_objective``, else
+    the ``objective`` of its training settings' ``encoder`` job."""
+    from cogtf_bench.training.config import load_training_config
+
+    if profile.encoder_objective is not None:
+        return profile.encoder_objective
+    config = training_configs(profile).get("encoder")
+    return (config or load_training_config(profile.model_profile, "encoder")).objective
 
 
 def _stage_train(profile, specs, data: Path, runs: Path, image_init) -> dict[tuple[str, int], str]:

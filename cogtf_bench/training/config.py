@@ -74,6 +74,10 @@ class TrainingConfig:
     image_size: auxiliary networks only: input side, px (None: the recorded 256). Train it at
         the ``image_size`` of the models that fuse it (quick: 128).
     detail_weight: SS only: weight of STDC's boundary (detail) loss.
+    objective: the image encoder's pre-training only (training/pretrain.py): ``semantic`` (the
+        collection's semantic labels, the study's default) or ``masked`` (self-supervised
+        masked-patch reconstruction of the same images, no labels: training/masked_pretrain.py).
+        Other jobs ignore it.
     """
 
     epochs: int = 1
@@ -103,6 +107,7 @@ class TrainingConfig:
     log_every: int = 20
     image_size: int | None = None
     detail_weight: float = 1.0
+    objective: Literal["semantic", "masked"] = "semantic"
 
     def validate(self) -> None:
         for name in ("epochs", "batch_size", "log_every", "step_epochs"):

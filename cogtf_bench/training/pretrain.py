@@ -34,6 +34,7 @@ from cogtf_bench.models.transfuser import SegmentationHead, normalize_imagenet
 from cogtf_bench.training.checkpoint import dataset_fingerprint, seed_everything
 from cogtf_bench.training.config import TrainingConfig, load_training_config
 from cogtf_bench.training.loop import Task, TrainResult, fit
+from cogtf_bench.training.masked_pretrain import MaskedReconstruction, masked_step
 
 ENCODER_FILE = "image_encoder.pt"
 
@@ -60,6 +61,21 @@ def encoder_spec(profile: str, row: str = "transfuser") -> dict[str, Any]:
             "image_size": config.image_size}  # fmt: skip
 
 
+OBJECTIVES = ("semantic", "masked")
+# How a file's weights were learned, for the run's metadata (a file without ``objective`` was
+# written before there was a choice: semantic).
+DESCRIPTIONS = {
+    "semantic": "pre-trained on collected semantic labels",
+    "masked": "self-supervised (masked-patch reconstruction, no labels) on collected images",
+}
+
+
+def encoder_dir_name(objective: str) -> str:
+    """The study's folder under ``<runs>/aux`` for ``objective`` (semantic: ``image_encoder``, as
+    before there was a choice, so its runs still resume)."""
+    return "image_encoder" if objective == "semantic" else f"image_encoder_{objective}"
+
+
 def pretrain_image_encoder(
     data_root: str | Path,
     out_dir: str | Path,
@@ -68,42 +84,68 @@ def pretrain_image_encoder(
     device: str = "auto",
     seed: int = 0,
     log: Callable[..., None] = print,
+    objective: str | None = None,
 ) -> tuple[Path, TrainResult]:
-    """Pre-train on the semantic labels; write ``<out_dir>/image_encoder.pt`` (resumes).
-    Settings: the ``encoder`` job of agents/shared/training.yaml unless ``training_config`` is given."""
+    """Pre-train the rows' image encoder; write ``<out_dir>/image_encoder.pt`` (resumes).
+    Settings: the ``encoder`` job of agents/shared/training.yaml unless ``training_config`` is
+    given; ``objective`` (semantic | masked; None: the settings' ``objective``) what it learns
+    from: the semantic labels, or the images alone (training/masked_pretrain.py)."""
     out_dir = Path(out_dir)
     spec = encoder_spec(profile)
     config = training_config or load_training_config(profile, "encoder")
+    objective = objective or config.objective
+    if objective not in OBJECTIVES:
+        raise ConfigError(
+            f"unknown encoder objective {objective!r}; choose {' or '.join(OBJECTIVES)}"
+        )
+    semantic = objective == "semantic"
 
     def dataset(split: str):
-        data = DrivingDataset(data_root, split, image_size=spec["image_size"], with_semantic=True,
-                              with_lidar=False)  # fmt: skip
+        data = DrivingDataset(data_root, split, image_size=spec["image_size"],
+                              with_semantic=semantic, with_lidar=False)  # fmt: skip
         return InMemoryDataset(data) if config.in_memory else data
 
     train_set, val_set = dataset("train"), dataset("val")
     seed_everything(seed)
-    model = EncoderSegmentation(spec["backbone"], spec["width_mult"])
-
-    def step(net: nn.Module, batch: dict[str, Any]):
-        logits = net(batch["rgb"].float())
-        loss = segmentation_loss(logits, batch["semantics"].long())
-        return {"logits": logits}, {"loss": loss}
-
-    task = Task("image-encoder", model, train_set, val_set, step, collate,
-                identity={"kind": "image_encoder", "profile": profile, "encoder": spec},
+    if semantic:
+        model: nn.Module = EncoderSegmentation(spec["backbone"], spec["width_mult"])
+        step, what = _semantic_step, "val CE"
+    else:
+        model, step, what = (
+            MaskedReconstruction(spec["backbone"], spec["width_mult"]),
+            masked_step,
+            "val masked L1",
+        )
+    identity = {"kind": "image_encoder", "profile": profile, "encoder": spec}
+    if not semantic:  # semantic runs keep the identity they had before the choice (resume)
+        identity["objective"] = objective
+    task = Task("image-encoder", model, train_set, val_set, step, collate, identity=identity,
                 metadata={"data": dataset_fingerprint(data_root, len(train_set), len(val_set))})  # fmt: skip
     result = fit(task, config, out_dir, device=device, seed=seed, log=log)
     best = torch.load(result.best, map_location="cpu", weights_only=False)
     model.load_state_dict(best["model"])
-    state = {k: v.detach().cpu().clone() for k, v in model.encoder.state_dict().items()}
-    payload = {"state_dict": state, "encoder": spec, "val_loss": best["val_loss"],
-               "source": f"semantic-label pre-training on {Path(data_root).resolve()}"}  # fmt: skip
+    path = _write_encoder(model.encoder, spec, best["val_loss"], objective, data_root, out_dir)
+    log(f"[image-encoder] {spec['backbone']} ×{spec['width_mult']} at {spec['image_size']} px, "
+        f"{objective}: {what} {best['val_loss']:.4f} → {path}")  # fmt: skip
+    return path, result
+
+
+def _semantic_step(net: nn.Module, batch: dict[str, Any]):
+    logits = net(batch["rgb"].float())
+    loss = segmentation_loss(logits, batch["semantics"].long())
+    return {"logits": logits}, {"loss": loss}
+
+
+def _write_encoder(encoder: nn.Module, spec: dict[str, Any], val_loss: float, objective: str,
+                   data_root: str | Path, out_dir: Path) -> Path:  # fmt: skip
+    """The file ``--image-init`` loads: the encoder's state dict (torchvision key names) and
+    how it was learned, written atomically."""
+    state = {k: v.detach().cpu().clone() for k, v in encoder.state_dict().items()}
+    payload = {"state_dict": state, "encoder": spec, "val_loss": val_loss, "objective": objective,
+               "source": f"{DESCRIPTIONS[objective]}: {Path(data_root).resolve()}"}  # fmt: skip
     buffer = io.BytesIO()
     torch.save(payload, buffer)
-    path = write_bytes_atomic(out_dir / ENCODER_FILE, buffer.getvalue())
-    log(f"[image-encoder] {spec['backbone']} ×{spec['width_mult']} at {spec['image_size']} px: "
-        f"val CE {best['val_loss']:.4f} → {path}")  # fmt: skip
-    return path, result
+    return write_bytes_atomic(out_dir / ENCODER_FILE, buffer.getvalue())
 
 
 def load_image_init(model: nn.Module, path: str | Path) -> str:
@@ -121,4 +163,6 @@ def load_image_init(model: nn.Module, path: str | Path) -> str:
             "(cogtf_bench.training.pretrain.pretrain_image_encoder at this profile)"
         ) from None
     digest = hashlib.sha256(path.read_bytes()).hexdigest()
-    return f"pre-trained on collected semantic labels: {path} (sha256 {digest[:16]})"
+    payload = torch.load(path, map_location="cpu", weights_only=True)
+    objective = payload.get("objective", "semantic") if isinstance(payload, dict) else "semantic"
+    return f"{DESCRIPTIONS.get(objective, objective)}: {path} (sha256 {digest[:16]})"
