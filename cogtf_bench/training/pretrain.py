@@ -3,11 +3,19 @@ data, then the shared initialisation of every row's image branch.
 
 The paper's image encoders start from ImageNet (torchvision's ResNet34), which cannot be
 downloaded here. Instead, :func:`pretrain_image_encoder` trains the rows' image encoder (the same
-ResNet depth and width as every row's ``image_encoder`` at that profile) with a light FPN
-segmentation head on the collection's semantic labels (19 Cityscapes classes; training towns
-only, Town05 validates), and saves the encoder's state dict with torchvision's key names. Every
-row — TransFuser, each Cognitive TransFuser variant, AIM, CILRS — then starts its image branch
-from that one file (``train(..., image_init=...)``, the study's stage 3), so no row is favoured.
+ResNet depth and width as every row's ``image_encoder`` at that profile) on the collection's
+camera images (training towns only, Town05 validates) and saves the encoder's state dict with
+torchvision's key names. Two objectives (the ``encoder`` job's ``objective``):
+
+- ``semantic`` (the default): a light FPN segmentation head on the collection's semantic labels
+  (19 Cityscapes classes). It helps the rows clearly (docs/benchmarks.md), but it hands the
+  baseline the very supervision the SS rows are meant to add (issue 21 item 6);
+- ``masked``: self-supervised masked-patch reconstruction of the same images, no labels
+  (training/masked_pretrain.py, where the choice of objective is argued).
+
+Every row — TransFuser, each Cognitive TransFuser variant, AIM, CILRS — then starts its image
+branch from that one file (``train(..., image_init=...)``, the study's stage 3), so no row is
+favoured; the file records its ``objective`` and the run's metadata names it.
 
 A row whose config names ``imagenet_weights`` (a local torchvision file) keeps those: the real
 ImageNet path stays as it was, and wins over the stand-in.
