@@ -308,7 +308,8 @@ def _cmd_train_aux(args: argparse.Namespace) -> int:
     out = Path(args.out) if args.out else Path("runs") / args.profile / "aux" / args.kind
     result = train_aux(args.kind, Path(args.data), out, profile=args.profile, device=args.device,
                        resume=not args.no_resume, epochs=args.epochs, seed=args.seed, workers=args.workers,
-                       batch_size=args.batch_size, training_config=args.training_config)  # fmt: skip
+                       batch_size=args.batch_size, training_config=args.training_config,
+                       overrides={"tl_input": args.tl_input} if args.tl_input else None)  # fmt: skip
     print(f"best checkpoint: {result.best}; metrics: {Path(result.out_dir) / 'metrics.json'}")
     return 0
 
@@ -345,6 +346,14 @@ def _cmd_collect(args: argparse.Namespace) -> int:
     profile = args.profile
     if args.profiles:  # a user's profiles file instead of envs/collection.yaml
         profile = load_collection_profile(args.profile, Path(args.profiles))
+    if args.tl_view:  # also record the TL view (sensors/tl_view.py), at that profile's size
+        from dataclasses import replace
+
+        from cogtf_bench.sensors.tl_view import TL_VIEW_SIZES
+
+        if isinstance(profile, str):
+            profile = load_collection_profile(profile)
+        profile = replace(profile, tl_view=TL_VIEW_SIZES[args.tl_view])
     collect(
         profile, Path(args.out), workers=args.workers, executor=args.executor, address=args.address
     )
@@ -509,6 +518,8 @@ def _args_train(p: argparse.ArgumentParser) -> None:
 def _args_train_aux(p: argparse.ArgumentParser) -> None:
     p.add_argument("kind", choices=["ss", "tl"])
     _add_training_arguments(p)
+    p.add_argument("--tl-input", choices=["image", "tl_view"],
+                   help="tl: train on the model image (default) or the collection's TL view")  # fmt: skip
 
 
 def _args_report(p: argparse.ArgumentParser) -> None:
@@ -530,6 +541,8 @@ def _args_collect(p: argparse.ArgumentParser) -> None:
     p.add_argument("--out", default="data/quick", help="dataset folder")
     p.add_argument("--workers", type=int, default=2, help="worker processes (one SUMO each)")
     p.add_argument("--profiles", help="a profiles YAML instead of envs/collection.yaml")
+    p.add_argument("--tl-view", choices=["quick", "paper"],
+                   help="also record the TL view at that profile's size (native 400 px / 426 px)")  # fmt: skip
     _add_executor_arguments(p)
 
 

@@ -27,7 +27,7 @@ import cv2
 import numpy as np
 
 from cogtf_bench.atomic_files import write_json_atomic
-from cogtf_bench.configuration import ConfigError, from_mapping, load_yaml
+from cogtf_bench.configuration import ConfigError, from_mapping, load_yaml, to_mapping
 from cogtf_bench.data.format import (
     MEASUREMENTS_FILE,
     RunKey,
@@ -45,6 +45,7 @@ from cogtf_bench.execution.workers import release_worker_resource, worker_resour
 from cogtf_bench.geometry import point_to_ego
 from cogtf_bench.planning.route_files import load_route_set
 from cogtf_bench.resources import envs_dir
+from cogtf_bench.sensors.tl_view import TLViewConfig
 
 COLLECTION_FILE = "collection.yaml"
 EVALUATION_TOWN = "Town05"
@@ -75,6 +76,10 @@ class CollectionProfile:
     seconds_per_metre: the route timeout while collecting (the leaderboard's 0.8 s/m + 5 s ends
     tiny routes that start at a red light before the expert has crossed the junction; data runs
     are not scored, so they get more time).
+    tl_view: also record the TL view (sensors/tl_view.py; ``{}`` native pixels, the quick
+        profile's, ``{width: 426}`` the paper's): ``tl_view/0000.png`` and the heads' boxes in
+        its pixels, ``tl_view_boxes`` (docs/data_format.md). None (the default): not recorded,
+        the data as before.
     """
 
     route_sets: list[RouteSetSelection]
@@ -88,6 +93,7 @@ class CollectionProfile:
     raw_points: bool = False
     traffic: dict[str, Any] = field(default_factory=dict)
     seconds_per_metre: float = 2.5
+    tl_view: TLViewConfig | None = None
 
     def validate(self) -> None:
         if not self.route_sets:
@@ -146,18 +152,22 @@ def plan_jobs(profile: CollectionProfile, root: Path) -> list[CollectionJob]:
 
 
 def _worker_env(town: str, route_set: str, profile: CollectionProfile):
-    """The worker's environment, kept between jobs of the same town and route set."""
+    """The worker's environment, kept between jobs of the same town, route set and TL view."""
     from cogtf_bench.environments.sumo import CogTFEnv
 
+    sensors: dict[str, Any] = {"observations": []}
+    key: tuple = ("collect", town, route_set)
+    if profile.tl_view is not None:
+        sensors["tl_view"] = to_mapping(profile.tl_view)
+        key += (profile.tl_view,)
     config = {
         "town": town,
         "route_set": route_set,
-        "sensors": {"observations": []},
+        "sensors": sensors,
         "traffic": dict(profile.traffic),
         "criteria": {"seconds_per_metre": profile.seconds_per_metre},
     }
-    return worker_resource(("collect", town, route_set), lambda: CogTFEnv(config=config),
-                           lambda env: env.close())  # fmt: skip
+    return worker_resource(key, lambda: CogTFEnv(config=config), lambda env: env.close())
 
 
 class FrameRecorder(EpisodeHook):
@@ -209,6 +219,8 @@ def collect_route(job: CollectionJob) -> dict[str, Any]:
         "wall_seconds": time.perf_counter() - wall,
         "render_seconds": recorder.seconds,
     }
+    if profile.tl_view is not None:  # the view's geometry (docs/conventions.md "The TL view")
+        run_info["tl_view"] = tl_view_record(env.sensors.tl_camera)
     finish_run(tmp, root, key, run_info)
     return {"folder": key.folder, "skipped": False, "frames": len(recorder.records),
             "status": record["status"], "wall_seconds": run_info["wall_seconds"]}  # fmt: skip
@@ -290,12 +302,21 @@ def light_summary(root: Path, manifest: Mapping[str, Any]) -> str:
             f"signalised approaches; red-visible moving frames: {seen}")  # fmt: skip
 
 
+def tl_view_record(camera) -> dict[str, Any]:
+    """What run.json says of the TL view: its size (px) and intrinsics ``K`` (3 × 3, the
+    camera's ``intrinsics()``: pixel centres at integer coordinates) — the frame it covers."""
+    return {"size": list(camera.shape), "K": camera.config.intrinsics().tolist(),
+            "window": list(camera.config.window), "frame": [camera.config.width, camera.config.height]}  # fmt: skip
+
+
 def _record_frame(
     env, run_dir: Path, index: int, info, observation, action, expert, key: RunKey, profile
 ) -> dict:
+    tl_view = profile.tl_view is not None
     sensors = env.render_sensors(
         ("rgb", "semantic", "lidar", "traffic_light_boxes")
         + (("lidar_points",) if profile.raw_points else ())
+        + (("tl_view", "tl_view_boxes") if tl_view else ())
     )
     name = f"{index:04d}"
     cv2.imwrite(
@@ -308,12 +329,16 @@ def _record_frame(
         np.savez_compressed(
             run_dir / "points" / f"{name}.npz", points=sensors["lidar_points"].astype(np.float32)
         )
+    if tl_view:
+        (run_dir / "tl_view").mkdir(exist_ok=True)
+        image = cv2.cvtColor(sensors["tl_view"], cv2.COLOR_RGB2BGR)
+        cv2.imwrite(str(run_dir / "tl_view" / f"{name}.png"), image)
     privileged = info["privileged"]
     ego = privileged["ego"]
     decision = expert.last_decision
     light = privileged["traffic_light"]
     target = observation["target_point"]
-    return {
+    record = {
         "frame": index,
         "time": info["time"],
         "x": ego["x"],
@@ -338,6 +363,9 @@ def _record_frame(
         ),
         "route_progress_m": privileged["route"]["progress_m"],
     }
+    if tl_view:
+        record["tl_view_boxes"] = sensors["tl_view_boxes"]
+    return record
 
 
 def collect(

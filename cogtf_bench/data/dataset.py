@@ -22,7 +22,10 @@ One sample per recorded frame that has four future frames in its run. A sample i
   batch such samples with :func:`collate`; and ``tl_view_state`` () int64 — the governing
   light's state where its head is in view within 30 m (``traffic_light_in_view`` true): 0
   stop (red / yellow), 1 proceed (green); -1 on every other frame (and in collections made
-  before the flag). The TL detector's per-frame state probe (training/aux_training.py).
+  before the flag). The TL detector's per-frame state probe (training/aux_training.py);
+- with ``with_tl_view``: ``tl_view`` (3, h, w) uint8 — the recorded TL view (sensors/tl_view.py,
+  never resized: its own pixels), and ``tl_boxes`` are then the heads' boxes in its pixels (the
+  recorded ``tl_view_boxes``). Needs data collected with the collection profile's ``tl_view``.
 """
 
 from __future__ import annotations
@@ -83,6 +86,8 @@ class DrivingDataset(Dataset):
         tl_classes: detector class names, matched against the recorded light states.
         with_tl_visibility: add ``tl_in_view`` (needs data collected with the measurement
             ``traffic_light_in_view``; older collections are refused with how to fix it).
+        with_tl_view: add ``tl_view`` and take ``tl_boxes`` in its pixels (needs data collected
+            with the TL view; others are refused with how to fix it).
         idle_keep_every: of the idle frames (speed below ``IDLE_SPEED`` at the frame and at its
             ``HORIZON`` future frames: all-zero waypoints), keep one in this many per run
             (1: every frame).
@@ -100,6 +105,7 @@ class DrivingDataset(Dataset):
         tl_classes: tuple[str, ...] = ("red", "yellow", "green"),
         idle_keep_every: int = 1,
         with_tl_visibility: bool = False,
+        with_tl_view: bool = False,
     ) -> None:
         if idle_keep_every < 1:
             raise DatasetError(f"idle_keep_every must be >= 1, got {idle_keep_every}")
@@ -115,6 +121,7 @@ class DrivingDataset(Dataset):
         self.tl_classes = tuple(tl_classes)
         self.idle_keep_every = idle_keep_every
         self.with_tl_visibility = with_tl_visibility
+        self.with_tl_view = with_tl_view
         self.runs: list[Path] = []
         self.measurements: list[list[dict[str, Any]]] = []
         self.samples: list[_Sample] = []
@@ -128,6 +135,11 @@ class DrivingDataset(Dataset):
                 raise DatasetError(
                     f"{run_dir} was collected without traffic_light_in_view (needed by "
                     "tl_label_frames: head_in_view); collect the data again with this version"
+                )
+            if with_tl_view and records and "tl_view_boxes" not in records[0]:
+                raise DatasetError(
+                    f"{run_dir} was collected without the TL view (needed by tl_input: tl_view); "
+                    "collect it again with the collection profile's tl_view set (e.g. {})"
                 )
             index = len(self.runs)
             self.runs.append(run_dir)
@@ -149,6 +161,8 @@ class DrivingDataset(Dataset):
                    self.with_lidar, self.with_tl_boxes, self.tl_classes, self.idle_keep_every)  # fmt: skip
         if self.with_tl_visibility:  # appended only when on: existing decoded files stay valid
             options += ("tl_visibility",)
+        if self.with_tl_view:
+            options += ("tl_view",)
         digest.update(repr(options).encode())
         return f"{self.split}-{digest.hexdigest()[:20]}"
 
@@ -207,10 +221,17 @@ class DrivingDataset(Dataset):
         if self.with_tl_visibility:
             supported = frame["traffic_light_in_view"] is not False
             out["tl_in_view"] = torch.tensor(float(supported), dtype=torch.float32)
+        if self.with_tl_view:
+            view = self._image(run_dir / "tl_view" / f"{name}.png", cv2.IMREAD_COLOR)
+            view = cv2.cvtColor(view, cv2.COLOR_BGR2RGB)
+            out["tl_view"] = torch.from_numpy(np.ascontiguousarray(view.transpose(2, 0, 1)))
         if self.with_tl_boxes:
-            scale = rgb.shape[0] / recorded_size
+            # Boxes in the pixels of the image the detector reads: the TL view's own, or the
+            # recorded crop's scaled to the (resized) model image.
+            scale = 1.0 if self.with_tl_view else rgb.shape[0] / recorded_size
+            key = "tl_view_boxes" if self.with_tl_view else "traffic_light_boxes"
             boxes, labels = [], []
-            for light in frame.get("traffic_light_boxes") or []:
+            for light in frame.get(key) or []:
                 if light["state"] in self.tl_classes:
                     boxes.append([float(v) * scale for v in light["box"]])
                     labels.append(self.tl_classes.index(light["state"]))

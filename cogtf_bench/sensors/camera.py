@@ -10,7 +10,8 @@ for a ``width`` × ``height`` image with horizontal field of view ``fov``::
 A point (X forward, Y left, Z up) in the camera frame (origin at the mount) lands at
 ``u = cx - fx·Y/X``, ``v = cy - fy·Z/X``; pixel (row r, col c) covers ``|u - c| ≤ ½, |v - r| ≤ ½``.
 The centre crop keeps columns ``(width - crop) // 2 …`` and rows ``(height - crop) // 2 …`` and is
-rendered directly (the rest of the frame is never computed).
+rendered directly (the rest of the frame is never computed); a ``window`` (column, row, width,
+height) renders any other rectangle of the frame the same way (the TL view, sensors/tl_view.py).
 
 How a frame is made (docs/sensors.md "How it is rendered"):
 
@@ -115,6 +116,9 @@ class CameraConfig:
     mount_z: float = 2.3  # above the ground
     pitch: float = 0.0  # deg; only a level camera (0) is supported
     crop: int | None = 256  # centre crop (square); None = the full frame
+    # (column, row, width, height) of the rendered rectangle in the full frame, px; overrides
+    # crop (None: the crop). The TL view's (sensors/tl_view.py).
+    window: tuple[int, int, int, int] | None = None
     max_distance: float = 120.0  # boxes farther than this are not drawn (fog/haze hides them)
     near: float = 0.15  # near clipping plane, m along the optical axis
     traffic_light_range: float = 60.0  # heads reported within this distance
@@ -129,6 +133,14 @@ class CameraConfig:
                 f"pitch {self.pitch} is not supported: the renderer draws a level camera "
                 "(docs/sensors.md); set it to 0"
             )
+        if self.window is not None:
+            col, row, w, h = self.window
+            inside = col >= 0 and row >= 0 and col + w <= self.width and row + h <= self.height
+            if not inside or w < 1 or h < 1:
+                raise ConfigError(
+                    f"camera window {self.window} (column, row, width, height) is not inside the "
+                    f"{self.width}×{self.height} frame; shrink it"
+                )
 
     @property
     def focal(self) -> float:
@@ -136,7 +148,9 @@ class CameraConfig:
 
     @property
     def offset(self) -> tuple[int, int]:
-        """(column, row) of the crop's top-left pixel in the full frame."""
+        """(column, row) of the crop's (or window's) top-left pixel in the full frame."""
+        if self.window is not None:
+            return self.window[0], self.window[1]
         if self.crop is None:
             return 0, 0
         return (self.width - self.crop) // 2, (self.height - self.crop) // 2
@@ -144,6 +158,8 @@ class CameraConfig:
     @property
     def size(self) -> tuple[int, int]:
         """(height, width) of the rendered image."""
+        if self.window is not None:
+            return self.window[3], self.window[2]
         if self.crop is None:
             return self.height, self.width
         return self.crop, self.crop

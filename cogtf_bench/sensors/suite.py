@@ -3,7 +3,8 @@
 ``SensorsConfig.observations`` are rendered every step into the observation (``rgb``,
 ``lidar``); ``labels`` go into ``info["privileged"]`` every step (``semantic``, ``depth``,
 ``traffic_light_boxes``); ``lidar_points`` puts the raw sweep into ``info["lidar_points"]``.
-Anything else is rendered only on request (:meth:`SensorSuite.render`, which data collection
+With ``tl_view`` set, ``tl_view`` (the TL view image, sensors/tl_view.py) and ``tl_view_boxes``
+(the heads' boxes in its pixels) can be asked for too. Anything else is rendered only on request (:meth:`SensorSuite.render`, which data collection
 calls on recorded ticks only), so sensors nobody reads cost nothing.
 """
 
@@ -19,6 +20,7 @@ from cogtf_bench.configuration import ConfigError
 from cogtf_bench.sensors.camera import Camera, CameraConfig
 from cogtf_bench.sensors.lidar import Lidar, LidarConfig
 from cogtf_bench.sensors.scene import StaticScene, dynamic_boxes
+from cogtf_bench.sensors.tl_view import TLViewConfig, tl_view_camera
 from cogtf_bench.sensors.weather import (
     EVALUATION_WEATHER,
     WEATHER_PRESETS,
@@ -34,9 +36,14 @@ from cogtf_bench.world.ego import EgoState
 # in sensor_spaces, its rendering in SensorSuite.render, and its CARLA icon in SENSOR_ICONS.
 SensorObservation = Literal["rgb", "lidar"]  # rendered into the observation every step
 LabelOutput = Literal["semantic", "depth", "traffic_light_boxes"]  # into info["privileged"]
+# Rendered on request only, where ``SensorsConfig.tl_view`` is set (data collection): the TL
+# view image (H, W, 3) uint8 and its heads' boxes (the ``traffic_light_boxes`` dicts, in its
+# pixels). Not an observation: no agent reads it yet.
+TLViewOutput = Literal["tl_view", "tl_view_boxes"]
 SENSOR_OBSERVATIONS: tuple[str, ...] = get_args(SensorObservation)
 LABEL_OUTPUTS: tuple[str, ...] = get_args(LabelOutput)
-SENSOR_OUTPUTS = (*SENSOR_OBSERVATIONS, *LABEL_OUTPUTS, "lidar_points")
+TL_VIEW_OUTPUTS: tuple[str, ...] = get_args(TLViewOutput)
+SENSOR_OUTPUTS = (*SENSOR_OBSERVATIONS, *LABEL_OUTPUTS, "lidar_points", *TL_VIEW_OUTPUTS)
 # Measurements every observation carries after the sensors (env_core.observation_space).
 MEASUREMENTS = ("speed", "target_point", "command")
 OBSERVATION_KEYS = (*SENSOR_OBSERVATIONS, *MEASUREMENTS)
@@ -68,6 +75,8 @@ class SensorsConfig:
         weather) or ``random`` (a training preset per episode, drawn with the env's seed);
         ``reset(options={"weather": name})`` overrides it for one episode.
     camera, lidar: the sensors' own parameters (mounts, resolution, crop, ray pattern).
+    tl_view: the TL view of the camera (sensors/tl_view.py; None, the default: no TL view, and
+        asking for ``tl_view`` / ``tl_view_boxes`` is an error).
     """
 
     observations: list[SensorObservation] = field(default_factory=lambda: list(SENSOR_OBSERVATIONS))
@@ -76,6 +85,7 @@ class SensorsConfig:
     weather: str = EVALUATION_WEATHER
     camera: CameraConfig = field(default_factory=CameraConfig)
     lidar: LidarConfig = field(default_factory=LidarConfig)
+    tl_view: TLViewConfig | None = None
 
     def validate(self) -> None:
         if self.weather != RANDOM_WEATHER and self.weather not in WEATHER_PRESETS:
@@ -84,6 +94,8 @@ class SensorsConfig:
             )
         if len(set(self.observations)) != len(self.observations):
             raise ConfigError(f"sensors.observations lists a sensor twice: {self.observations}")
+        if self.tl_view is not None:
+            tl_view_camera(self.camera, self.tl_view)  # raises where it does not fit the frame
 
     @property
     def per_step(self) -> tuple[str, ...]:
@@ -113,6 +125,7 @@ class SensorSuite:
         self.scene = scene
         self._camera: Camera | None = None
         self._lidar: Lidar | None = None
+        self._tl_camera: Camera | None = None
         self.tls_ids = sorted({head.tls_id for head in scene.heads})
         self.weather_name = config.weather
         self.weather: Weather = weather_preset(EVALUATION_WEATHER)
@@ -124,6 +137,19 @@ class SensorSuite:
         if self._camera is None:
             self._camera = Camera(self.config.camera, self.scene)
         return self._camera
+
+    @property
+    def tl_camera(self) -> Camera:
+        """The TL view's camera (``config.tl_view``; ValueError where it is None)."""
+        if self.config.tl_view is None:
+            raise ValueError(
+                "tl_view / tl_view_boxes need sensors.tl_view (e.g. {}: the native-resolution view)"
+            )
+        if self._tl_camera is None:
+            self._tl_camera = Camera(
+                tl_view_camera(self.config.camera, self.config.tl_view), self.scene
+            )
+        return self._tl_camera
 
     @property
     def lidar(self) -> Lidar:
@@ -143,6 +169,8 @@ class SensorSuite:
             self._camera.start_episode()
         if self._lidar is not None:
             self._lidar.start_episode()
+        if self._tl_camera is not None:
+            self._tl_camera.start_episode()
 
     def render(
         self, which: tuple[str, ...], step: int, ego: EgoState, actors: ActorSnapshot, tls_state
@@ -167,8 +195,10 @@ class SensorSuite:
             cache["dynamic"] = dynamic_boxes(actors)
         dynamic = cache["dynamic"]
         camera_outputs = {"rgb", "semantic", "depth", "traffic_light_boxes"}
-        if camera_outputs & set(missing):
+        lamps = None
+        if (camera_outputs | set(TL_VIEW_OUTPUTS)) & set(missing):
             lamps = self.scene.head_lamps({tls: tls_state(tls) for tls in self.tls_ids})
+        if camera_outputs & set(missing):
             frame = self.camera.render(
                 ego.x, ego.y, ego.yaw, dynamic, lamps, self.weather,
                 semantic=True, depth="depth" in missing or "depth" in cache,
@@ -178,6 +208,11 @@ class SensorSuite:
             )
             if frame.depth is not None:
                 cache["depth"] = frame.depth
+        if set(TL_VIEW_OUTPUTS) & set(missing):
+            view = self.tl_camera.render(
+                ego.x, ego.y, ego.yaw, dynamic, lamps, self.weather, semantic=False
+            )
+            cache.update(tl_view=view.rgb, tl_view_boxes=view.traffic_lights)
         if "lidar_points" in missing:
             cache["lidar_points"] = self.lidar.sweep(ego.x, ego.y, ego.yaw, dynamic, full=True)
         if "lidar" in missing:

@@ -16,7 +16,9 @@ variants fuse (then frozen), with the same loop, checkpoints and logs as `cogtf-
 Network sizes are the profile's (``STDC_SIZES`` / ``TL_SIZES``, the same as the ``ss_net`` /
 ``tl_net`` overrides of the model rows' quick profiles); the input side is
 ``<profile>.<kind>.image_size`` of agents/shared/training.yaml — the models' image_size, since the
-fused network sees the model's input.
+fused network sees the model's input. With ``tl_input: tl_view`` the detector trains on the
+recorded TL view instead (sensors/tl_view.py, its own pixels and boxes; issue 21 item 1), and its
+files say so (``input``: ``tl_view``, ``image_size`` null, ``tl_view_size`` [h, w]).
 
 Files in ``out_dir``: ``last.pt``, ``best.pt`` (fit's checkpoints), ``metrics.csv``,
 ``metrics.json`` (the best epoch's metrics plus frames/s; the report reads it) and
@@ -145,11 +147,17 @@ def class_names() -> tuple[str, ...]:
 
 @torch.inference_mode()
 def frames_per_second(
-    net: nn.Module, image_size: int, device: torch.device, warmup: int = 5, iters: int = 20
+    net: nn.Module,
+    image_size: int | tuple[int, int],
+    device: torch.device,
+    warmup: int = 5,
+    iters: int = 20,
 ) -> float:
-    """Batch-1 inference rate of ``net`` (eval mode), from the median time of ``iters`` calls."""
+    """Batch-1 inference rate of ``net`` (eval mode) on an ``image_size`` (side, or (h, w)) px
+    image, from the median time of ``iters`` calls."""
     net.eval()
-    image = torch.rand(1, 3, image_size, image_size, device=device) * 255.0
+    h, w = (image_size, image_size) if isinstance(image_size, int) else image_size
+    image = torch.rand(1, 3, h, w, device=device) * 255.0
     times = []
     for i in range(warmup + iters):
         start = time.perf_counter()
@@ -183,11 +191,17 @@ def train_aux(
     config, o = job_settings(kind, options)
     profile, device, seed, log = o["profile"], o["device"], o["seed"], o["log"]
     out_dir = Path(out_dir)
-    image_size = config.image_size or 256
+    tl_view = kind == "tl" and config.tl_input == "tl_view"
+    image_size = None if tl_view else config.image_size or 256
     net_config = (STDC_SIZES if kind == "ss" else TL_SIZES)[profile]
-    train_set, val_set = (_dataset(data_root, s, kind, image_size, net_config) for s in ("train", "val"))  # fmt: skip
+    train_set, val_set = (_dataset(data_root, s, kind, image_size, net_config, tl_view)
+                          for s in ("train", "val"))  # fmt: skip
     seed_everything(seed)
     net, step, meter = _network(kind, net_config, config)
+    identity = {"kind": kind, "profile": profile, "net_config": to_mapping(net_config),
+                "image_size": image_size}  # fmt: skip
+    if tl_view:  # only then: the default's identity (and its checkpoints) stay as they were
+        identity.update(input="tl_view", tl_view_size=list(train_set[0]["tl_view"].shape[1:]))
     task = Task(
         name=f"{kind}-net",
         model=net,
@@ -196,18 +210,14 @@ def train_aux(
         step=step,
         collate=collate,
         meter=meter,
-        identity={
-            "kind": kind,
-            "profile": profile,
-            "net_config": to_mapping(net_config),
-            "image_size": image_size,
-        },
+        identity=identity,
         metadata={
             "weights": "random init",
             "data": dataset_fingerprint(data_root, len(train_set), len(val_set)),
         },
     )
-    log(f"[{task.name}] {type(net).__name__} ({profile}, {image_size} px): {len(train_set)} "
+    size = f"TL view {identity['tl_view_size']}" if tl_view else image_size
+    log(f"[{task.name}] {type(net).__name__} ({profile}, {size} px): {len(train_set)} "
         f"train / {len(val_set)} val frames, batch {config.batch_size}, {config.epochs} epoch(s)")  # fmt: skip
     result = fit(task, config, out_dir, device=device, resume=o["resume"], seed=seed, log=log)
     if int(os.environ.get("RANK", "0")) != 0 or not result.best.is_file():
@@ -216,8 +226,11 @@ def train_aux(
     return result
 
 
-def _dataset(data_root, split: str, kind: str, image_size: int, net_config) -> DrivingDataset:
-    """One split with the targets ``kind`` trains on (semantics, or traffic-light boxes)."""
+def _dataset(
+    data_root, split: str, kind: str, image_size: int | None, net_config, tl_view: bool = False
+) -> DrivingDataset:
+    """One split with the targets ``kind`` trains on (semantics, or traffic-light boxes; with
+    ``tl_view`` the TL view and its boxes)."""
     return DrivingDataset(
         data_root,
         split,
@@ -226,6 +239,7 @@ def _dataset(data_root, split: str, kind: str, image_size: int, net_config) -> D
         with_lidar=False,
         with_tl_boxes=kind == "tl",
         tl_classes=getattr(net_config, "classes", ("red", "yellow", "green")),
+        with_tl_view=tl_view,
     )
 
 
@@ -246,9 +260,10 @@ def _network(kind: str, net_config, config: TrainingConfig):
         return net, step, meter
     net = TLDetector(net_config)
     classes = net_config.classes
+    image_key = "tl_view" if config.tl_input == "tl_view" else "rgb"
 
     def tl_step(model: nn.Module, batch: dict[str, Any]):
-        outputs = model(batch["rgb"].float())
+        outputs = model(batch[image_key].float())
         targets = encode_targets(
             batch["tl_boxes"], batch["tl_labels"], tuple(outputs["heatmap"].shape[-2:]),
             len(classes),
@@ -279,13 +294,15 @@ def _write_outputs(
     net.load_state_dict(best["model"])
     device_ = resolve_device(device)
     net.to(device_)
-    fps = frames_per_second(net, image_size, device_)
+    tl_view = task.identity.get("input") == "tl_view"
+    fps = frames_per_second(net, task.identity["tl_view_size"] if tl_view else image_size, device_)
     val = best["metadata"]["val"]
     metrics = {
         "kind": kind,
         "profile": profile,
         "network": type(net).__name__,
         "image_size": image_size,
+        **({"input": "tl_view", "tl_view_size": task.identity["tl_view_size"]} if tl_view else {}),
         "best_epoch": best["epoch"],
         "val_loss": val["loss"],
         **{k: v for k, v in val.items() if k != "loss"},
@@ -309,6 +326,11 @@ def _write_outputs(
             "state_dict": best["model"],
             "config": net_config,
             "image_size": image_size,
+            **(
+                {"input": "tl_view", "tl_view_size": task.identity["tl_view_size"]}
+                if tl_view
+                else {}
+            ),
             "metrics": metrics,
         },
     )

@@ -74,6 +74,11 @@ class TrainingConfig:
     image_size: auxiliary networks only: input side, px (None: the recorded 256). Train it at
         the ``image_size`` of the models that fuse it (quick: 128).
     detail_weight: SS only: weight of STDC's boundary (detail) loss.
+    tl_input: TL detector only: the image it trains on — ``image`` (the model's image at
+        ``image_size``, the default) or ``tl_view`` (the recorded TL view in its own pixels,
+        sensors/tl_view.py; needs a collection with ``tl_view``, and ``image_size`` is then not
+        used). A detector trained on the TL view is not fused into the TL-feature rows (they
+        read the model image).
     """
 
     epochs: int = 1
@@ -103,6 +108,7 @@ class TrainingConfig:
     log_every: int = 20
     image_size: int | None = None
     detail_weight: float = 1.0
+    tl_input: Literal["image", "tl_view"] = "image"
 
     def validate(self) -> None:
         for name in ("epochs", "batch_size", "log_every", "step_epochs"):

@@ -101,6 +101,12 @@ def resolve_aux_weights(
                 f"at profile {profile!r} needs {net_field} = {expected}; retrain it with "
                 f"`cogtf-bench train-aux {kind} --profile {profile} --out {path.parent}`"
             )
+        if isinstance(saved, dict) and saved.get("input") == "tl_view":
+            raise ConfigError(
+                f"{path} is a TL detector trained on the TL view (tl_input: tl_view), but {agent} "
+                "fuses the detector's features of the model image; retrain it with "
+                f"`cogtf-bench train-aux tl --profile {profile} --out {path.parent}` (tl_input: image)"
+            )
         config = replace(config, **{weights_field: str(path)})
         used[kind] = {
             "path": str(path.resolve()),
