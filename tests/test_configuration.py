@@ -149,7 +149,7 @@ def test_sensor_names_come_from_the_suite() -> None:
     assert agent_api.OBSERVATION_KEYS == ("rgb", "lidar", "speed", "target_point", "command")
     assert agent_api.OBSERVATION_KEYS is suite.OBSERVATION_KEYS
     assert suite.SENSOR_OUTPUTS == ("rgb", "lidar", "semantic", "depth", "traffic_light_boxes",
-                                    "lidar_points")  # fmt: skip
+                                    "lidar_points", "tl_view", "tl_view_boxes")  # fmt: skip
     space = observation_space(SensorsConfig())
     assert set(space.spaces) == set(suite.OBSERVATION_KEYS)
     only_lidar = from_mapping(SensorsConfig, {"observations": ["lidar"]}, where="sensors")
