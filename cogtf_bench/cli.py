@@ -161,6 +161,18 @@ def _bench_sensors(args: argparse.Namespace) -> int:
                         f"--steps {args.steps}", result.lines())  # fmt: skip
 
 
+def _bench_tl_view(args: argparse.Namespace) -> int:
+    """`bench tl-view`: the TL view's rendering and detector cost, heads' sizes (issue 21)."""
+    from cogtf_bench.benchmarks import tl_view_bench as bench
+
+    lines = bench.render_cost(args.preset, args.routes, args.steps, args.seed)
+    lines += bench.detector_cost(args.profile, iters=args.iters, threads=args.threads)
+    lines += bench.head_sizes() + bench.leave_distances()
+    return _print_bench(f"cogtf-bench bench tl-view --preset {args.preset} --routes {args.routes} "
+                        f"--steps {args.steps} --profile {args.profile} --threads {args.threads} "
+                        f"--iters {args.iters}", lines)  # fmt: skip
+
+
 def _bench_models(args: argparse.Namespace) -> int:
     """`bench models`: latency, FPS and training samples/s of every model row."""
     import torch
@@ -232,6 +244,7 @@ class Bench:
 BENCHES: tuple[Bench, ...] = (
     Bench("env", _bench_env),
     Bench("sensors", _bench_sensors),
+    Bench("tl-view", _bench_tl_view),
     Bench("collect", _bench_collect),
     Bench("models", _bench_models),
     Bench("evaluate", _bench_evaluate),

@@ -4,7 +4,7 @@ For every ``traffic_light`` head of a town's layout, the ego drives along the ce
 head's rightmost controlled lane towards the stop line (the lane's end); at each distance ``d``
 (m, ego's front bumper to the stop line) the head's centre (``x, y`` of the layout object at
 ``head_height``) is projected with the front camera (:meth:`cogtf_bench.sensors.camera.Camera.
-project`, the 256 px crop). The answer per head is the distance below which the head is out of
+project`, the 256 px crop, or another camera such as the TL view's). The answer per head is the distance below which the head is out of
 the crop (the smallest ``d`` such that it is inside for every ``d' ≥ d`` up to ``far``): a car
 waiting at the line (``d`` ≈ 0–2 m) sees its light only when that distance is below that.
 Pure geometry: occlusion by other objects is not considered.
@@ -37,13 +37,17 @@ def _pose_before_end(shape: np.ndarray, back: float) -> tuple[float, float, floa
 
 
 def head_leave_distances(
-    net_path: str | Path, layout_path: str | Path, far: float = 30.0, step: float = 0.1
+    net_path: str | Path,
+    layout_path: str | Path,
+    far: float = 30.0,
+    step: float = 0.1,
+    camera: CameraConfig | None = None,
 ) -> list[float]:
     """Per head (layout order): the distance (m) before the stop line at which it leaves the
-    crop (0.0 when it stays in view up to the line)."""
+    image of ``camera`` (default: the 256 px crop; 0.0 when it stays in view up to the line)."""
     network = RoadNetwork.load(net_path)
     objects = json.loads(Path(layout_path).read_text(encoding="utf-8"))["objects"]
-    camera = Camera(CameraConfig(), StaticScene.for_town(net_path, layout_path))
+    camera = Camera(camera or CameraConfig(), StaticScene.for_town(net_path, layout_path))
     h, w = camera.config.size
     half = EgoVehicleConfig().length / 2
     result = []

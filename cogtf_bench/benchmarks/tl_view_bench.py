@@ -1,0 +1,219 @@
+"""`cogtf-bench bench tl-view`: what the TL view (sensors/tl_view.py, issue 21 item 1) costs and
+what it shows.
+
+1. Rendering, per environment step: one environment (the pure-pursuit follower on ``preset``'s
+   routes, its traffic), each step rendering what a recorded frame renders — the camera's 256 px
+   crop with semantic labels and TL boxes, and the LiDAR BEV — and, timed apart on the same
+   inputs, the quick (400 × 160) and paper (426 × 170) TL views with their boxes (no semantic
+   labels, as the suite renders them). Ratios against the step without a TL view, same run.
+2. The detector per training sample: one optimiser step (forward, CenterNet loss, backward,
+   Adam) of the profile's detector on a batch of random images with one box each, on the model
+   image (quick 128 px, paper 256 px) and on the TL views; milliseconds per sample.
+3. A head's size in pixels at 10, 20 and 30 m (its box centre that far ahead, 3 m right, facing
+   the camera; Town05's heads, the median over those drawn): the box w × h the renderer reports
+   and the head's rendered pixels in the quick model image (the 256 px crop's, area-downsampled
+   to 128 px as the models read it), the 256 px crop, and both TL views.
+4. How far before the stop line each Town05 head leaves the crop and the TL view
+   (benchmarks/head_visibility.py, pure geometry).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+
+import cv2
+import numpy as np
+
+from cogtf_bench.benchmarks.env_bench import timed_drive
+from cogtf_bench.benchmarks.head_visibility import head_leave_distances, summary
+from cogtf_bench.environments.sumo import CogTFEnv
+from cogtf_bench.resources import envs_dir
+from cogtf_bench.sensors.camera import Camera, CameraConfig
+from cogtf_bench.sensors.scene import LAMP_RED, TRAFFIC_LIGHT, StaticScene, dynamic_boxes
+from cogtf_bench.sensors.tl_view import TL_VIEW_SIZES, tl_view_camera
+
+VIEWS = ("quick", "paper")
+
+
+def facing_pose(
+    camera: Camera, index: int, ahead: float, left: float
+) -> tuple[float, float, float]:
+    """The ego pose (x, y, yaw; world frame) whose camera sees head ``index``'s box centre
+    ``ahead`` m forward and ``left`` m to the left, looking against the head's facing."""
+    g = camera._head_box[index]
+    yaw = camera.scene.heads[index].yaw + math.pi
+    c, s = math.cos(yaw), math.sin(yaw)
+    cam_x, cam_y = g[0] - (c * ahead - s * left), g[1] - (s * ahead + c * left)
+    mount = camera.config.mount_x
+    return cam_x - c * mount, cam_y - s * mount, yaw
+
+
+CROP = "camera crop + semantic + TL boxes"
+RENDER_PARTS = (CROP, "lidar BEV", "TL view quick 400x160", "TL view paper 426x170")
+
+
+def render_cost(
+    preset: str = "Town05Short", routes: int = 1, steps: int = 200, seed: int = 0
+) -> list[str]:
+    """Part 1: ms per step of the environment, the recorded sensors and each TL view."""
+    env = CogTFEnv(preset, config={"sensors": {"observations": []}})
+    try:
+        timer = _RenderTimer(env)
+        total = sum(
+            timed_drive(env, route, seed, steps, timer.step) for route in env.route_ids[:routes]
+        )
+    finally:
+        env.close()
+    count = routes * steps
+    ms = {"env.step": 1000.0 * (total - sum(timer.seconds.values())) / count}
+    ms.update({k: 1000.0 * v / count for k, v in timer.seconds.items()})
+    base = ms["env.step"] + ms[CROP] + ms["lidar BEV"]
+    lines = [f"rendering, {preset}: {routes} route(s) x {steps} steps, traffic, one process "
+             "(ms per step)"]  # fmt: skip
+    lines += [f"  {name:36s} {value:7.2f}" for name, value in ms.items()]
+    for view, name in zip(VIEWS, RENDER_PARTS[2:], strict=True):
+        lines.append(f"  {view} TL view: step + recorded sensors with / without "
+                     f"{(base + ms[name]) / base:.3f}; TL view / camera crop {ms[name] / ms[CROP]:.2f}")  # fmt: skip
+    return lines
+
+
+class _RenderTimer:
+    """Renders, after each step, the recorded sensors and both TL views on the same inputs,
+    and PNG-encodes the three images as `collect` writes them; ``seconds`` per part."""
+
+    def __init__(self, env: CogTFEnv) -> None:
+        self.env, suite = env, env.sensors
+        self.views = [Camera(tl_view_camera(suite.config.camera, TL_VIEW_SIZES[v]), suite.scene)
+                      for v in VIEWS]  # fmt: skip
+        self.seconds = dict.fromkeys((*RENDER_PARTS, "PNG crop", "PNG quick", "PNG paper"), 0.0)
+        env.reset(options={"route": env.route_ids[0]})
+        pose = (env.ego.x, env.ego.y, env.ego.yaw, dynamic_boxes(env._actors))
+        for camera in (suite.camera, *self.views):  # kernels and weather tables, untimed
+            camera.render(*pose)
+        suite.lidar.histogram(*pose)
+
+    def step(self) -> None:
+        env, suite = self.env, self.env.sensors
+        t = [time.perf_counter()]
+        dynamic = dynamic_boxes(env._actors)
+        lamps = suite.scene.head_lamps({i: env.sim.traffic_light_state(i) for i in suite.tls_ids})
+        args = (env.ego.x, env.ego.y, env.ego.yaw, dynamic, lamps, suite.weather)
+        frames = [suite.camera.render(*args, semantic=True)]
+        t.append(time.perf_counter())
+        suite.lidar.histogram(env.ego.x, env.ego.y, env.ego.yaw, dynamic)
+        t.append(time.perf_counter())
+        for view in self.views:
+            frames.append(view.render(*args, semantic=False))
+            t.append(time.perf_counter())
+        for frame in frames:
+            cv2.imencode(".png", frame.rgb)
+            t.append(time.perf_counter())
+        for name, seconds in zip(self.seconds, np.diff(t), strict=True):
+            self.seconds[name] += float(seconds)
+
+
+def detector_cost(
+    profile: str = "quick", batch: int = 16, iters: int = 5, threads: int = 0
+) -> list[str]:
+    """Part 2: ms per training sample of the profile's detector on each input."""
+    import torch
+
+    from cogtf_bench.models.tl_detector import TL_SIZES, TLDetector, detection_loss, encode_targets
+
+    if threads:
+        torch.set_num_threads(threads)
+    model_side = 128 if profile == "quick" else 256
+    shapes = {f"model image {model_side} px": (model_side, model_side)}
+    shapes.update({f"TL view {v} {s[1]}x{s[0]}": s for v in VIEWS
+                   for s in [tl_view_camera(CameraConfig(), TL_VIEW_SIZES[v]).size]})  # fmt: skip
+    lines = [f"detector training step, {profile} size, batch {batch}, {torch.get_num_threads()} thread(s), "
+             f"median of {iters} (ms per sample)"]  # fmt: skip
+    base = None
+    for name, (h, w) in shapes.items():
+        torch.manual_seed(0)
+        net = TLDetector(TL_SIZES[profile]).train()
+        optimiser = torch.optim.Adam(net.parameters(), 1e-4)
+        images = torch.rand(batch, 3, h, w) * 255.0
+        boxes = [torch.tensor([[w * 0.6, h * 0.3, w * 0.6 + 4, h * 0.3 + 10]])] * batch
+        labels = [torch.tensor([0])] * batch
+        times = []
+        for _ in range(iters + 1):
+            start = time.perf_counter()
+            out = net(images)
+            targets = encode_targets(boxes, labels, tuple(out["heatmap"].shape[-2:]), 3)
+            loss = detection_loss(out, targets)
+            optimiser.zero_grad()
+            loss.backward()
+            optimiser.step()
+            times.append(time.perf_counter() - start)
+        per_sample = 1000.0 * float(np.median(times[1:])) / batch
+        base = base or per_sample
+        lines.append(f"  {name:28s} {per_sample:8.2f}  ({per_sample / base:.2f}x the model image)")
+    return lines
+
+
+def head_sizes(distances=(10.0, 20.0, 30.0), left: float = -3.0, town: str = "Town05") -> list[str]:
+    """Part 3: a head's box and rendered pixels at each distance, in each image."""
+    folder = envs_dir() / town
+    scene = StaticScene.for_town(folder / f"{town}.net.xml", folder / "layout.json")
+    crop = Camera(CameraConfig(), scene)
+    views = {v: Camera(tl_view_camera(CameraConfig(), TL_VIEW_SIZES[v]), scene) for v in VIEWS}
+    lamps = np.full(len(scene.heads), LAMP_RED, np.uint8)
+    lines = [f"head sizes, {town}: box centre d m ahead, {-left:.0f} m right, facing the camera; "
+             "median over heads drawn in every image: box w x h px (rendered head pixels)"]  # fmt: skip
+    for d in distances:
+        rows: dict[str, list[tuple[int, int, float]]] = {}
+        for head in scene.heads:
+            pose = facing_pose(crop, head.index, d, left)
+            seen = {}
+            frame = crop.render(*pose, lamps=lamps)
+            box = _box_of(frame, head.index)
+            if box is None:
+                continue
+            mask = np.zeros(frame.semantic.shape, np.float32)
+            x0, y0, x1, y1 = box
+            mask[y0 : y1 + 1, x0 : x1 + 1] = (
+                frame.semantic[y0 : y1 + 1, x0 : x1 + 1] == TRAFFIC_LIGHT
+            )
+            small = float(cv2.resize(mask, (128, 128), interpolation=cv2.INTER_AREA).sum())
+            seen["model image 128 px"] = ((x1 - x0 + 1) / 2, (y1 - y0 + 1) / 2, small)
+            seen["crop 256 px"] = (x1 - x0 + 1, y1 - y0 + 1, float(mask.sum()))
+            for v, camera in views.items():
+                f = camera.render(*pose, lamps=lamps)
+                b = _box_of(f, head.index)
+                if b is None:
+                    break
+                x0, y0, x1, y1 = b
+                pixels = float((f.semantic[y0 : y1 + 1, x0 : x1 + 1] == TRAFFIC_LIGHT).sum())
+                seen[f"TL view {v}"] = (x1 - x0 + 1, y1 - y0 + 1, pixels)
+            else:
+                for name, value in seen.items():
+                    rows.setdefault(name, []).append(value)
+        if not rows:
+            lines.append(f"  {d:4.0f} m: no head drawn in every image")
+            continue
+        cells = []
+        base = float(np.median([r[2] for r in rows["model image 128 px"]]))
+        for name, values in rows.items():
+            w, h, p = (float(np.median([r[k] for r in values])) for k in range(3))
+            cells.append(f"{name} {w:g}x{h:g} ({p:.1f} px, {p / max(base, 1e-9):.1f}x)")
+        lines.append(f"  {d:4.0f} m, {len(rows['crop 256 px'])} heads: " + "; ".join(cells))
+    return lines
+
+
+def _box_of(frame, index: int) -> list[int] | None:
+    boxes = [t["box"] for t in frame.traffic_lights if t["index"] == index]
+    return boxes[0] if boxes else None
+
+
+def leave_distances(town: str = "Town05") -> list[str]:
+    """Part 4: where the heads leave the crop and each TL view before their stop line."""
+    folder = envs_dir() / town
+    net, layout = folder / f"{town}.net.xml", folder / "layout.json"
+    lines = [f"leaving the image before the stop line, {town} (geometry only)"]
+    lines.append(f"  crop 256 px: {summary(head_leave_distances(net, layout))}")
+    for v in VIEWS:
+        camera = tl_view_camera(CameraConfig(), TL_VIEW_SIZES[v])
+        lines.append(f"  TL view {v}: {summary(head_leave_distances(net, layout, camera=camera))}")
+    return lines
