@@ -274,3 +274,19 @@ def test_the_detector_trains_on_the_tl_view(collections, tmp_path):
     config = load_model_config("early_fusion_tl", "quick")
     with pytest.raises(ConfigError, match="trained on the TL view"):
         resolve_aux_weights(config, "early_fusion_tl", tmp_path, on, "quick")
+
+
+def test_the_bench_measures_cost_and_sizes():
+    import re
+
+    from cogtf_bench.benchmarks import tl_view_bench as bench
+
+    lines = bench.render_cost(steps=5)
+    ratios = [float(m) for line in lines for m in re.findall(r"with / without (\d+\.\d+)", line)]
+    assert len(ratios) == 4 and all(r > 1.0 for r in ratios)  # wall and CPU, quick and paper
+    detector = bench.detector_cost(batch=2, iters=1)
+    assert len(detector) == 4 and "TL view quick 400x160" in detector[2]
+    (line,) = bench.head_sizes((20.0,))[1:]
+    pixels = {name: float(p) for name, p in re.findall(r"(model image 128 px|TL view quick) "
+                                                       r"\S+ \((\d+\.\d) px", line)}  # fmt: skip
+    assert pixels["TL view quick"] >= 3.0 * pixels["model image 128 px"] > 0

@@ -56,37 +56,44 @@ RENDER_PARTS = (CROP, "lidar BEV", "TL view quick 400x160", "TL view paper 426x1
 def render_cost(
     preset: str = "Town05Short", routes: int = 1, steps: int = 200, seed: int = 0
 ) -> list[str]:
-    """Part 1: ms per step of the environment, the recorded sensors and each TL view."""
+    """Part 1: ms per step (wall, and CPU of this thread: SUMO runs in it through libsumo, so
+    the CPU column holds where other processes share the cores) of the environment, the recorded
+    sensors and each TL view."""
     env = CogTFEnv(preset, config={"sensors": {"observations": []}})
     try:
         timer = _RenderTimer(env)
-        total = sum(
-            timed_drive(env, route, seed, steps, timer.step) for route in env.route_ids[:routes]
-        )
+        cpu = time.thread_time()
+        wall = sum(timed_drive(env, r, seed, steps, timer.step) for r in env.route_ids[:routes])
+        cpu = time.thread_time() - cpu  # resets included (a few ms a route)
     finally:
         env.close()
     count = routes * steps
-    ms = {"env.step": 1000.0 * (total - sum(timer.seconds.values())) / count}
-    ms.update({k: 1000.0 * v / count for k, v in timer.seconds.items()})
-    base = ms["env.step"] + ms[CROP] + ms["lidar BEV"]
+    ms = {"env.step": (wall - sum(timer.wall.values()), cpu - sum(timer.cpu.values()))}
+    ms.update({k: (timer.wall[k], timer.cpu[k]) for k in timer.wall})
+    ms = {k: (1000.0 * w / count, 1000.0 * c / count) for k, (w, c) in ms.items()}
     lines = [f"rendering, {preset}: {routes} route(s) x {steps} steps, traffic, one process "
-             "(ms per step)"]  # fmt: skip
-    lines += [f"  {name:36s} {value:7.2f}" for name, value in ms.items()]
-    for view, name in zip(VIEWS, RENDER_PARTS[2:], strict=True):
-        lines.append(f"  {view} TL view: step + recorded sensors with / without "
-                     f"{(base + ms[name]) / base:.3f}; TL view / camera crop {ms[name] / ms[CROP]:.2f}")  # fmt: skip
+             "(ms per step: wall, CPU)"]  # fmt: skip
+    lines += [f"  {name:36s} {w:7.2f} {c:7.2f}" for name, (w, c) in ms.items()]
+    for k, clock in enumerate(("wall", "CPU")):
+        base = ms["env.step"][k] + ms[CROP][k] + ms["lidar BEV"][k]
+        for view, name in zip(VIEWS, RENDER_PARTS[2:], strict=True):
+            lines.append(f"  {clock}, {view} TL view: step + recorded sensors with / without "
+                         f"{(base + ms[name][k]) / base:.3f}; TL view / camera crop "
+                         f"{ms[name][k] / ms[CROP][k]:.2f}")  # fmt: skip
     return lines
 
 
 class _RenderTimer:
     """Renders, after each step, the recorded sensors and both TL views on the same inputs,
-    and PNG-encodes the three images as `collect` writes them; ``seconds`` per part."""
+    and PNG-encodes the three images as `collect` writes them; ``wall`` and ``cpu`` (this
+    thread's) seconds per part."""
 
     def __init__(self, env: CogTFEnv) -> None:
         self.env, suite = env, env.sensors
         self.views = [Camera(tl_view_camera(suite.config.camera, TL_VIEW_SIZES[v]), suite.scene)
                       for v in VIEWS]  # fmt: skip
-        self.seconds = dict.fromkeys((*RENDER_PARTS, "PNG crop", "PNG quick", "PNG paper"), 0.0)
+        self.wall = dict.fromkeys((*RENDER_PARTS, "PNG crop", "PNG quick", "PNG paper"), 0.0)
+        self.cpu = dict.fromkeys(self.wall, 0.0)
         env.reset(options={"route": env.route_ids[0]})
         pose = (env.ego.x, env.ego.y, env.ego.yaw, dynamic_boxes(env._actors))
         for camera in (suite.camera, *self.views):  # kernels and weather tables, untimed
@@ -95,106 +102,105 @@ class _RenderTimer:
 
     def step(self) -> None:
         env, suite = self.env, self.env.sensors
-        t = [time.perf_counter()]
+        t = [(time.perf_counter(), time.thread_time())]
         dynamic = dynamic_boxes(env._actors)
         lamps = suite.scene.head_lamps({i: env.sim.traffic_light_state(i) for i in suite.tls_ids})
         args = (env.ego.x, env.ego.y, env.ego.yaw, dynamic, lamps, suite.weather)
         frames = [suite.camera.render(*args, semantic=True)]
-        t.append(time.perf_counter())
+        t.append((time.perf_counter(), time.thread_time()))
         suite.lidar.histogram(env.ego.x, env.ego.y, env.ego.yaw, dynamic)
-        t.append(time.perf_counter())
+        t.append((time.perf_counter(), time.thread_time()))
         for view in self.views:
             frames.append(view.render(*args, semantic=False))
-            t.append(time.perf_counter())
+            t.append((time.perf_counter(), time.thread_time()))
         for frame in frames:
             cv2.imencode(".png", frame.rgb)
-            t.append(time.perf_counter())
-        for name, seconds in zip(self.seconds, np.diff(t), strict=True):
-            self.seconds[name] += float(seconds)
+            t.append((time.perf_counter(), time.thread_time()))
+        for name, (wall, cpu) in zip(self.wall, np.diff(np.array(t), axis=0), strict=True):
+            self.wall[name] += float(wall)
+            self.cpu[name] += float(cpu)
 
 
 def detector_cost(
     profile: str = "quick", batch: int = 16, iters: int = 5, threads: int = 0
 ) -> list[str]:
-    """Part 2: ms per training sample of the profile's detector on each input."""
+    """Part 2: ms per training sample (wall, and the process's CPU over all its threads) of the
+    profile's detector on each input, the median of ``iters`` steps after one untimed."""
+    import torch
+
+    if threads:
+        torch.set_num_threads(threads)
+    side = 128 if profile == "quick" else 256
+    shapes = {f"model image {side} px": (side, side)}
+    for v in VIEWS:
+        h, w = tl_view_camera(CameraConfig(), TL_VIEW_SIZES[v]).size
+        shapes[f"TL view {v} {w}x{h}"] = (h, w)
+    lines = [f"detector training step, {profile} size, batch {batch}, "
+             f"{torch.get_num_threads()} thread(s), median of {iters} (ms per sample: wall, CPU)"]  # fmt: skip
+    base = None
+    for name, shape in shapes.items():
+        wall, cpu = _train_steps(profile, batch, shape, iters)
+        base = base or wall
+        lines.append(
+            f"  {name:28s} {wall:8.2f} {cpu:8.2f}  (wall {wall / base:.2f}x the model image)"
+        )
+    return lines
+
+
+def _train_steps(
+    profile: str, batch: int, shape: tuple[int, int], iters: int
+) -> tuple[float, float]:
+    """Median ms per sample (wall, process CPU) of optimiser steps on random (h, w) images."""
     import torch
 
     from cogtf_bench.models.tl_detector import TL_SIZES, TLDetector, detection_loss, encode_targets
 
-    if threads:
-        torch.set_num_threads(threads)
-    model_side = 128 if profile == "quick" else 256
-    shapes = {f"model image {model_side} px": (model_side, model_side)}
-    shapes.update({f"TL view {v} {s[1]}x{s[0]}": s for v in VIEWS
-                   for s in [tl_view_camera(CameraConfig(), TL_VIEW_SIZES[v]).size]})  # fmt: skip
-    lines = [f"detector training step, {profile} size, batch {batch}, {torch.get_num_threads()} thread(s), "
-             f"median of {iters} (ms per sample)"]  # fmt: skip
-    base = None
-    for name, (h, w) in shapes.items():
-        torch.manual_seed(0)
-        net = TLDetector(TL_SIZES[profile]).train()
-        optimiser = torch.optim.Adam(net.parameters(), 1e-4)
-        images = torch.rand(batch, 3, h, w) * 255.0
-        boxes = [torch.tensor([[w * 0.6, h * 0.3, w * 0.6 + 4, h * 0.3 + 10]])] * batch
-        labels = [torch.tensor([0])] * batch
-        times = []
-        for _ in range(iters + 1):
-            start = time.perf_counter()
-            out = net(images)
-            targets = encode_targets(boxes, labels, tuple(out["heatmap"].shape[-2:]), 3)
-            loss = detection_loss(out, targets)
-            optimiser.zero_grad()
-            loss.backward()
-            optimiser.step()
-            times.append(time.perf_counter() - start)
-        per_sample = 1000.0 * float(np.median(times[1:])) / batch
-        base = base or per_sample
-        lines.append(f"  {name:28s} {per_sample:8.2f}  ({per_sample / base:.2f}x the model image)")
-    return lines
+    (h, w), times = shape, []
+    torch.manual_seed(0)
+    net = TLDetector(TL_SIZES[profile]).train()
+    optimiser = torch.optim.Adam(net.parameters(), 1e-4)
+    images = torch.rand(batch, 3, h, w) * 255.0
+    boxes = [torch.tensor([[w * 0.6, h * 0.3, w * 0.6 + 4, h * 0.3 + 10]])] * batch
+    labels = [torch.tensor([0])] * batch
+    for _ in range(iters + 1):
+        start = (time.perf_counter(), time.process_time())
+        out = net(images)
+        targets = encode_targets(boxes, labels, tuple(out["heatmap"].shape[-2:]), 3)
+        loss = detection_loss(out, targets)
+        optimiser.zero_grad()
+        loss.backward()
+        optimiser.step()
+        times.append((time.perf_counter() - start[0], time.process_time() - start[1]))
+    wall, cpu = np.median(np.array(times[1:]), axis=0)
+    return 1000.0 * float(wall) / batch, 1000.0 * float(cpu) / batch
 
 
 def head_sizes(distances=(10.0, 20.0, 30.0), left: float = -3.0, town: str = "Town05") -> list[str]:
     """Part 3: a head's box and rendered pixels at each distance, in each image."""
     folder = envs_dir() / town
     scene = StaticScene.for_town(folder / f"{town}.net.xml", folder / "layout.json")
-    crop = Camera(CameraConfig(), scene)
-    views = {v: Camera(tl_view_camera(CameraConfig(), TL_VIEW_SIZES[v]), scene) for v in VIEWS}
+    cameras = {"crop 256 px": Camera(CameraConfig(), scene)}
+    cameras.update({f"TL view {v}": Camera(tl_view_camera(CameraConfig(), TL_VIEW_SIZES[v]), scene)
+                    for v in VIEWS})  # fmt: skip
     lamps = np.full(len(scene.heads), LAMP_RED, np.uint8)
     lines = [f"head sizes, {town}: box centre d m ahead, {-left:.0f} m right, facing the camera; "
              "median over heads drawn in every image: box w x h px (rendered head pixels)"]  # fmt: skip
     for d in distances:
-        rows: dict[str, list[tuple[int, int, float]]] = {}
+        rows: dict[str, list[tuple[float, float, float]]] = {}
         for head in scene.heads:
-            pose = facing_pose(crop, head.index, d, left)
-            seen = {}
-            frame = crop.render(*pose, lamps=lamps)
-            box = _box_of(frame, head.index)
-            if box is None:
-                continue
-            mask = np.zeros(frame.semantic.shape, np.float32)
-            x0, y0, x1, y1 = box
-            mask[y0 : y1 + 1, x0 : x1 + 1] = (
-                frame.semantic[y0 : y1 + 1, x0 : x1 + 1] == TRAFFIC_LIGHT
-            )
-            small = float(cv2.resize(mask, (128, 128), interpolation=cv2.INTER_AREA).sum())
-            seen["model image 128 px"] = ((x1 - x0 + 1) / 2, (y1 - y0 + 1) / 2, small)
-            seen["crop 256 px"] = (x1 - x0 + 1, y1 - y0 + 1, float(mask.sum()))
-            for v, camera in views.items():
-                f = camera.render(*pose, lamps=lamps)
-                b = _box_of(f, head.index)
-                if b is None:
-                    break
-                x0, y0, x1, y1 = b
-                pixels = float((f.semantic[y0 : y1 + 1, x0 : x1 + 1] == TRAFFIC_LIGHT).sum())
-                seen[f"TL view {v}"] = (x1 - x0 + 1, y1 - y0 + 1, pixels)
-            else:
-                for name, value in seen.items():
+            pose = facing_pose(cameras["crop 256 px"], head.index, d, left)
+            seen = {
+                name: _head_in(c.render(*pose, lamps=lamps), head.index)
+                for name, c in cameras.items()
+            }
+            if all(seen.values()):  # drawn in every image (not hidden by what stands in front)
+                for name, value in _with_model_image(seen).items():
                     rows.setdefault(name, []).append(value)
         if not rows:
             lines.append(f"  {d:4.0f} m: no head drawn in every image")
             continue
-        cells = []
         base = float(np.median([r[2] for r in rows["model image 128 px"]]))
+        cells = []
         for name, values in rows.items():
             w, h, p = (float(np.median([r[k] for r in values])) for k in range(3))
             cells.append(f"{name} {w:g}x{h:g} ({p:.1f} px, {p / max(base, 1e-9):.1f}x)")
@@ -202,9 +208,25 @@ def head_sizes(distances=(10.0, 20.0, 30.0), left: float = -3.0, town: str = "To
     return lines
 
 
-def _box_of(frame, index: int) -> list[int] | None:
+def _head_in(frame, index: int) -> tuple[float, float, float, np.ndarray] | None:
+    """Head ``index``'s box w, h (px), its rendered pixels in the box and the (H, W) float mask
+    of them, in one rendered frame (None where it is not reported)."""
     boxes = [t["box"] for t in frame.traffic_lights if t["index"] == index]
-    return boxes[0] if boxes else None
+    if not boxes:
+        return None
+    x0, y0, x1, y1 = boxes[0]
+    mask = np.zeros(frame.semantic.shape, np.float32)
+    mask[y0 : y1 + 1, x0 : x1 + 1] = frame.semantic[y0 : y1 + 1, x0 : x1 + 1] == TRAFFIC_LIGHT
+    return x1 - x0 + 1, y1 - y0 + 1, float(mask.sum()), mask
+
+
+def _with_model_image(seen: dict) -> dict[str, tuple[float, float, float]]:
+    """(w, h, pixels) per image, the quick model image first: the crop's box halved and its head
+    mask area-downsampled to 128 px, as the quick models read the crop."""
+    w, h, _, mask = seen["crop 256 px"]
+    small = float(cv2.resize(mask, (128, 128), interpolation=cv2.INTER_AREA).sum())
+    return {"model image 128 px": (w / 2, h / 2, small),
+            **{name: value[:3] for name, value in seen.items()}}  # fmt: skip
 
 
 def leave_distances(town: str = "Town05") -> list[str]:
