@@ -175,8 +175,11 @@ def _train_steps(
     return 1000.0 * float(wall) / batch, 1000.0 * float(cpu) / batch
 
 
-def head_sizes(distances=(10.0, 20.0, 30.0), left: float = -3.0, town: str = "Town05") -> list[str]:
-    """Part 3: a head's box and rendered pixels at each distance, in each image."""
+def head_sizes(
+    distances=(10.0, 20.0, 30.0), left: float = -3.0, town: str = "Town05", heads: int | None = None
+) -> list[str]:
+    """Part 3: a head's box and rendered pixels at each distance, in each image (the town's
+    first ``heads`` heads; None: all)."""
     folder = envs_dir() / town
     scene = StaticScene.for_town(folder / f"{town}.net.xml", folder / "layout.json")
     cameras = {"crop 256 px": Camera(CameraConfig(), scene)}
@@ -187,7 +190,7 @@ def head_sizes(distances=(10.0, 20.0, 30.0), left: float = -3.0, town: str = "To
              "median over heads drawn in every image: box w x h px (rendered head pixels)"]  # fmt: skip
     for d in distances:
         rows: dict[str, list[tuple[float, float, float]]] = {}
-        for head in scene.heads:
+        for head in scene.heads[:heads]:
             pose = facing_pose(cameras["crop 256 px"], head.index, d, left)
             seen = {
                 name: _head_in(c.render(*pose, lamps=lamps), head.index)
