@@ -4,8 +4,9 @@
 ``lidar``); ``labels`` go into ``info["privileged"]`` every step (``semantic``, ``depth``,
 ``traffic_light_boxes``); ``lidar_points`` puts the raw sweep into ``info["lidar_points"]``.
 With ``tl_view`` set, ``tl_view`` (the TL view image, sensors/tl_view.py) and ``tl_view_boxes``
-(the heads' boxes in its pixels) can be asked for too. Anything else is rendered only on request (:meth:`SensorSuite.render`, which data collection
-calls on recorded ticks only), so sensors nobody reads cost nothing.
+(the heads' boxes in its pixels) can be asked for too. Anything else is rendered only on request
+(:meth:`SensorSuite.render`, which data collection calls on recorded ticks only), so sensors
+nobody reads cost nothing.
 """
 
 from __future__ import annotations
