@@ -161,6 +161,18 @@ def _bench_sensors(args: argparse.Namespace) -> int:
                         f"--steps {args.steps}", result.lines())  # fmt: skip
 
 
+def _bench_tl_view(args: argparse.Namespace) -> int:
+    """`bench tl-view`: the TL view's rendering and detector cost, heads' sizes (issue 21)."""
+    from cogtf_bench.benchmarks import tl_view_bench as bench
+
+    lines = bench.render_cost(args.preset, args.routes, args.steps, args.seed)
+    lines += bench.detector_cost(args.profile, iters=args.iters, threads=args.threads)
+    lines += bench.head_sizes() + bench.leave_distances()
+    return _print_bench(f"cogtf-bench bench tl-view --preset {args.preset} --routes {args.routes} "
+                        f"--steps {args.steps} --profile {args.profile} --threads {args.threads} "
+                        f"--iters {args.iters}", lines)  # fmt: skip
+
+
 def _bench_models(args: argparse.Namespace) -> int:
     """`bench models`: latency, FPS and training samples/s of every model row."""
     import torch
@@ -232,6 +244,7 @@ class Bench:
 BENCHES: tuple[Bench, ...] = (
     Bench("env", _bench_env),
     Bench("sensors", _bench_sensors),
+    Bench("tl-view", _bench_tl_view),
     Bench("collect", _bench_collect),
     Bench("models", _bench_models),
     Bench("evaluate", _bench_evaluate),
@@ -308,7 +321,8 @@ def _cmd_train_aux(args: argparse.Namespace) -> int:
     out = Path(args.out) if args.out else Path("runs") / args.profile / "aux" / args.kind
     result = train_aux(args.kind, Path(args.data), out, profile=args.profile, device=args.device,
                        resume=not args.no_resume, epochs=args.epochs, seed=args.seed, workers=args.workers,
-                       batch_size=args.batch_size, training_config=args.training_config)  # fmt: skip
+                       batch_size=args.batch_size, training_config=args.training_config,
+                       overrides={"tl_input": args.tl_input} if args.tl_input else None)  # fmt: skip
     print(f"best checkpoint: {result.best}; metrics: {Path(result.out_dir) / 'metrics.json'}")
     return 0
 
@@ -345,6 +359,14 @@ def _cmd_collect(args: argparse.Namespace) -> int:
     profile = args.profile
     if args.profiles:  # a user's profiles file instead of envs/collection.yaml
         profile = load_collection_profile(args.profile, Path(args.profiles))
+    if args.tl_view:  # also record the TL view (sensors/tl_view.py), at that profile's size
+        from dataclasses import replace
+
+        from cogtf_bench.sensors.tl_view import TL_VIEW_SIZES
+
+        if isinstance(profile, str):
+            profile = load_collection_profile(profile)
+        profile = replace(profile, tl_view=TL_VIEW_SIZES[args.tl_view])
     collect(
         profile, Path(args.out), workers=args.workers, executor=args.executor, address=args.address
     )
@@ -509,6 +531,8 @@ def _args_train(p: argparse.ArgumentParser) -> None:
 def _args_train_aux(p: argparse.ArgumentParser) -> None:
     p.add_argument("kind", choices=["ss", "tl"])
     _add_training_arguments(p)
+    p.add_argument("--tl-input", choices=["image", "tl_view"],
+                   help="tl: train on the model image (default) or the collection's TL view")  # fmt: skip
 
 
 def _args_report(p: argparse.ArgumentParser) -> None:
@@ -530,6 +554,8 @@ def _args_collect(p: argparse.ArgumentParser) -> None:
     p.add_argument("--out", default="data/quick", help="dataset folder")
     p.add_argument("--workers", type=int, default=2, help="worker processes (one SUMO each)")
     p.add_argument("--profiles", help="a profiles YAML instead of envs/collection.yaml")
+    p.add_argument("--tl-view", choices=["quick", "paper"],
+                   help="also record the TL view at that profile's size (native 400 px / 426 px)")  # fmt: skip
     _add_executor_arguments(p)
 
 

@@ -27,7 +27,7 @@ import cv2
 import numpy as np
 
 from cogtf_bench.atomic_files import write_json_atomic
-from cogtf_bench.configuration import ConfigError, from_mapping, load_yaml
+from cogtf_bench.configuration import ConfigError, from_mapping, load_yaml, to_mapping
 from cogtf_bench.data.format import (
     MEASUREMENTS_FILE,
     RunKey,
@@ -45,6 +45,7 @@ from cogtf_bench.execution.workers import release_worker_resource, worker_resour
 from cogtf_bench.geometry import point_to_ego
 from cogtf_bench.planning.route_files import RouteDefinition, load_route_set
 from cogtf_bench.resources import envs_dir
+from cogtf_bench.sensors.tl_view import TLViewConfig
 
 if TYPE_CHECKING:
     from cogtf_bench.planning.dense_route import DenseRoute
@@ -86,6 +87,10 @@ class CollectionProfile:
     light_offsets: the environment's ``light_offsets`` (``program``: the nets' programs from time
     0, as before; ``seeded``: each junction's phase offset drawn from the run's seed,
     cogtf_bench/environments/config.py).
+    tl_view: also record the TL view (sensors/tl_view.py; ``{}`` native pixels, the quick
+        profile's, ``{width: 426}`` the paper's): ``tl_view/0000.png`` and the heads' boxes in
+        its pixels, ``tl_view_boxes`` (docs/data_format.md). None (the default): not recorded,
+        the data as before.
     """
 
     route_sets: list[RouteSetSelection]
@@ -100,6 +105,7 @@ class CollectionProfile:
     traffic: dict[str, Any] = field(default_factory=dict)
     seconds_per_metre: float = 2.5
     light_offsets: Literal["program", "seeded"] = "program"
+    tl_view: TLViewConfig | None = None
 
     def validate(self) -> None:
         if not self.route_sets:
@@ -179,18 +185,23 @@ def signalised_crossings(network: RoadNetwork, route: DenseRoute) -> int:
 
 
 def _worker_env(town: str, route_set: str, profile: CollectionProfile):
-    """The worker's environment, kept between jobs of the same town and route set."""
+    """The worker's environment, kept between jobs of the same town, route set, light offsets
+    and TL view."""
     from cogtf_bench.environments.sumo import CogTFEnv
 
+    sensors: dict[str, Any] = {"observations": []}
+    key: tuple = ("collect", town, route_set, profile.light_offsets)
+    if profile.tl_view is not None:
+        sensors["tl_view"] = to_mapping(profile.tl_view)
+        key += (profile.tl_view,)
     config = {
         "town": town,
         "route_set": route_set,
-        "sensors": {"observations": []},
+        "sensors": sensors,
         "traffic": dict(profile.traffic),
         "criteria": {"seconds_per_metre": profile.seconds_per_metre},
         "light_offsets": profile.light_offsets,
     }
-    key = ("collect", town, route_set, profile.light_offsets)
     return worker_resource(key, lambda: CogTFEnv(config=config), lambda env: env.close())
 
 
@@ -243,6 +254,8 @@ def collect_route(job: CollectionJob) -> dict[str, Any]:
         "wall_seconds": time.perf_counter() - wall,
         "render_seconds": recorder.seconds,
     }
+    if profile.tl_view is not None:  # the view's geometry (docs/conventions.md "The TL view")
+        run_info["tl_view"] = tl_view_record(env.sensors.tl_camera)
     finish_run(tmp, root, key, run_info)
     return {"folder": key.folder, "skipped": False, "frames": len(recorder.records),
             "status": record["status"], "wall_seconds": run_info["wall_seconds"]}  # fmt: skip
@@ -331,12 +344,21 @@ def light_summary(root: Path, manifest: Mapping[str, Any]) -> str:
             f"signalised approaches; red-visible moving frames: {seen}")  # fmt: skip
 
 
+def tl_view_record(camera) -> dict[str, Any]:
+    """What run.json says of the TL view: its size (px) and intrinsics ``K`` (3 × 3, the
+    camera's ``intrinsics()``: pixel centres at integer coordinates) — the frame it covers."""
+    return {"size": list(camera.shape), "K": camera.config.intrinsics().tolist(),
+            "window": list(camera.config.window), "frame": [camera.config.width, camera.config.height]}  # fmt: skip
+
+
 def _record_frame(
     env, run_dir: Path, index: int, info, observation, action, expert, key: RunKey, profile
 ) -> dict:
+    tl_view = profile.tl_view is not None
     sensors = env.render_sensors(
         ("rgb", "semantic", "lidar", "traffic_light_boxes")
         + (("lidar_points",) if profile.raw_points else ())
+        + (("tl_view", "tl_view_boxes") if tl_view else ())
     )
     name = f"{index:04d}"
     cv2.imwrite(
@@ -349,12 +371,16 @@ def _record_frame(
         np.savez_compressed(
             run_dir / "points" / f"{name}.npz", points=sensors["lidar_points"].astype(np.float32)
         )
+    if tl_view:
+        (run_dir / "tl_view").mkdir(exist_ok=True)
+        image = cv2.cvtColor(sensors["tl_view"], cv2.COLOR_RGB2BGR)
+        cv2.imwrite(str(run_dir / "tl_view" / f"{name}.png"), image)
     privileged = info["privileged"]
     ego = privileged["ego"]
     decision = expert.last_decision
     light = privileged["traffic_light"]
     target = observation["target_point"]
-    return {
+    record = {
         "frame": index,
         "time": info["time"],
         "x": ego["x"],
@@ -379,6 +405,9 @@ def _record_frame(
         ),
         "route_progress_m": privileged["route"]["progress_m"],
     }
+    if tl_view:
+        record["tl_view_boxes"] = sensors["tl_view_boxes"]
+    return record
 
 
 def collect(

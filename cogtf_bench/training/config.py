@@ -91,6 +91,11 @@ class TrainingConfig:
         collection's semantic labels, the study's default) or ``masked`` (self-supervised
         masked-patch reconstruction of the same images, no labels: training/masked_pretrain.py).
         Other jobs ignore it.
+    tl_input: TL detector only: the image it trains on — ``image`` (the model's image at
+        ``image_size``, the default) or ``tl_view`` (the recorded TL view in its own pixels,
+        sensors/tl_view.py; needs a collection with ``tl_view``, and ``image_size`` is then not
+        used). A detector trained on the TL view is not fused into the TL-feature rows (they
+        read the model image).
     """
 
     epochs: int = 1
@@ -124,6 +129,7 @@ class TrainingConfig:
     image_size: int | None = None
     detail_weight: float = 1.0
     objective: Literal["semantic", "masked"] = "semantic"
+    tl_input: Literal["image", "tl_view"] = "image"
 
     def validate(self) -> None:
         for name in ("epochs", "batch_size", "log_every", "step_epochs"):
