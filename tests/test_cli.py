@@ -48,6 +48,7 @@ def test_every_command_and_benchmark_is_listed_once():
     assert [bench.name for bench in cli.BENCHES] == [
         "env",
         "sensors",
+        "tl-view",
         "collect",
         "models",
         "evaluate",
