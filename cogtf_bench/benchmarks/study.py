@@ -366,7 +366,7 @@ def _stage_evaluate(profile, checkpoints, results: Path, workers: int, executor:
 def longest_routes_first(tasks: list) -> list:
     """``tasks`` with the longest mean route first (stable: an agent's tasks of one set stay in
     order). The pool hands out route runs in this order, so the long runs (a Long route costs a
-    worker ≈ 6× a Short one) start first and the short ones fill the workers' ends, instead
+    worker ≈ 8× a Short one) start first and the short ones fill the workers' ends, instead
     of a few long runs finishing alone on one worker (longest-processing-time first). Each run
     is seeded on its own, so the order changes no record."""
     from cogtf_bench.benchmarks.study_plan import route_metres
@@ -378,7 +378,10 @@ def longest_routes_first(tasks: list) -> list:
         ids = task.routes or [route.id for route in load_route_set(task.route_set)]
         return route_metres(task.route_set, ids) / max(len(ids), 1)
 
-    lengths = {task.route_set: mean_metres(task) for task in tasks}
+    lengths: dict[str | None, float] = {}
+    for task in tasks:  # one length per route set: its file is read once
+        if task.route_set not in lengths:
+            lengths[task.route_set] = mean_metres(task)
     return sorted(tasks, key=lambda task: -lengths[task.route_set])
 
 

@@ -42,6 +42,7 @@ epoch (cogtf_bench/execution/interrupts.py).
 from __future__ import annotations
 
 import csv
+import functools
 import io
 import json
 import math
@@ -290,8 +291,10 @@ def _global_sums(
     return dict(zip(keys, packed[:-1], strict=True)), int(packed[-1].item())
 
 
+@functools.lru_cache(maxsize=1)
 def _cpu_flags() -> frozenset[str]:
-    """The CPU's feature flags as Linux's /proc/cpuinfo names them (empty elsewhere)."""
+    """The CPU's feature flags as Linux's /proc/cpuinfo names them (empty elsewhere); read
+    once, since every validation batch asks for the autocast settings."""
     try:
         text = Path("/proc/cpuinfo").read_text()
     except OSError:
@@ -309,7 +312,7 @@ def cpu_has_native_bfloat16() -> bool:
     """Whether this CPU has bfloat16 arithmetic instructions (x86 AVX512-BF16 or AMX-BF16).
 
     The quick profile's ``bf16: auto`` trains in bfloat16 autocast only then: measured 1.32× on
-    top of channels_last on a Xeon (AMX) and a Zen 4 (AVX512-BF16), 0.10× on a Zen 2, where
+    top of channels_last on a Xeon (AMX) and a Zen 4 (AVX512-BF16), 0.18× of float32 on a Zen 2, where
     oneDNN emulates it (docs/benchmarks.md, "Training and closed-loop throughput"). Other
     platforms (no /proc/cpuinfo) answer False: float32, the safe choice.
     """
@@ -340,11 +343,11 @@ def validate(
     meter = task.meter() if task.meter else None
     sums: dict[str, float] = {}
     count = 0
+    dtype, _ = autocast_settings(config, device)
     for i, batch in enumerate(loader):
         if config.max_val_batches and i >= config.max_val_batches:
             break
         batch = to_device(batch, device)
-        dtype, _ = autocast_settings(config, device)
         with torch.autocast(device.type, dtype=dtype, enabled=use_amp):
             outputs, terms = task.step(model, batch)
         n = batch_size_of(batch)
