@@ -2,7 +2,7 @@
 # Fields are documented in cogtf_bench/benchmarks/study.py (StudyProfile). Every stage skips
 # what is already complete in its output folder and resumes what was interrupted.
 
-quick:  # a laptop CPU in about an hour (70 min on a 2-core Zen 4): every agent, a documented subset of the routes
+quick:  # a laptop CPU in under an hour on a CPU with native bfloat16 (a 2-core Zen 4 or Xeon): every agent, a documented subset of the routes
   collection: quick          # envs/collection.yaml profile
   model_profile: quick       # model/training sizes (agents/*.yaml profiles, agents/shared/training.yaml)
   data: data/quick
@@ -13,13 +13,13 @@ quick:  # a laptop CPU in about an hour (70 min on a 2-core Zen 4): every agent,
   agents: [expert, cilrs, aim, transfuser, early_fusion_tl, late_fusion_tl, early_fusion_ss,
            all_fusion_ss, aux_head_tl, aux_head_ss, aux_head_tl_ss, cogtf]
   evaluations:
-    # 20 of the 32 Short routes (ids cycle straight / left / right; every 4th, every 4th from 2,
-    # and 1, 9, 17, 25: spread over the town) and 1 of the 10 Long routes (485 m). The paired
-    # design detects 17.4 DS on Short with one seed where 8 routes detected 32.0; a Long run costs
-    # a worker ≈ 8 Short runs, so one. 70 min on a 2-core Zen 4: 12 of these Short routes would
-    # fit the hour (≈ 23 DS; docs/benchmarks.md, "The quick profile within the hour"). The route
-    # runs are handed out longest routes first (study.longest_routes_first).
-    - {route_set: town05_short, env: CogTF-Town05Short-v0, routes: ["0", "1", "2", "4", "6", "8", "9", "10", "12", "14", "16", "17", "18", "20", "22", "24", "25", "26", "28", "30"], repetitions: 1}
+    # 12 of the 32 Short routes (ids cycle straight / left / right: every 4th, and 2, 10, 18,
+    # 26 — 4 straight, 4 left, 4 right, spread over the town) and 1 of the 10 Long routes
+    # (485 m). A Long run costs a worker ≈ 8 Short runs, so one. 20 Short routes detected
+    # 17.4 DS but took 70 min on a 2-core Zen 4; these 12 fit the hour there and detect ≈ 23 DS
+    # (docs/benchmarks.md, "The quick profile within the hour"). The route runs are handed out
+    # longest routes first (study.longest_routes_first).
+    - {route_set: town05_short, env: CogTF-Town05Short-v0, routes: ["0", "2", "4", "8", "10", "12", "16", "18", "20", "24", "26", "28"], repetitions: 1}
     - {route_set: town05_long, env: CogTF-Town05Long-v0, routes: ["0"], repetitions: 1}
   transfer:
     - {route_set: highway_intersection, env: CogTF-HighwayIntersection-v0, routes: [south_left, east_straight], repetitions: 1}

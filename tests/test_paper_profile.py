@@ -215,8 +215,8 @@ def test_the_plan_states_each_profiles_design_and_its_detectable_difference(tmp_
     assert f"{planned_mde(32, 3, 3, DEFAULT_COMPONENTS):.1f}" in paper[2]
     assert "10 routes × 3 repetition(s) × 3 training seed(s)" in paper[3]
     quick = design_lines(replace(load_study_profile("quick"), results=str(tmp_path)))
-    assert "20 routes × 1 repetition(s) × 1 training seed(s)" in quick[2]
-    assert f"{planned_mde(20, 1, 1, DEFAULT_COMPONENTS):.1f}" in quick[2]
+    assert "12 routes × 1 repetition(s) × 1 training seed(s)" in quick[2]
+    assert f"{planned_mde(12, 1, 1, DEFAULT_COMPONENTS):.1f}" in quick[2]
     # quick drives one Long route: no spread over routes, so no test and no MDE is claimed
     assert "1 routes × 1 repetition(s)" in quick[3] and "no paired test" in quick[3]
     mde = [float(line.split("α = 0.05): ")[1].split()[0]) for line in (quick[2], paper[2])]
