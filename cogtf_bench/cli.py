@@ -367,9 +367,8 @@ def _cmd_collect(args: argparse.Namespace) -> int:
         if isinstance(profile, str):
             profile = load_collection_profile(profile)
         profile = replace(profile, tl_view=TL_VIEW_SIZES[args.tl_view])
-    collect(
-        profile, Path(args.out), workers=args.workers, executor=args.executor, address=args.address
-    )
+    collect(profile, Path(args.out), workers=args.workers, executor=args.executor,
+            address=args.address, name=args.profile)  # fmt: skip
     return 0
 
 

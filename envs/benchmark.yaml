@@ -16,9 +16,9 @@ quick:  # a laptop CPU in under an hour on a CPU with native bfloat16 (a 2-core 
     # 12 of the 32 Short routes (ids cycle straight / left / right: every 4th, and 2, 10, 18,
     # 26 — 4 straight, 4 left, 4 right, spread over the town) and 1 of the 10 Long routes
     # (485 m). A Long run costs a worker ≈ 8 Short runs, so one. 20 Short routes detected
-    # 17.4 DS but took 70 min on a 2-core Zen 4; these 12 fit the hour there and detect ≈ 23 DS
-    # (docs/benchmarks.md, "The quick profile within the hour"). The route runs are handed out
-    # longest routes first (study.longest_routes_first).
+    # 17.4 DS but took 70 min on a 2-core Zen 4; these 12 fit the hour there (59.0 min with
+    # the install, fresh clone P) and detect 24.1 DS (docs/benchmarks.md, "Fresh clone P").
+    # The route runs are handed out longest routes first (study.longest_routes_first).
     - {route_set: town05_short, env: CogTF-Town05Short-v0, routes: ["0", "2", "4", "8", "10", "12", "16", "18", "20", "24", "26", "28"], repetitions: 1}
     - {route_set: town05_long, env: CogTF-Town05Long-v0, routes: ["0"], repetitions: 1}
   transfer:

@@ -114,6 +114,7 @@ def test_sigint_stops_collect_with_two_workers_and_the_rerun_resumes(tmp_path):
                              "--out", str(root), "--workers", "2"])  # fmt: skip
     seen: list[str] = []
     _wait_for(lines, "[1/6]", seen)
+    assert any(line.startswith("collect tiny: 6 route runs") for line in seen), seen  # its name
     elapsed = _interrupt(process, lines, seen)
     assert process.returncode == 130
     assert elapsed < 10.0

@@ -417,11 +417,13 @@ def collect(
     log=print,
     executor: str = "local",
     address: str | None = None,
+    name: str | None = None,
 ) -> dict[str, Any]:
     """Collect a whole profile (a name in envs/collection.yaml, or a profile) into ``root``,
     resuming what an earlier run left; returns the manifest. ``executor``, ``address``: where
-    the route runs go (cogtf_bench/execution/executor.py, make_executor)."""
-    profile_name = profile if isinstance(profile, str) else "custom"
+    the route runs go (cogtf_bench/execution/executor.py, make_executor). ``name``: the
+    profile's name in the log (default: ``profile`` where it is a name, else "custom")."""
+    profile_name = name or (profile if isinstance(profile, str) else "custom")
     if isinstance(profile, str):
         profile = load_collection_profile(profile)
     root.mkdir(parents=True, exist_ok=True)

@@ -1,4 +1,6 @@
-"""CARLA's default traffic-light cycle as a pure function of time (not yet wired into the towns).
+"""CARLA's default traffic-light cycle as a pure function of time (the CARLA towns' lights,
+world/carla_town.py: ``rewrite_tls_programs`` writes it into the net, ``apply_seeded_offsets``
+puts each junction at its seeded phase).
 
 CARLA (``Unreal/CarlaUE4/Plugins/Carla/Source/Carla/Traffic/``, carla-simulator/carla):
 
