@@ -11,7 +11,9 @@ from pathlib import Path
 
 import cv2
 
+from cogtf_bench.driving.agent import sensors_section
 from cogtf_bench.driving.config import load_agent_spec
+from cogtf_bench.environments.config import make_env_config
 from cogtf_bench.environments.sumo import CogTFEnv
 from cogtf_bench.episode import EpisodeHook, run_episode
 from cogtf_bench.evaluation.runner import build_row_agent
@@ -55,13 +57,15 @@ def record_video(
 ) -> dict:
     """Drive one route and write the episode as MP4 to ``out``; returns the route record."""
     spec = load_agent_spec(agent)
-    env = CogTFEnv(preset, render_mode="rgb_array")
+    driver = build_row_agent(spec, checkpoint=checkpoint, ego=make_env_config(preset).ego)
+    # A row whose TL detector reads the TL view needs it rendered (its size: the checkpoint's).
+    sensors = sensors_section(driver) if driver.tl_view is not None else None
+    env = CogTFEnv(preset, config={"sensors": sensors} if sensors else None, render_mode="rgb_array")
     out = Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
     tmp = out.with_name(f"{out.stem}.tmp-{os.getpid()}{out.suffix}")
     writer = _VideoWriter(env, tmp, every)
     try:
-        driver = build_row_agent(spec, checkpoint=checkpoint, ego=env.config.ego)
         try:
             result = run_episode(env, driver, route, seed, max_seconds=max_seconds, weather=weather,
                                  hooks=(writer,))  # fmt: skip

@@ -146,12 +146,18 @@ def test_sensor_names_come_from_the_suite() -> None:
     from cogtf_bench.sensors import suite
     from cogtf_bench.sensors.suite import SensorsConfig
 
-    assert agent_api.OBSERVATION_KEYS == ("rgb", "lidar", "speed", "target_point", "command")
+    assert agent_api.OBSERVATION_KEYS == ("rgb", "lidar", "tl_view", "speed", "target_point",
+                                          "command")  # fmt: skip
     assert agent_api.OBSERVATION_KEYS is suite.OBSERVATION_KEYS
     assert suite.SENSOR_OUTPUTS == ("rgb", "lidar", "semantic", "depth", "traffic_light_boxes",
                                     "lidar_points", "tl_view", "tl_view_boxes")  # fmt: skip
-    space = observation_space(SensorsConfig())
-    assert set(space.spaces) == set(suite.OBSERVATION_KEYS)
+    space = observation_space(SensorsConfig())  # the TL view only where asked for
+    assert set(space.spaces) == set(suite.OBSERVATION_KEYS) - {"tl_view"}
+    view = from_mapping(SensorsConfig, {"observations": ["rgb", "tl_view"], "tl_view": {}},
+                        where="sensors")  # fmt: skip
+    assert suite.sensor_spaces(view)["tl_view"].shape == (160, 400, 3)
+    with pytest.raises(ConfigError, match="sensors.tl_view is not set"):
+        from_mapping(SensorsConfig, {"observations": ["tl_view"]}, where="sensors")
     only_lidar = from_mapping(SensorsConfig, {"observations": ["lidar"]}, where="sensors")
     assert list(suite.sensor_spaces(only_lidar)) == ["lidar"]
     with pytest.raises(ConfigError, match="sonar"):

@@ -1,5 +1,7 @@
 """The TL view (issue 21 item 1): its geometry and size on the real Town05 scene, the sensor suite
-and the collection with the option on and off, and the TL detector trained on it."""
+and the collection with the option on and off, the TL detector trained on it, and the TL-feature
+rows reading it (their detector's input, the dataset, the mismatches refused, the ModelAgent and
+the evaluation rendering it on Town05)."""
 
 from __future__ import annotations
 
@@ -232,15 +234,29 @@ def test_the_dataset_reads_the_view_and_its_boxes(collections):
         DrivingDataset(off, "val", with_tl_boxes=True, with_tl_view=True)
 
 
-def test_the_detector_trains_on_the_tl_view(collections, tmp_path):
+QUIET = {"log": lambda *_: None}
+TINY = {"max_steps_per_epoch": 2, "max_val_batches": 1, "amp": False}
+
+
+@pytest.fixture(scope="module")
+def view_detector(collections, tmp_path_factory) -> Path:
+    """The quick TL detector trained on the TL view (two steps): ``<aux>/tl/tl_net.pt``."""
+    from cogtf_bench.training import train_aux
+
+    _, on = collections
+    aux = tmp_path_factory.mktemp("aux_view")
+    train_aux("tl", on, aux / "tl", profile="quick", device="cpu", epochs=1, batch_size=2,
+              overrides={"tl_input": "tl_view", **TINY}, **QUIET)  # fmt: skip
+    return aux
+
+
+def test_the_detector_trains_on_the_tl_view(collections, view_detector):
     import torch
 
     from cogtf_bench.data.dataset import collate
     from cogtf_bench.models.tl_detector import TL_SIZES
-    from cogtf_bench.training import train_aux
     from cogtf_bench.training.aux_training import _network
     from cogtf_bench.training.config import TrainingConfig
-    from cogtf_bench.training.trainer import resolve_aux_weights
 
     _, on = collections
     # One step on TL-view inputs alone: the heatmap is the view's (160 × 400) / 4.
@@ -254,26 +270,210 @@ def test_the_detector_trains_on_the_tl_view(collections, tmp_path):
     losses["loss"].backward()
     assert math.isfinite(losses["loss"].item())
     assert all(p.grad is not None for p in net.heatmap.parameters())
-    overrides = {
-        "tl_input": "tl_view",
-        "max_steps_per_epoch": 2,
-        "max_val_batches": 1,
-        "amp": False,
-    }
-    result = train_aux("tl", on, tmp_path / "tl", profile="quick", device="cpu", epochs=1,
-                       batch_size=2, overrides=overrides, log=lambda *_: None)  # fmt: skip
-    saved = torch.load(tmp_path / "tl" / "tl_net.pt", map_location="cpu", weights_only=True)
+    saved = torch.load(view_detector / "tl" / "tl_net.pt", map_location="cpu", weights_only=True)
     assert saved["input"] == "tl_view" and saved["tl_view_size"] == [160, 400]
     assert saved["image_size"] is None
-    metrics = json.loads((result.out_dir / "metrics.json").read_text())
+    # The sensors.tl_view that rendered it, from the collection's run.json (what the
+    # evaluation of a row fusing it renders).
+    assert saved["tl_view"] == {"rows": 160, "width": None} == data.recorded_tl_view()
+    metrics = json.loads((view_detector / "tl" / "metrics.json").read_text())
     assert metrics["input"] == "tl_view" and math.isfinite(metrics["val_loss"])
-    assert metrics["gt_boxes"] > 0
-    # A TL-feature row refuses it (it fuses the detector's features of the model image).
+    assert metrics["gt_boxes"] > 0 and metrics["tl_view"] == saved["tl_view"]
+
+
+# --- The TL-feature rows reading the TL view (issue 21 item 1: "both ... use it") -----------------
+
+
+def _view_row(tl_input="tl_view", fusion="early"):
     from cogtf_bench.models.registry import load_model_config
 
-    config = load_model_config("early_fusion_tl", "quick")
-    with pytest.raises(ConfigError, match="trained on the TL view"):
-        resolve_aux_weights(config, "early_fusion_tl", tmp_path, on, "quick")
+    config = load_model_config(f"{fusion}_fusion_tl", "quick")
+    return replace(config, tl_input=tl_input)
+
+
+def test_the_rows_detector_reads_the_view_and_not_the_image():
+    import torch
+
+    from cogtf_bench.models.latency import example_inputs
+    from cogtf_bench.models.transfuser import TransFuser
+
+    torch.manual_seed(0)
+    reads_view = TransFuser(_view_row()).eval()
+    reads_image = TransFuser(_view_row(None)).eval()
+    reads_image.load_state_dict(reads_view.state_dict())  # the same weights, fusion blocks too
+    inputs = example_inputs(reads_view.config, batch=2)
+    view, image = inputs["tl_view"], inputs["image"]
+    assert view.shape == (2, 3, 160, 400)
+    other_view = torch.flip(view, dims=(-1,))  # the same pixels, mirrored: another scene
+    top_changed = image.clone()
+    top_changed[:, :, :48] = 255.0 - top_changed[:, :, :48]  # the image's sky, where heads are
+    with torch.no_grad():
+        tl = reads_view.auxiliary_features(image, view)["tl"]
+        assert torch.equal(tl, reads_view.tl_net.net.features(view))  # the map of the view
+        assert tl.shape[-2:] == (40, 100)  # the view's 160 × 400 at stride 4
+        assert torch.equal(reads_view.auxiliary_features(top_changed, view)["tl"], tl)
+        assert not torch.allclose(reads_view.auxiliary_features(image, other_view)["tl"], tl)
+        # Pooled to the anchors grid as the image's map is: the fusion blocks are the same.
+        a = reads_view.config.anchors
+        assert reads_view._pool_aux("tl", tl).shape == (2, tl.shape[1], a, a)
+        out = reads_view(**inputs)["waypoints"]
+        assert not torch.allclose(reads_view(**{**inputs, "tl_view": other_view})["waypoints"], out)
+        # The image row reads the image's map and ignores a view.
+        plain = reads_image.auxiliary_features(image, view)["tl"]
+        assert torch.equal(plain, reads_image.tl_net.net.features(image))
+        assert torch.equal(reads_image.auxiliary_features(image, other_view)["tl"], plain)
+        assert not torch.allclose(reads_image.auxiliary_features(top_changed)["tl"], plain)
+    with pytest.raises(ValueError, match="pass tl_view"):
+        reads_view(**{k: v for k, v in inputs.items() if k != "tl_view"})
+    with pytest.raises(ConfigError, match="tl_fusion is 'none'"):
+        replace(_view_row(), tl_fusion="none").validate()
+
+
+def _detector_file(view_detector: Path, folder: Path, **changes) -> Path:
+    """A copy of the TL-view detector's tl_net.pt with keys replaced (None: removed): without
+    ``input`` and ``tl_view`` it is a file as train-aux writes it for the model image."""
+    import torch
+
+    saved = torch.load(view_detector / "tl" / "tl_net.pt", map_location="cpu", weights_only=True)
+    for key, value in changes.items():
+        saved.pop(key) if value is None else saved.__setitem__(key, value)
+    (folder / "tl").mkdir(parents=True)
+    torch.save(saved, folder / "tl" / "tl_net.pt")
+    return folder
+
+
+def test_a_row_follows_its_detector_and_mismatches_name_the_fix(collections, view_detector, tmp_path):
+    from cogtf_bench.training.trainer import config_identity, resolve_aux_weights
+
+    _, on = collections
+    config, used = resolve_aux_weights(_view_row(None), "early_fusion_tl", view_detector, on, "quick")
+    assert config.tl_input == "tl_view" and config.reads_tl_view
+    assert used["tl"]["tl_view"] == {"rows": 160, "width": None}
+    assert used["tl"]["tl_view_size"] == [160, 400] and used["tl"]["input"] == "tl_view"
+    assert config_identity(config)["tl_input"] == "tl_view"  # a run of its own
+    image = _detector_file(view_detector, tmp_path / "image", input=None, tl_view=None,
+                           tl_view_size=None)  # fmt: skip
+    config, used = resolve_aux_weights(_view_row(None), "early_fusion_tl", image, on, "quick")
+    assert config.tl_input is None and "tl_view" not in used["tl"]
+    assert "tl_input" not in config_identity(config)  # the image rows' identity as before
+    with pytest.raises(ConfigError, match="trained on the model image.*--tl-input tl_view"):
+        resolve_aux_weights(_view_row("tl_view"), "early_fusion_tl", image, on, "quick")
+    with pytest.raises(ConfigError, match="tl_input: image.*trained on the TL view"):
+        resolve_aux_weights(_view_row("image"), "early_fusion_tl", view_detector, on, "quick")
+    unrecorded = _detector_file(view_detector, tmp_path / "old", tl_view=None)
+    with pytest.raises(ConfigError, match="does not record its view"):
+        resolve_aux_weights(_view_row(None), "early_fusion_tl", unrecorded, on, "quick")
+
+
+@pytest.fixture(scope="module")
+def view_row(collections, view_detector, tmp_path_factory):
+    """early_fusion_tl (quick) trained two steps on the TL view, following its detector."""
+    from cogtf_bench.training import train
+    from cogtf_bench.training.config import TrainingConfig
+
+    _, on = collections
+    config = TrainingConfig(epochs=1, batch_size=2, max_steps_per_epoch=2, max_val_batches=1,
+                            amp=False)  # fmt: skip
+    return train("early_fusion_tl", on, tmp_path_factory.mktemp("row") / "early_fusion_tl",
+                 aux_dir=view_detector, device="cpu", training_config=config, **QUIET)  # fmt: skip
+
+
+def test_the_row_trains_on_the_view_and_a_collection_without_it_is_refused(
+    collections, view_detector, view_row, tmp_path
+):
+    import torch
+
+    from cogtf_bench.models.registry import model_config_from_mapping
+    from cogtf_bench.training import train
+    from cogtf_bench.training.config import TrainingConfig
+    from cogtf_bench.training.trainer import _dataset
+
+    off, on = collections
+    state = torch.load(view_row.best, map_location="cpu", weights_only=False)
+    assert state["model_config"]["tl_input"] == "tl_view"
+    assert state["metadata"]["auxiliary_networks"]["tl"]["tl_view"] == {"rows": 160, "width": None}
+    config = model_config_from_mapping(state["model_config"])
+    sample = _dataset(on, "train", config, TrainingConfig())[0]
+    assert sample["tl_view"].shape == (3, 160, 400) and sample["rgb"].shape == (3, 128, 128)
+    with pytest.raises(DatasetError, match=r"without the TL view.*cogtf-bench collect .*--tl-view"):
+        train("early_fusion_tl", off, tmp_path / "run", aux_dir=view_detector, device="cpu",
+              training_config=TrainingConfig(max_steps_per_epoch=1), **QUIET)  # fmt: skip
+
+
+def test_the_model_agent_asks_for_the_view_and_drives_on_it(view_row, tmp_path):
+    import torch
+
+    from cogtf_bench.driving.agent import sensor_icons, sensors_section
+    from cogtf_bench.environments.sumo import CogTFEnv
+    from cogtf_bench.episode import EpisodeHook, run_episode
+    from cogtf_bench.evaluation.model_agent import ModelAgent
+    from cogtf_bench.evaluation.runner import EvaluationTask, evaluate_many
+
+    agent = ModelAgent(checkpoint=view_row.best, optimize=False, device="cpu")
+    assert agent.tl_view == {"rows": 160, "width": None} and agent.tl_view_size == (160, 400)
+    assert sensors_section(agent) == {"observations": ["rgb", "lidar", "tl_view"],
+                                      "tl_view": {"rows": 160, "width": None}}  # fmt: skip
+    seen: list[np.ndarray] = []
+    fed: list[torch.Tensor] = []
+
+    class Views(EpisodeHook):
+        def before_step(self, step, observation, info):
+            seen.append(observation["tl_view"].copy())
+
+    forward = agent._forward
+    agent._forward = lambda inputs: fed.append(inputs["tl_view"]) or forward(inputs)
+    env = CogTFEnv("Town05Short", config={"sensors": sensors_section(agent), "backend": "traci"})
+    try:
+        run_episode(env, agent, "0", seed=0, max_steps=4, hooks=(Views(),))
+    finally:
+        env.close()
+    assert len(fed) == 2 and seen[0].shape == (160, 400, 3)  # network steps 0 and 2
+    assert torch.equal(fed[0][0], torch.from_numpy(seen[0]).permute(2, 0, 1).float())
+    assert torch.equal(fed[1][0], torch.from_numpy(seen[2]).permute(2, 0, 1).float())
+    with pytest.raises(ValueError, match="trained on 160x400"):
+        agent._act({**random_observation(), "tl_view": np.zeros((170, 426, 3), np.uint8)})
+    # The evaluation's own path: the environment it builds renders the checkpoint's view.
+    out = tmp_path / "results.json"
+    task = EvaluationTask("early_fusion_tl", out, checkpoint=str(view_row.best), routes=["0"],
+                          env_overrides={"backend": "traci"}, max_seconds=1.0)  # fmt: skip
+    (results,) = evaluate_many([task], "quick", 1, log=lambda *_: None)
+    (record,) = results["_checkpoint"]["records"]
+    assert not record["status"].startswith("Failed"), record.get("error")
+    assert results["sensors"] == sensor_icons(agent) and results["sensors"].count("carla_camera") == 2
+
+
+def random_observation() -> dict:
+    g = np.random.default_rng(0)
+    return {"rgb": g.integers(0, 255, (256, 256, 3), dtype=np.uint8),
+            "lidar": g.random((2, 256, 256), dtype=np.float32),
+            "speed": np.array([2.0], np.float32), "target_point": np.array([10.0, 0.0], np.float32),
+            "command": 3}  # fmt: skip
+
+
+def test_every_other_checkpoint_asks_for_no_view(tmp_path):
+    import torch
+
+    from cogtf_bench.configuration import to_mapping
+    from cogtf_bench.driving.agent import sensors_section
+    from cogtf_bench.evaluation.model_agent import ModelAgent
+    from cogtf_bench.models.registry import build_model, load_model_config
+
+    for row in ("early_fusion_tl", "transfuser", "aim"):
+        config = load_model_config(row, "quick")
+        path = tmp_path / f"{row}.pt"
+        torch.save({"model": build_model(config).state_dict(), "model_config": to_mapping(config)},
+                   path)  # fmt: skip
+        agent = ModelAgent(checkpoint=path, optimize=False, device="cpu")
+        assert agent.tl_view is None and "tl_view" not in agent.sensors
+        assert "tl_view" not in sensors_section(agent)
+        agent.setup(None)
+        assert agent.run_step(random_observation()).shape == (3,)
+    # A view row's checkpoint that does not say which view: refused, naming the fix.
+    config = _view_row()
+    torch.save({"model": build_model(config).state_dict(), "model_config": to_mapping(config)},
+               tmp_path / "view.pt")  # fmt: skip
+    with pytest.raises(ConfigError, match="does not record which"):
+        ModelAgent(checkpoint=tmp_path / "view.pt", optimize=False, device="cpu")
 
 
 def test_the_bench_measures_cost_and_sizes():

@@ -19,7 +19,7 @@ import numpy as np
 import torch
 
 from cogtf_bench.configuration import to_mapping
-from cogtf_bench.driving.agent import rendered_sensors
+from cogtf_bench.driving.agent import sensors_section
 from cogtf_bench.driving.config import load_agent_spec
 from cogtf_bench.episode import StartClock, run_episode
 from cogtf_bench.evaluation.runner import build_row_agent
@@ -69,8 +69,7 @@ def drive_timed(
     agent = build_row_agent(
         spec, checkpoint=str(checkpoint) if checkpoint else None, ego=EgoVehicleConfig(), **options
     )
-    observations = rendered_sensors(agent)
-    env = CogTFEnv("Town05Long", config={"sensors": {"observations": observations}})
+    env = CogTFEnv("Town05Long", config={"sensors": sensors_section(agent)})
     clock = StartClock()
     try:
         result = run_episode(env, agent, route, seed=0, max_seconds=seconds, hooks=(clock,))

@@ -255,7 +255,7 @@ def collect_route(job: CollectionJob) -> dict[str, Any]:
         "render_seconds": recorder.seconds,
     }
     if profile.tl_view is not None:  # the view's geometry (docs/conventions.md "The TL view")
-        run_info["tl_view"] = tl_view_record(env.sensors.tl_camera)
+        run_info["tl_view"] = tl_view_record(env.sensors.tl_camera, profile.tl_view)
     finish_run(tmp, root, key, run_info)
     return {"folder": key.folder, "skipped": False, "frames": len(recorder.records),
             "status": record["status"], "wall_seconds": run_info["wall_seconds"]}  # fmt: skip
@@ -344,11 +344,16 @@ def light_summary(root: Path, manifest: Mapping[str, Any]) -> str:
             f"signalised approaches; red-visible moving frames: {seen}")  # fmt: skip
 
 
-def tl_view_record(camera) -> dict[str, Any]:
+def tl_view_record(camera, view: TLViewConfig | None = None) -> dict[str, Any]:
     """What run.json says of the TL view: its size (px) and intrinsics ``K`` (3 × 3, the
-    camera's ``intrinsics()``: pixel centres at integer coordinates) — the frame it covers."""
-    return {"size": list(camera.shape), "K": camera.config.intrinsics().tolist(),
-            "window": list(camera.config.window), "frame": [camera.config.width, camera.config.height]}  # fmt: skip
+    camera's ``intrinsics()``: pixel centres at integer coordinates) — the frame it covers —
+    and ``view``, the ``sensors.tl_view`` that rendered it (what an evaluation of a model whose
+    TL detector reads the view asks the environment for)."""
+    record = {"size": list(camera.shape), "K": camera.config.intrinsics().tolist(),
+              "window": list(camera.config.window), "frame": [camera.config.width, camera.config.height]}  # fmt: skip
+    if view is not None:
+        record["view"] = to_mapping(view)
+    return record
 
 
 def _record_frame(

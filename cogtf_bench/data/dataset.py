@@ -32,6 +32,7 @@ from __future__ import annotations
 
 import contextlib
 import hashlib
+import json
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -43,7 +44,7 @@ from torch.utils.data import Dataset, default_collate
 
 from cogtf_bench.atomic_files import write_stream_atomic
 from cogtf_bench.data.collection import frame_targets, read_measurements, red_visible
-from cogtf_bench.data.format import MANIFEST, DatasetError, read_manifest
+from cogtf_bench.data.format import MANIFEST, DatasetError, read_manifest, read_run
 from cogtf_bench.labels import TL_STATES
 
 HORIZON = 4
@@ -141,8 +142,9 @@ class DrivingDataset(Dataset):
                 )
             if with_tl_view and records and "tl_view_boxes" not in records[0]:
                 raise DatasetError(
-                    f"{run_dir} was collected without the TL view (needed by tl_input: tl_view); "
-                    "collect it again with the collection profile's tl_view set (e.g. {})"
+                    f"{run_dir} was collected without the TL view (needed by tl_input: tl_view, "
+                    "the TL detector's and the TL-feature rows'); collect it again with it: "
+                    f"`cogtf-bench collect --profile <profile> --tl-view quick --out {self.root}`"
                 )
             index = len(self.runs)
             self.runs.append(run_dir)
@@ -155,6 +157,16 @@ class DrivingDataset(Dataset):
 
     def __len__(self) -> int:
         return len(self.samples)
+
+    def recorded_tl_view(self) -> dict[str, Any] | None:
+        """The ``sensors.tl_view`` (:class:`~cogtf_bench.sensors.tl_view.TLViewConfig` mapping)
+        this split's TL view was rendered with, from its runs' run.json; None where the runs
+        hold no TL view or were collected before run.json recorded it. DatasetError where the
+        runs disagree."""
+        views = {json.dumps((read_run(run).get("tl_view") or {}).get("view")) for run in self.runs}
+        if len(views) > 1:
+            raise DatasetError(f"{self.root}: the {self.split} runs' TL views differ ({views})")
+        return json.loads(views.pop()) if views else None
 
     def frame_classes(self) -> tuple[np.ndarray, np.ndarray]:
         """Per sample, two bool arrays: red-visible (:func:`~cogtf_bench.data.collection.red_visible`;

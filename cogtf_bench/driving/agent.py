@@ -47,11 +47,16 @@ class Agent(ABC):
             ran its network) rather than repeating the previous one. The episode runner's
             inference time is the mean ``run_step`` time over the steps where it is True, so an
             agent that runs its network every n-th step reports the time of one forward.
+        tl_view: for an agent that reads the ``tl_view`` key, the environment's
+            ``sensors.tl_view`` it needs (a :class:`~cogtf_bench.sensors.tl_view.TLViewConfig`
+            mapping, ``{"rows": 160, "width": None}``: sensors/tl_view.py); None otherwise. A
+            ModelAgent sets it from its checkpoint (the size its TL detector was trained on).
     """
 
     sensors: ClassVar[tuple[str, ...]] = ("speed", "target_point", "command")
     privileged: ClassVar[bool] = False
     last_step_inferred: bool = True
+    tl_view: dict[str, Any] | None = None
 
     def setup(self, route: RoutePlan) -> None:  # noqa: B027  (optional hook)
         """Called once per route before the first step."""
@@ -87,6 +92,17 @@ def rendered_sensors(agent: Agent) -> list[str]:
     """The sensor observations (``SensorsConfig.observations``) the environment must render for
     the agent: its declared keys that are sensors, not measurements."""
     return [key for key in validate_sensors(agent) if key in SENSOR_OBSERVATIONS]
+
+
+def sensors_section(agent: Agent) -> dict[str, Any]:
+    """The environment's ``sensors`` overrides for the agent: ``observations``
+    (:func:`rendered_sensors`) and, for an agent that reads the TL view, its ``tl_view``."""
+    observations = rendered_sensors(agent)
+    if "tl_view" not in observations:
+        return {"observations": observations}
+    if agent.tl_view is None:
+        raise ValueError(f"{type(agent).__name__} reads tl_view but sets no tl_view (its size)")
+    return {"observations": observations, "tl_view": dict(agent.tl_view)}
 
 
 def sensor_icons(agent: Agent) -> list[str]:

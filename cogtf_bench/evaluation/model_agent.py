@@ -4,7 +4,11 @@ for the waypoint models (CILRS predicts the control itself).
 
 It sees only the observation it declares — never ``info["privileged"]`` — and loads everything it
 needs from the checkpoint (model config included), so any checkpoint written by
-``cogtf-bench train`` drives the environment.
+``cogtf-bench train`` drives the environment. A TL-feature row whose TL detector reads the TL view
+(model config ``tl_input: tl_view``) declares the ``tl_view`` observation too, and ``tl_view``
+(the Agent attribute) is the ``sensors.tl_view`` its detector was trained on, from the
+checkpoint's metadata (``auxiliary_networks.tl``): the evaluation's environment renders that view
+(driving/agent.py ``sensors_section``), and the agent refuses a view of another size.
 """
 
 from __future__ import annotations
@@ -81,9 +85,14 @@ def checkpoint_row_problem(state: dict[str, Any], agent_config: str | Path) -> s
 
 
 def preprocess(
-    observation: dict[str, Any], image_size: int, lidar_size: int | None
+    observation: dict[str, Any],
+    image_size: int,
+    lidar_size: int | None,
+    tl_view_size: tuple[int, int] | None = None,
 ) -> dict[str, torch.Tensor]:
-    """Observation → batch-of-one model inputs, exactly as the training dataset prepares them."""
+    """Observation → batch-of-one model inputs, exactly as the training dataset prepares them;
+    with ``tl_view_size`` (h, w) px also ``tl_view``, the observation's TL view as recorded
+    (never resized: ValueError naming the sizes where it is not that size)."""
     rgb = observation["rgb"]
     if rgb.shape[0] != image_size:
         rgb = cv2.resize(rgb, (image_size, image_size), interpolation=cv2.INTER_AREA)
@@ -105,7 +114,39 @@ def preprocess(
                 ]
             )
         inputs["lidar"] = torch.from_numpy(np.ascontiguousarray(lidar))[None]
+    if tl_view_size is not None:
+        view = np.asarray(observation["tl_view"])
+        if tuple(view.shape[:2]) != tuple(tl_view_size):
+            raise ValueError(
+                f"the observation's TL view is {view.shape[0]}x{view.shape[1]} px but the TL "
+                f"detector was trained on {tl_view_size[0]}x{tl_view_size[1]}: render the "
+                "checkpoint's view (ModelAgent.tl_view as sensors.tl_view)"
+            )
+        inputs["tl_view"] = torch.from_numpy(np.ascontiguousarray(view.transpose(2, 0, 1)))
+        inputs["tl_view"] = inputs["tl_view"].float()[None]
     return inputs
+
+
+def checkpoint_tl_view(
+    state: dict[str, Any], model_config: Any, where: str
+) -> tuple[dict[str, Any] | None, tuple[int, int] | None]:
+    """(the ``sensors.tl_view`` mapping, its image size (h, w) px) a checkpoint's TL detector was
+    trained on, from its metadata (``auxiliary_networks.tl``, trainer.resolve_aux_weights);
+    (None, None) for a model that does not read the TL view. ConfigError where it reads the view
+    but the metadata does not say which."""
+    from cogtf_bench.sensors.tl_view import TLViewConfig
+
+    if not getattr(model_config, "reads_tl_view", False):
+        return None, None
+    info = (state.get("metadata") or {}).get("auxiliary_networks", {}).get("tl") or {}
+    if not info.get("tl_view") or not info.get("tl_view_size"):
+        raise ConfigError(
+            f"{where}: its TL detector reads the TL view, but the checkpoint's metadata does not "
+            "record which (auxiliary_networks.tl.tl_view); train it again with `cogtf-bench train`"
+        )
+    view = from_mapping(TLViewConfig, info["tl_view"], where=f"{where}: metadata tl_view")
+    h, w = info["tl_view_size"]
+    return {"rows": view.rows, "width": view.width}, (int(h), int(w))
 
 
 @register_model_agent  # drives the model rows of agents/ that name no class
@@ -202,11 +243,16 @@ class ModelAgent(Agent):
             self.model = self.model.to(torch.bfloat16)
         self.architecture = self.model_config.architecture
         self.sensors = architecture_of(self.model_config).sensors
+        self.tl_view, self.tl_view_size = checkpoint_tl_view(
+            state, self.model_config, str(checkpoint)
+        )
+        if self.tl_view is not None:  # its TL detector reads the TL view: render it too
+            self.sensors = (*self.sensors, "tl_view")
         self.output = architecture_of(self.model_config).output
         parameters = inspect.signature(self.model.forward).parameters
         self._accepts = {
             name
-            for name in ("image", "lidar", "speed", "target_point", "command")
+            for name in ("image", "lidar", "speed", "target_point", "command", "tl_view")
             if name in parameters
         }
 
@@ -267,7 +313,7 @@ class ModelAgent(Agent):
         lidar_size = getattr(cfg, "lidar_size", None) if "lidar" in self.sensors else None
         inputs = {
             k: v.to(self.device, self.dtype if v.is_floating_point() else v.dtype)
-            for k, v in preprocess(observation, cfg.image_size, lidar_size).items()
+            for k, v in preprocess(observation, cfg.image_size, lidar_size, self.tl_view_size).items()
             if k in self._accepts
         }
         outputs = self._forward(inputs)

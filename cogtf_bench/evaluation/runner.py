@@ -37,7 +37,7 @@ from pathlib import Path
 from typing import Any
 
 from cogtf_bench.configuration import ConfigError
-from cogtf_bench.driving.agent import Agent, rendered_sensors, sensor_icons
+from cogtf_bench.driving.agent import Agent, sensor_icons, sensors_section
 from cogtf_bench.driving.config import AgentSpec, build_agent, load_agent_spec
 from cogtf_bench.episode import run_episode
 from cogtf_bench.execution.executor import make_executor, threads_per_worker
@@ -92,10 +92,9 @@ def _build_env_and_agent(job: EvaluationJob):
     spec = load_agent_spec(job.agent)
     agent = build_row_agent(spec, checkpoint=job.checkpoint, profile=job.profile, threads=job.threads,
                         device=job.device)  # fmt: skip
-    sensors = rendered_sensors(agent)
     overrides = {
         "route_set": job.route_set,
-        "sensors": {"observations": sensors},
+        "sensors": sensors_section(agent),  # + the TL view for a row whose detector reads it
         **dict(job.env_overrides),
     }
     try:  # through the registry, so every backend (SUMO towns, highway-env) builds the same way

@@ -23,10 +23,21 @@ from cogtf_bench.models.registry import (
     model_row_name,
 )
 from cogtf_bench.models.transfuser import LossWeights, TransFuserConfig, count_parameters
+from cogtf_bench.sensors.camera import CameraConfig
+from cogtf_bench.sensors.tl_view import TL_VIEW_SIZES, tl_view_camera
+
+TL_VIEW_QUICK_SIZE = tl_view_camera(CameraConfig(), TL_VIEW_SIZES["quick"]).size  # (160, 400)
 
 
-def example_inputs(config: ModelConfig, batch: int, device: str | torch.device = "cpu") -> dict:
-    """Random inputs with the observation's shapes and ranges (docs/design.md §3)."""
+def example_inputs(
+    config: ModelConfig,
+    batch: int,
+    device: str | torch.device = "cpu",
+    tl_view_size: tuple[int, int] = TL_VIEW_QUICK_SIZE,
+) -> dict:
+    """Random inputs with the observation's shapes and ranges (docs/design.md §3); with a
+    ``tl_view`` (``tl_view_size`` (h, w) px: the quick view's 160 × 400 by default) for a row
+    whose TL detector reads the TL view."""
     g = torch.Generator().manual_seed(0)
     size = config.image_size
     lidar = getattr(config, "lidar_size", size)
@@ -39,6 +50,8 @@ def example_inputs(config: ModelConfig, batch: int, device: str | torch.device =
     }
     if "command" not in architecture_of(config).inputs:
         inputs.pop("command")
+    if getattr(config, "reads_tl_view", False):
+        inputs["tl_view"] = torch.rand(batch, 3, *tl_view_size, generator=g) * 255.0
     return {k: v.to(device) for k, v in inputs.items()}
 
 

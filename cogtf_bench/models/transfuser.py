@@ -3,6 +3,9 @@
 One model, docs/design.md §7. Inputs (all batch-first; frames as docs/design.md §3):
 
 - ``image``  (B, 3, H, W) float RGB in [0, 255] (the camera's uint8 values as float),
+- ``tl_view`` (B, 3, h, w) float RGB in [0, 255], only with ``tl_input: tl_view``: the TL view
+  (sensors/tl_view.py, its own pixels: 160 × 400 quick), which the frozen TL detector then reads
+  instead of ``image``,
 - ``lidar``  (B, 2, H_l, W_l) float pseudo-LiDAR BEV histogram in [0, 1],
 - ``speed``  (B,) or (B, 1) ego speed, m/s,
 - ``target_point`` (B, 2) next route point in the ego frame (x forward, y left), m.
@@ -95,6 +98,13 @@ class TransFuserConfig:
     tl_pooling: how the TL detector's feature map is pooled to the ``anchors`` grid before it
         joins the transformers: ``avg`` (the paper, as every other map) or ``max`` (a head of
         1–4 px is one cell's peak; averaging dilutes it over the cell).
+    tl_input: the image the frozen TL detector reads — ``image`` (the model's image, the paper's
+        rows) or ``tl_view`` (the TL view, ``forward(tl_view=...)``: sensors/tl_view.py; its
+        map, pooled to the ``anchors`` grid as any, joins the same blocks). None (the default):
+        what the detector was trained on, read from its weights file when training resolves it
+        (``input`` of train-aux's tl_net.pt; ``image`` where it says nothing), the one place the
+        choice is made (`cogtf-bench train-aux tl --tl-input tl_view`); an explicit value must
+        match the file (training/trainer.py). Only with ``tl_fusion`` other than ``none``.
     """
 
     architecture: Literal["transfuser"] = "transfuser"
@@ -124,6 +134,7 @@ class TransFuserConfig:
     ss_net_weights: str | None = None
     tl_net_weights: str | None = None
     tl_pooling: Literal["avg", "max"] = "avg"
+    tl_input: Literal["image", "tl_view"] | None = None
 
     def validate(self) -> None:
         for name in ("image_size", "lidar_size"):
@@ -169,6 +180,16 @@ class TransFuserConfig:
             raise ConfigError(
                 "tl_net_weights is set but tl_fusion is 'none' (no TL detector is built)"
             )
+        if self.tl_input is not None and self.tl_fusion == "none":
+            raise ConfigError(
+                f"tl_input is {self.tl_input!r} but tl_fusion is 'none' (no TL detector reads "
+                "it); drop tl_input or set tl_fusion"
+            )
+
+    @property
+    def reads_tl_view(self) -> bool:
+        """Whether the frozen TL detector reads the TL view (``forward``'s ``tl_view``)."""
+        return self.tl_fusion != "none" and self.tl_input == "tl_view"
 
     @property
     def heads(self) -> tuple[str, ...]:
@@ -484,13 +505,24 @@ class TransFuser(nn.Module):
                 self.tl_net.net, config.tl_net_weights, "TL detector"
             )
 
-    def auxiliary_features(self, image: torch.Tensor) -> dict[str, torch.Tensor]:
-        """The frozen networks' maps for ``image`` (what training may precompute and cache)."""
+    def auxiliary_features(
+        self, image: torch.Tensor, tl_view: torch.Tensor | None = None
+    ) -> dict[str, torch.Tensor]:
+        """The frozen networks' maps for ``image`` — the TL detector's for ``tl_view`` instead
+        where the config's ``tl_input`` is ``tl_view`` (what training may precompute and cache)."""
         out = {}
         if self.ss_net is not None:
             out["ss"] = self.ss_net(image)
         if self.tl_net is not None:
-            out["tl"] = self.tl_net(image)
+            if self.config.reads_tl_view:
+                if tl_view is None:
+                    raise ValueError(
+                        "this model's TL detector reads the TL view (tl_input: tl_view): pass "
+                        "tl_view, (B, 3, h, w) in [0, 255]"
+                    )
+                out["tl"] = self.tl_net(tl_view.to(image.dtype))
+            else:
+                out["tl"] = self.tl_net(image)
         return out
 
     def forward(
@@ -501,15 +533,17 @@ class TransFuser(nn.Module):
         target_point: torch.Tensor,
         aux_features: dict[str, torch.Tensor] | None = None,
         with_heads: bool | None = None,
+        tl_view: torch.Tensor | None = None,
     ) -> dict[str, torch.Tensor]:
         """Returns ``waypoints`` (B, pred_len, 2) m, ego frame; plus, when ``with_heads``
         (default: in training mode), ``tl_logits`` (B, 2) over :data:`cogtf_bench.labels.TL_STATES` and ``ss_logits``
-        (B, 19, H/8, W/8). ``aux_features``: precomputed ``auxiliary_features(image)``.
+        (B, 19, H/8, W/8). ``aux_features``: precomputed ``auxiliary_features(image, tl_view)``;
+        ``tl_view``: the TL view, read (only) by a TL detector with ``tl_input: tl_view``.
         """
         cfg = self.config
         speed = speed.reshape(-1, 1).to(image.dtype)
         if aux_features is None:
-            aux_features = self.auxiliary_features(image)
+            aux_features = self.auxiliary_features(image, tl_view)
         pool = (cfg.anchors, cfg.anchors)
         aux_pooled = {k: self._pool_aux(k, v) for k, v in aux_features.items()}
         ss_blocks = FUSION_BLOCKS[cfg.ss_fusion]

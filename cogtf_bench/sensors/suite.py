@@ -35,16 +35,19 @@ from cogtf_bench.world.ego import EgoState
 # The sensor vocabulary, declared here only (agent_api, env_core, evaluation and the benchmarks
 # derive theirs from it). A new sensor: its name in SensorObservation (or LabelOutput), its space
 # in sensor_spaces, its rendering in SensorSuite.render, and its CARLA icon in SENSOR_ICONS.
-SensorObservation = Literal["rgb", "lidar"]  # rendered into the observation every step
+# Rendered into the observation every step where ``SensorsConfig.observations`` names them;
+# ``tl_view`` (the TL view image, sensors/tl_view.py) only where ``sensors.tl_view`` is set and
+# named (a model agent whose TL detector reads the view asks for it), never by default.
+SensorObservation = Literal["rgb", "lidar", "tl_view"]
 LabelOutput = Literal["semantic", "depth", "traffic_light_boxes"]  # into info["privileged"]
-# Rendered on request only, where ``SensorsConfig.tl_view`` is set (data collection): the TL
-# view image (H, W, 3) uint8 and its heads' boxes (the ``traffic_light_boxes`` dicts, in its
-# pixels). Not an observation: no agent reads it yet.
+# Rendered where ``SensorsConfig.tl_view`` is set: the TL view image (H, W, 3) uint8 and its
+# heads' boxes (the ``traffic_light_boxes`` dicts, in its pixels; on request only: collection).
 TLViewOutput = Literal["tl_view", "tl_view_boxes"]
 SENSOR_OBSERVATIONS: tuple[str, ...] = get_args(SensorObservation)
+DEFAULT_OBSERVATIONS: tuple[str, ...] = ("rgb", "lidar")  # SensorsConfig.observations' default
 LABEL_OUTPUTS: tuple[str, ...] = get_args(LabelOutput)
 TL_VIEW_OUTPUTS: tuple[str, ...] = get_args(TLViewOutput)
-SENSOR_OUTPUTS = (*SENSOR_OBSERVATIONS, *LABEL_OUTPUTS, "lidar_points", *TL_VIEW_OUTPUTS)
+SENSOR_OUTPUTS = (*DEFAULT_OBSERVATIONS, *LABEL_OUTPUTS, "lidar_points", *TL_VIEW_OUTPUTS)
 # Measurements every observation carries after the sensors (env_core.observation_space).
 MEASUREMENTS = ("speed", "target_point", "command")
 OBSERVATION_KEYS = (*SENSOR_OBSERVATIONS, *MEASUREMENTS)
@@ -54,6 +57,7 @@ OBSERVATION_KEYS = (*SENSOR_OBSERVATIONS, *MEASUREMENTS)
 SENSOR_ICONS = {
     "rgb": ("carla_camera",),
     "lidar": ("carla_lidar",),
+    "tl_view": ("carla_camera",),  # a second camera (CARLA: another sensor.camera.rgb)
     "speed": ("carla_speedometer",),
     "target_point": ("carla_gnss", "carla_imu"),
     "command": (),
@@ -66,7 +70,8 @@ class SensorsConfig:
     """What the environment renders.
 
     observations: sensor observations emitted every step (``rgb`` (256, 256, 3) uint8 with the
-        default crop, ``lidar`` (2, 256, 256) float32 BEV histogram).
+        default crop, ``lidar`` (2, 256, 256) float32 BEV histogram; default both; ``tl_view``
+        (h, w, 3) uint8, the TL view, needs ``tl_view`` set).
     labels: privileged ground truth rendered every step into ``info["privileged"]``:
         ``semantic`` (Cityscapes train ids aligned with rgb), ``depth`` (m), and
         ``traffic_light_boxes`` (heads visible in the camera with their state).
@@ -80,7 +85,7 @@ class SensorsConfig:
         asking for ``tl_view`` / ``tl_view_boxes`` is an error).
     """
 
-    observations: list[SensorObservation] = field(default_factory=lambda: list(SENSOR_OBSERVATIONS))
+    observations: list[SensorObservation] = field(default_factory=lambda: list(DEFAULT_OBSERVATIONS))
     labels: list[LabelOutput] = field(default_factory=list)
     lidar_points: bool = False
     weather: str = EVALUATION_WEATHER
@@ -97,6 +102,11 @@ class SensorsConfig:
             raise ConfigError(f"sensors.observations lists a sensor twice: {self.observations}")
         if self.tl_view is not None:
             tl_view_camera(self.camera, self.tl_view)  # raises where it does not fit the frame
+        elif "tl_view" in self.observations:
+            raise ConfigError(
+                "sensors.observations lists tl_view but sensors.tl_view is not set; set it "
+                "({} for the native-resolution view, {width: 426} for the paper's)"
+            )
 
     @property
     def per_step(self) -> tuple[str, ...]:
@@ -110,10 +120,14 @@ class SensorsConfig:
 
 def sensor_spaces(config: SensorsConfig) -> dict[str, spaces.Box]:
     """The observation spaces of the sensors ``config.observations`` names, in the order of
-    :data:`SENSOR_OBSERVATIONS`: ``rgb`` (H, W, 3) uint8, ``lidar`` the BEV histogram in [0, 1]."""
+    :data:`SENSOR_OBSERVATIONS`: ``rgb`` (H, W, 3) uint8, ``lidar`` the BEV histogram in [0, 1],
+    ``tl_view`` (h, w, 3) uint8 (the TL view's size, sensors/tl_view.py)."""
     boxes = {
         "rgb": lambda: spaces.Box(0, 255, shape=(*config.camera.size, 3), dtype=np.uint8),
         "lidar": lambda: spaces.Box(0.0, 1.0, shape=config.lidar.bev_shape, dtype=np.float32),
+        "tl_view": lambda: spaces.Box(
+            0, 255, shape=(*tl_view_camera(config.camera, config.tl_view).size, 3), dtype=np.uint8
+        ),
     }
     return {name: boxes[name]() for name in SENSOR_OBSERVATIONS if name in config.observations}
 

@@ -18,7 +18,9 @@ Network sizes are the profile's (``STDC_SIZES`` / ``TL_SIZES``, the same as the 
 ``<profile>.<kind>.image_size`` of agents/shared/training.yaml — the models' image_size, since the
 fused network sees the model's input. With ``tl_input: tl_view`` the detector trains on the
 recorded TL view instead (sensors/tl_view.py, its own pixels and boxes; issue 21 item 1), and its
-files say so (``input``: ``tl_view``, ``image_size`` null, ``tl_view_size`` [h, w]).
+files say so (``input``: ``tl_view``, ``image_size`` null, ``tl_view_size`` [h, w], ``tl_view``
+the collection's ``sensors.tl_view`` mapping, from run.json); the TL-feature rows that fuse such a
+detector read the TL view too (``tl_input`` of the model config follows the file: trainer.py).
 
 Files in ``out_dir``: ``last.pt``, ``best.pt`` (fit's checkpoints), ``metrics.csv``,
 ``metrics.json`` (the best epoch's metrics plus frames/s; the report reads it) and
@@ -202,6 +204,9 @@ def train_aux(
                 "image_size": image_size}  # fmt: skip
     if tl_view:  # only then: the default's identity (and its checkpoints) stay as they were
         identity.update(input="tl_view", tl_view_size=list(train_set[0]["tl_view"].shape[1:]))
+    # The sensors.tl_view that rendered the view (None: collected before run.json kept it), so
+    # a row fusing this detector is evaluated on the same view (evaluation/model_agent.py).
+    view = {"tl_view": train_set.recorded_tl_view()} if tl_view else {}
     task = Task(
         name=f"{kind}-net",
         model=net,
@@ -214,6 +219,7 @@ def train_aux(
         metadata={
             "weights": "random init",
             "data": dataset_fingerprint(data_root, len(train_set), len(val_set)),
+            **view,
         },
     )
     size = f"TL view {identity['tl_view_size']}" if tl_view else image_size
@@ -278,6 +284,13 @@ def _network(kind: str, net_config, config: TrainingConfig):
     return net, tl_step, tl_meter
 
 
+def _view_fields(task: Task) -> dict[str, Any]:
+    """What a TL-view detector's metrics.json and tl_net.pt say of its input: ``input``,
+    ``tl_view_size`` [h, w] px and ``tl_view`` (the collection's ``sensors.tl_view``)."""
+    return {"input": "tl_view", "tl_view_size": task.identity["tl_view_size"],
+            "tl_view": task.metadata.get("tl_view")}  # fmt: skip
+
+
 def _write_outputs(
     task: Task, result: TrainResult, device: str, frames: tuple[int, int], log
 ) -> None:
@@ -302,7 +315,7 @@ def _write_outputs(
         "profile": profile,
         "network": type(net).__name__,
         "image_size": image_size,
-        **({"input": "tl_view", "tl_view_size": task.identity["tl_view_size"]} if tl_view else {}),
+        **(_view_fields(task) if tl_view else {}),
         "best_epoch": best["epoch"],
         "val_loss": val["loss"],
         **{k: v for k, v in val.items() if k != "loss"},
@@ -326,11 +339,7 @@ def _write_outputs(
             "state_dict": best["model"],
             "config": net_config,
             "image_size": image_size,
-            **(
-                {"input": "tl_view", "tl_view_size": task.identity["tl_view_size"]}
-                if tl_view
-                else {}
-            ),
+            **(_view_fields(task) if tl_view else {}),
             "metrics": metrics,
         },
     )

@@ -94,8 +94,8 @@ class TrainingConfig:
     tl_input: TL detector only: the image it trains on — ``image`` (the model's image at
         ``image_size``, the default) or ``tl_view`` (the recorded TL view in its own pixels,
         sensors/tl_view.py; needs a collection with ``tl_view``, and ``image_size`` is then not
-        used). A detector trained on the TL view is not fused into the TL-feature rows (they
-        read the model image).
+        used). The TL-feature rows that fuse a detector trained on the TL view read the view
+        too (the model config's ``tl_input`` follows the detector's file; training/trainer.py).
     """
 
     epochs: int = 1

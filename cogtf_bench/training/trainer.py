@@ -13,7 +13,12 @@ Targets per architecture (cogtf_bench/data/dataset.py keys): TransFuser / AIM ``
 SS / TL feature-fusion variants need the frozen auxiliary networks that ``cogtf-bench train-aux``
 makes: ``model.ss_net_weights`` / ``model.tl_net_weights`` in the row's config, or else
 ``<aux_dir>/ss/ss_net.pt`` and ``<aux_dir>/tl/tl_net.pt`` (``aux_dir`` defaults to
-``<out_dir>/../aux``, the layout ``train-aux --out <runs>/aux/<kind>`` writes).
+``<out_dir>/../aux``, the layout ``train-aux --out <runs>/aux/<kind>`` writes). A TL-feature row
+feeds its detector the image that detector was trained on: a tl_net.pt of ``train-aux tl
+--tl-input tl_view`` makes the row read the TL view (model config ``tl_input: tl_view``, the
+dataset's ``tl_view`` key; a collection without the view is refused naming
+``cogtf-bench collect --tl-view``), and the row's checkpoint metadata records which view
+(``auxiliary_networks.tl.tl_view``), which the evaluation then renders (evaluation/model_agent.py).
 """
 
 from __future__ import annotations
@@ -62,6 +67,8 @@ def model_inputs(architecture: str, batch: Mapping[str, Any]) -> dict[str, Any]:
     the architecture's ``inputs`` (models/registry.py ARCHITECTURES)."""
     entry = ARCHITECTURES[architecture]
     inputs = {"image": batch["rgb"].float(), **{key: batch[key] for key in entry.inputs}}
+    if "tl_view" in batch:  # the dataset gives it to rows whose TL detector reads it
+        inputs["tl_view"] = batch["tl_view"].float()
     if entry.knobs:
         inputs["with_heads"] = True  # auxiliary heads' losses in validation too: one objective
     return inputs
@@ -102,20 +109,45 @@ def resolve_aux_weights(
                 f"at profile {profile!r} needs {net_field} = {expected}; retrain it with "
                 f"`cogtf-bench train-aux {kind} --profile {profile} --out {path.parent}`"
             )
-        if isinstance(saved, dict) and saved.get("input") == "tl_view":
-            raise ConfigError(
-                f"{path} is a TL detector trained on the TL view (tl_input: tl_view), but {agent} "
-                "fuses the detector's features of the model image; retrain it with "
-                f"`cogtf-bench train-aux tl --profile {profile} --out {path.parent}` (tl_input: image)"
-            )
+        saved = saved if isinstance(saved, dict) else {}
+        if kind == "tl":
+            config = _follow_tl_input(config, saved, path, agent, (data_root, profile))
         config = replace(config, **{weights_field: str(path)})
         used[kind] = {
             "path": str(path.resolve()),
             "sha256": sha256_of(path),
-            "image_size": saved.get("image_size") if isinstance(saved, dict) else None,
-            "metrics": saved.get("metrics") if isinstance(saved, dict) else None,
+            "image_size": saved.get("image_size"),
+            "metrics": saved.get("metrics"),
         }
+        if kind == "tl" and config.reads_tl_view:  # what the evaluation renders for it
+            used[kind].update({k: saved[k] for k in ("input", "tl_view_size", "tl_view")})
     return config, used
+
+
+def _follow_tl_input(config, saved: Mapping[str, Any], path: Path, agent: str, where):
+    """The row's config reading what its TL detector file was trained on (``input``:
+    ``tl_view``, or the model image where the file says nothing): ``tl_input`` None follows the
+    file; an explicit one that differs, or a TL-view detector whose file does not say which
+    view rendered it, is a ConfigError naming the fix."""
+    data_root, profile = where
+    trained_on = saved.get("input", "image")
+    if config.tl_input not in (None, trained_on):
+        fix = (f"`cogtf-bench train-aux tl --tl-input {config.tl_input} --data {data_root} "
+               f"--profile {profile} --out {path.parent}`")  # fmt: skip
+        raise ConfigError(
+            f"{agent} reads the {'TL view' if config.tl_input == 'tl_view' else 'model image'} "
+            f"(tl_input: {config.tl_input}) but {path} is a TL detector trained on the "
+            f"{'TL view' if trained_on == 'tl_view' else 'model image'}; train one on its input "
+            f"with {fix}, or drop the row's tl_input (it then follows the detector)"
+        )
+    if trained_on == "tl_view" and not saved.get("tl_view"):
+        raise ConfigError(
+            f"{path} is a TL-view detector that does not record its view's sensors.tl_view; "
+            f"collect with `cogtf-bench collect --tl-view quick` and train it again with "
+            f"`cogtf-bench train-aux tl --tl-input tl_view --data {data_root} --profile {profile} "
+            f"--out {path.parent}`"
+        )
+    return replace(config, tl_input="tl_view") if trained_on == "tl_view" else config
 
 
 def training_settings(
@@ -267,7 +299,8 @@ def _dataset(data_root, split: str, model_config, config: TrainingConfig) -> Dat
                "with_semantic": "ss" in heads, "with_lidar": architecture_of(model_config).lidar,
                "idle_keep_every": config.idle_keep_every,
                "with_tl_visibility": config.tl_label_frames == "head_in_view"
-               and "tl" in heads}  # fmt: skip
+               and "tl" in heads,
+               "with_tl_view": getattr(model_config, "reads_tl_view", False)}  # fmt: skip
     if not config.in_memory:
         return DrivingDataset(data_root, split, **options)
     decode = {"max_bytes": int(config.memory_gib * 2**30), "folder": config.decoded_dir}
@@ -318,7 +351,7 @@ def _build(model_config, config: TrainingConfig, image_init) -> nn.Module:
 # Model-config fields added after trainings were kept (runs/quick): left out of a run's identity
 # while at their default, so such a run still resumes (and its checkpoint loads to the same
 # model: a missing field reads as its default).
-LATE_DEFAULTS = {"tl_pooling": "avg"}
+LATE_DEFAULTS = {"tl_pooling": "avg", "tl_input": None}
 
 
 class TLHeadMeter(Meter):
