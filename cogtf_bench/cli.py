@@ -162,12 +162,14 @@ def _bench_sensors(args: argparse.Namespace) -> int:
 
 
 def _bench_tl_view(args: argparse.Namespace) -> int:
-    """`bench tl-view`: the TL view's rendering and detector cost, heads' sizes (issue 21)."""
+    """`bench tl-view`: the TL view's rendering, detector and TL-feature row cost, heads' sizes
+    (issue 21)."""
     from cogtf_bench.benchmarks import tl_view_bench as bench
 
     lines = bench.render_cost(args.preset, args.routes, args.steps, args.seed)
     lines += bench.detector_cost(args.profile, iters=args.iters, threads=args.threads)
     lines += bench.head_sizes() + bench.leave_distances()
+    lines += bench.row_cost(args.profile, iters=args.iters, threads=args.threads)
     return _print_bench(f"cogtf-bench bench tl-view --preset {args.preset} --routes {args.routes} "
                         f"--steps {args.steps} --profile {args.profile} --threads {args.threads} "
                         f"--iters {args.iters}", lines)  # fmt: skip

@@ -486,6 +486,10 @@ def test_the_bench_measures_cost_and_sizes():
     assert len(ratios) == 4 and all(r > 1.0 for r in ratios)  # wall and CPU, quick and paper
     detector = bench.detector_cost(batch=2, iters=1)
     assert len(detector) == 4 and "TL view quick 400x160" in detector[2]
+    row = bench.row_cost(batch=2, iters=1)
+    assert len(row) == 4 and "early_fusion_tl, detector on TL view quick 400x160" in row[2]
+    costs = [float(line.split()[-6]) for line in row[1:]]  # ms per sample, wall
+    assert all(c > 0 for c in costs)
     (line,) = bench.head_sizes((20.0,), heads=6)[1:]
     pixels = {name: float(p) for name, p in re.findall(r"(model image 128 px|TL view quick) "
                                                        r"\S+ \((\d+\.\d) px", line)}  # fmt: skip

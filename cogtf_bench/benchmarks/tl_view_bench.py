@@ -15,6 +15,10 @@ what it shows.
    to 128 px as the models read it), the 256 px crop, and both TL views.
 4. How far before the stop line each Town05 head leaves the crop and the TL view
    (benchmarks/head_visibility.py, pure geometry).
+5. A TL-feature row per training sample: one optimiser step (forward with its frozen detector,
+   the waypoint loss, backward, Adam) of ``early_fusion_tl`` at the profile's sizes on random
+   inputs, its detector reading the model image (the paper's rows) and each TL view (model
+   config ``tl_input: tl_view``); milliseconds per sample.
 """
 
 from __future__ import annotations
@@ -168,6 +172,64 @@ def _train_steps(
         targets = encode_targets(boxes, labels, tuple(out["heatmap"].shape[-2:]), 3)
         loss = detection_loss(out, targets)
         optimiser.zero_grad()
+        loss.backward()
+        optimiser.step()
+        times.append((time.perf_counter() - start[0], time.process_time() - start[1]))
+    wall, cpu = np.median(np.array(times[1:]), axis=0)
+    return 1000.0 * float(wall) / batch, 1000.0 * float(cpu) / batch
+
+
+def row_cost(
+    profile: str = "quick",
+    rows: tuple[str, ...] = ("early_fusion_tl",),
+    batch: int = 16,
+    iters: int = 5,
+    threads: int = 0,
+) -> list[str]:
+    """Part 5: ms per training sample (wall, the process's CPU) of each TL-feature row, its
+    detector on the model image and on each TL view, the median of ``iters`` steps after one
+    untimed."""
+    from dataclasses import replace
+
+    import torch
+
+    from cogtf_bench.models.registry import load_model_config
+
+    if threads:
+        torch.set_num_threads(threads)
+    lines = [f"TL-feature row training step, {profile} size, batch {batch}, "
+             f"{torch.get_num_threads()} thread(s), median of {iters} (ms per sample: wall, CPU)"]  # fmt: skip
+    for row in rows:
+        config = load_model_config(row, profile)
+        inputs = {f"{row}, detector on the model image {config.image_size} px": (config, None)}
+        for v in VIEWS:
+            h, w = tl_view_camera(CameraConfig(), TL_VIEW_SIZES[v]).size
+            inputs[f"{row}, detector on TL view {v} {w}x{h}"] = (replace(config, tl_input="tl_view"), (h, w))  # fmt: skip
+        base = None
+        for name, (cfg, size) in inputs.items():
+            wall, cpu = _row_steps(cfg, batch, size, iters)
+            base = base or wall
+            lines.append(f"  {name:48s} {wall:8.2f} {cpu:8.2f}  (wall {wall / base:.2f}x the image's)")
+    return lines
+
+
+def _row_steps(config, batch: int, view: tuple[int, int] | None, iters: int) -> tuple[float, float]:
+    """Median ms per sample (wall, process CPU) of a row's optimiser steps on random inputs
+    (with a TL view of ``view`` (h, w) px where its detector reads one)."""
+    import torch
+
+    from cogtf_bench.models.latency import example_inputs, example_targets
+    from cogtf_bench.models.registry import build_model
+
+    torch.manual_seed(0)
+    model = build_model(config).train()
+    optimiser = torch.optim.Adam([p for p in model.parameters() if p.requires_grad], 1e-4)
+    inputs = example_inputs(config, batch, **({"tl_view_size": view} if view else {}))
+    targets, times = example_targets(config, batch), []
+    for _ in range(iters + 1):
+        start = (time.perf_counter(), time.process_time())
+        loss = model.loss(model(**inputs), targets)["loss"]
+        optimiser.zero_grad(set_to_none=True)
         loss.backward()
         optimiser.step()
         times.append((time.perf_counter() - start[0], time.process_time() - start[1]))
