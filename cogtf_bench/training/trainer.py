@@ -74,12 +74,13 @@ def model_inputs(architecture: str, batch: Mapping[str, Any]) -> dict[str, Any]:
     return inputs
 
 
-def _aux_missing(kind: str, path: Path | None, field: str, agent: str, data_root, profile) -> str:
+def _aux_missing(kind: str, path: Path | None, field: str, agent: str, data_root, profile,
+                 flags: str = "") -> str:  # fmt: skip
     where = f"{path} does not exist" if path else f"no {field} and no aux_dir"
     out = path.parent if path else Path("runs") / profile / "aux" / kind
     return (
         f"{agent} fuses {kind.upper()} features from a frozen, pre-trained network, but {where}. "
-        f"Make it with `cogtf-bench train-aux {kind} --data {data_root} --profile {profile} "
+        f"Make it with `cogtf-bench train-aux {kind}{flags} --data {data_root} --profile {profile} "
         f"--out {out}` (or set model.{field} in the row's config / pass --aux-dir)"
     )
 
@@ -98,9 +99,9 @@ def resolve_aux_weights(
         path = getattr(config, weights_field)
         path = Path(path) if path else (aux_dir / AUX_WEIGHTS[kind] if aux_dir else None)
         if path is None or not path.is_file():
-            raise FileNotFoundError(
-                _aux_missing(kind, path, weights_field, agent, data_root, profile)
-            )
+            view = kind == "tl" and config.tl_input == "tl_view"
+            raise FileNotFoundError(_aux_missing(kind, path, weights_field, agent, data_root,
+                                                 profile, " --tl-input tl_view" if view else ""))  # fmt: skip
         saved = torch.load(path, map_location="cpu", weights_only=True)
         expected = to_mapping(getattr(config, net_field))
         if isinstance(saved, dict) and saved.get("config") not in (None, expected):
@@ -284,6 +285,9 @@ def _row_config(agent, agent_name: str, profile: str, aux_dir: Path, data_root, 
     model_config, aux_used = resolve_aux_weights(
         model_config, agent_name, aux_dir, data_root, profile
     )
+    if getattr(model_config, "reads_tl_view", False):
+        log(f"[{agent_name}] its TL detector reads the TL view {aux_used['tl']['tl_view_size']} px "
+            f"(sensors.tl_view {aux_used['tl']['tl_view']}), as {aux_used['tl']['path']} was trained")  # fmt: skip
     for kind, info in aux_used.items():
         if info["image_size"] not in (None, model_config.image_size):
             log(f"[{agent_name}] warning: the {kind.upper()} network was trained at "
