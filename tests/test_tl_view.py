@@ -408,6 +408,7 @@ def test_the_model_agent_asks_for_the_view_and_drives_on_it(view_row, tmp_path):
     from cogtf_bench.episode import EpisodeHook, run_episode
     from cogtf_bench.evaluation.model_agent import ModelAgent
     from cogtf_bench.evaluation.runner import EvaluationTask, evaluate_many
+    from cogtf_bench.leaderboard.scoring import CRASH_STATUSES
 
     agent = ModelAgent(checkpoint=view_row.best, optimize=False, device="cpu")
     assert agent.tl_view == {"rows": 160, "width": None} and agent.tl_view_size == (160, 400)
@@ -438,7 +439,8 @@ def test_the_model_agent_asks_for_the_view_and_drives_on_it(view_row, tmp_path):
                           env_overrides={"backend": "traci"}, max_seconds=1.0)  # fmt: skip
     (results,) = evaluate_many([task], "quick", 1, log=lambda *_: None)
     (record,) = results["_checkpoint"]["records"]
-    assert not record["status"].startswith("Failed"), record.get("error")
+    assert record["status"] not in CRASH_STATUSES and "error" not in record, record.get("error")
+    assert record["meta"]["duration_game"] >= 0.9  # it drove the second, on the view
     assert results["sensors"] == sensor_icons(agent) and results["sensors"].count("carla_camera") == 2
 
 
