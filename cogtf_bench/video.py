@@ -59,7 +59,7 @@ def record_video(
     spec = load_agent_spec(agent)
     driver = build_row_agent(spec, checkpoint=checkpoint, ego=make_env_config(preset).ego)
     # A row whose TL detector reads the TL view needs it rendered (its size: the checkpoint's).
-    sensors = sensors_section(driver) if driver.tl_view is not None else None
+    sensors = sensors_section(driver) if getattr(driver, "tl_view", None) else None
     env = CogTFEnv(preset, config={"sensors": sensors} if sensors else None, render_mode="rgb_array")
     out = Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)

@@ -100,9 +100,10 @@ def sensors_section(agent: Agent) -> dict[str, Any]:
     observations = rendered_sensors(agent)
     if "tl_view" not in observations:
         return {"observations": observations}
-    if agent.tl_view is None:
+    view = getattr(agent, "tl_view", None)
+    if view is None:
         raise ValueError(f"{type(agent).__name__} reads tl_view but sets no tl_view (its size)")
-    return {"observations": observations, "tl_view": dict(agent.tl_view)}
+    return {"observations": observations, "tl_view": dict(view)}
 
 
 def sensor_icons(agent: Agent) -> list[str]:
