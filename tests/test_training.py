@@ -607,10 +607,12 @@ def test_tl_pooling_at_its_default_keeps_the_run_identity_of_older_trainings():
     from cogtf_bench.training.trainer import config_identity
 
     row = load_model_config("early_fusion_tl", "quick")
-    older = {k: v for k, v in to_mapping(row).items() if k != "tl_pooling"}
+    older = {k: v for k, v in to_mapping(row).items() if k not in ("tl_pooling", "tl_input")}
     assert config_identity(row) == older  # an earlier checkpoint's model_config resumes
     assert config_identity(replace(row, tl_pooling="max"))["tl_pooling"] == "max"
+    assert config_identity(replace(row, tl_input="tl_view"))["tl_input"] == "tl_view"
     assert model_config_from_mapping(older).tl_pooling == "avg"
+    assert model_config_from_mapping(older).tl_input is None  # the model image, as before
 
 
 def test_model_agent_runs_its_pid_every_step_on_the_latest_waypoints_by_default(transfuser_run):
