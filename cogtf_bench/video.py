@@ -60,7 +60,9 @@ def record_video(
     driver = build_row_agent(spec, checkpoint=checkpoint, ego=make_env_config(preset).ego)
     # A row whose TL detector reads the TL view needs it rendered (its size: the checkpoint's).
     sensors = sensors_section(driver) if getattr(driver, "tl_view", None) else None
-    env = CogTFEnv(preset, config={"sensors": sensors} if sensors else None, render_mode="rgb_array")
+    env = CogTFEnv(
+        preset, config={"sensors": sensors} if sensors else None, render_mode="rgb_array"
+    )
     out = Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
     tmp = out.with_name(f"{out.stem}.tmp-{os.getpid()}{out.suffix}")

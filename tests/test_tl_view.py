@@ -342,11 +342,15 @@ def _detector_file(view_detector: Path, folder: Path, **changes) -> Path:
     return folder
 
 
-def test_a_row_follows_its_detector_and_mismatches_name_the_fix(collections, view_detector, tmp_path):
+def test_a_row_follows_its_detector_and_mismatches_name_the_fix(
+    collections, view_detector, tmp_path
+):
     from cogtf_bench.training.trainer import config_identity, resolve_aux_weights
 
     _, on = collections
-    config, used = resolve_aux_weights(_view_row(None), "early_fusion_tl", view_detector, on, "quick")
+    config, used = resolve_aux_weights(
+        _view_row(None), "early_fusion_tl", view_detector, on, "quick"
+    )
     assert config.tl_input == "tl_view" and config.reads_tl_view
     assert used["tl"]["tl_view"] == {"rows": 160, "width": None}
     assert used["tl"]["tl_view_size"] == [160, 400] and used["tl"]["input"] == "tl_view"
@@ -441,7 +445,9 @@ def test_the_model_agent_asks_for_the_view_and_drives_on_it(view_row, tmp_path):
     (record,) = results["_checkpoint"]["records"]
     assert record["status"] not in CRASH_STATUSES and "error" not in record, record.get("error")
     assert record["meta"]["duration_game"] >= 0.9  # it drove the second, on the view
-    assert results["sensors"] == sensor_icons(agent) and results["sensors"].count("carla_camera") == 2
+    assert (
+        results["sensors"] == sensor_icons(agent) and results["sensors"].count("carla_camera") == 2
+    )
 
 
 def random_observation() -> dict:

@@ -209,7 +209,9 @@ def row_cost(
         for name, (cfg, size) in inputs.items():
             wall, cpu = _row_steps(cfg, batch, size, iters)
             base = base or wall
-            lines.append(f"  {name:48s} {wall:8.2f} {cpu:8.2f}  (wall {wall / base:.2f}x the image's)")
+            lines.append(
+                f"  {name:48s} {wall:8.2f} {cpu:8.2f}  (wall {wall / base:.2f}x the image's)"
+            )
     return lines
 
 

@@ -313,7 +313,9 @@ class ModelAgent(Agent):
         lidar_size = getattr(cfg, "lidar_size", None) if "lidar" in self.sensors else None
         inputs = {
             k: v.to(self.device, self.dtype if v.is_floating_point() else v.dtype)
-            for k, v in preprocess(observation, cfg.image_size, lidar_size, self.tl_view_size).items()
+            for k, v in preprocess(
+                observation, cfg.image_size, lidar_size, self.tl_view_size
+            ).items()
             if k in self._accepts
         }
         outputs = self._forward(inputs)

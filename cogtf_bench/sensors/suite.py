@@ -85,7 +85,9 @@ class SensorsConfig:
         asking for ``tl_view`` / ``tl_view_boxes`` is an error).
     """
 
-    observations: list[SensorObservation] = field(default_factory=lambda: list(DEFAULT_OBSERVATIONS))
+    observations: list[SensorObservation] = field(
+        default_factory=lambda: list(DEFAULT_OBSERVATIONS)
+    )
     labels: list[LabelOutput] = field(default_factory=list)
     lidar_points: bool = False
     weather: str = EVALUATION_WEATHER
