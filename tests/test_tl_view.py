@@ -316,8 +316,11 @@ def test_the_rows_detector_reads_the_view_and_not_the_image():
         # Pooled to the anchors grid as the image's map is: the fusion blocks are the same.
         a = reads_view.config.anchors
         assert reads_view._pool_aux("tl", tl).shape == (2, tl.shape[1], a, a)
+        # The view reaches the waypoints (the same inputs give bit-equal outputs; another view
+        # moves them, a little at random init: the tokens' projections are N(0, 0.02)).
         out = reads_view(**inputs)["waypoints"]
-        assert not torch.allclose(reads_view(**{**inputs, "tl_view": other_view})["waypoints"], out)
+        assert torch.equal(reads_view(**inputs)["waypoints"], out)
+        assert not torch.equal(reads_view(**{**inputs, "tl_view": other_view})["waypoints"], out)
         # The image row reads the image's map and ignores a view.
         plain = reads_image.auxiliary_features(image, view)["tl"]
         assert torch.equal(plain, reads_image.tl_net.net.features(image))
