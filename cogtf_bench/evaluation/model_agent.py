@@ -22,7 +22,7 @@ import cv2
 import numpy as np
 import torch
 
-from cogtf_bench.configuration import ConfigError, from_mapping
+from cogtf_bench.configuration import ConfigError, from_mapping, to_mapping
 from cogtf_bench.control.creep import CreepRule
 from cogtf_bench.control.waypoint_pid import WaypointController, WaypointControllerConfig
 from cogtf_bench.driving.agent import Agent
@@ -146,7 +146,7 @@ def checkpoint_tl_view(
         )
     view = from_mapping(TLViewConfig, info["tl_view"], where=f"{where}: metadata tl_view")
     h, w = info["tl_view_size"]
-    return {"rows": view.rows, "width": view.width}, (int(h), int(w))
+    return to_mapping(view), (int(h), int(w))
 
 
 @register_model_agent  # drives the model rows of agents/ that name no class
