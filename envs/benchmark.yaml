@@ -10,6 +10,7 @@ quick:  # a laptop CPU in under an hour on a CPU with native bfloat16 (a 2-core 
   results: results/quick
   workers: 2
   seeds: 1                   # training seeds per learned row (the hour holds one)
+  goal_hours: 1.0            # what `--plan` compares its projection with (README's promise)
   agents: [expert, cilrs, aim, transfuser, early_fusion_tl, late_fusion_tl, early_fusion_ss,
            all_fusion_ss, aux_head_tl, aux_head_ss, aux_head_tl_ss, cogtf]
   evaluations:

@@ -69,7 +69,7 @@ def test_a_matching_folder_passes(synthetic_carla, capsys) -> None:
 
 def test_the_environment_variable_names_the_folder(synthetic_carla, monkeypatch, capsys) -> None:
     with pytest.raises(
-        AssetError, match=f"no CARLA data folder: pass --carla-data DIR or set {DATA_ENV}"
+        AssetError, match=f"no CARLA data folder: set {DATA_ENV}=DIR \\(check-assets"
     ):
         carla_data_dir()
     assert cli.main(["check-assets"]) == 2

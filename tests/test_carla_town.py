@@ -156,7 +156,8 @@ def test_missing_data_is_one_line_and_exit_2(tmp_path, monkeypatch, capsys):
     code = cli.main(["evaluate", "--agent", "expert", "--env", "CogTF-CarlaTown05Long-v0",
                      "--out", str(tmp_path / "r.json")])  # fmt: skip
     err = capsys.readouterr().err.strip().splitlines()
-    assert code == 2 and len(err) == 1 and "COGTF_CARLA_DATA" in err[0]
+    # evaluate takes no --carla-data: the line names what works for it, the variable, first
+    assert code == 2 and len(err) == 1 and "no CARLA data folder: set COGTF_CARLA_DATA=" in err[0]
     assert not (tmp_path / "r.json").exists()
     empty = tmp_path / "data"
     empty.mkdir()

@@ -206,6 +206,50 @@ def test_the_plan_projects_each_stage_from_its_calibration():
     )
 
 
+def test_the_plan_trains_each_row_at_its_own_rate_against_the_profiles_goal():
+    profile = load_study_profile("quick")
+    assert profile.goal_hours == 1.0 and load_study_profile("paper").goal_hours == 24.0
+    learned = ["cilrs", "transfuser", "cogtf"]
+    needs = [Need("data", 1e9, Path("data/quick"))]
+    one_rate = Calibration("cpu", 50.0, 5e4, 60.0, 64, 10.0, 2.0)
+    per_row = replace(one_rate, row_rates={"cilrs": 120.0, "cogtf": 40.0})  # transfuser: 60
+    flat, rows = (
+        {p.stage: p for p in project(profile, c, needs, learned, 2, 17_000)}
+        for c in (one_rate, per_row)
+    )
+    samples = 2 * 100 * 64  # the quick rows' 2 epochs x 100 steps x batch 64
+    assert flat["4 training"].hours == pytest.approx(3 * samples / 60.0 / 3600)
+    assert rows["4 training"].hours == pytest.approx(
+        (samples / 120.0 + samples / 60.0 + samples / 40.0) / 3600
+    )
+    assert "40.0 (cogtf) to 120.0 (cilrs)" in rows["4 training"].basis
+    lines = plan_lines(list(rows.values()), needs, "title", profile.goal_hours)
+    total = sum(p.hours for p in rows.values())
+    assert ("goal ≤ 1 h: met" if total <= 1.0 else "goal ≤ 1 h: not met") in lines[-2]
+    with pytest.raises(ConfigError, match="goal_hours"):
+        replace(profile, goal_hours=0.0).validate()
+
+
+def test_the_cpu_calibration_times_every_learned_row_at_the_profiles_batch(monkeypatch):
+    from cogtf_bench.benchmarks import study_plan
+
+    calls = []
+    monkeypatch.setattr(study_plan, "_calibrate_collection", lambda collection: (50.0, 5e4))
+    monkeypatch.setattr(study_plan, "_calibrate_evaluation", lambda *args: (10.0, 2.0))
+    monkeypatch.setattr(study_plan.torch.cuda, "is_available", lambda: False)
+
+    def measured(row, profile, steps, batch):
+        calls.append((row, batch))
+        return {"cilrs": 120.0, "transfuser": 60.0}.get(row, 45.0)
+
+    monkeypatch.setattr(study_plan, "measure_training", measured)
+    quick = load_study_profile("quick")
+    calibration = study_plan.calibrate(quick, 2, ["cilrs", "transfuser", "cogtf"], lambda *_: None)
+    assert calls == [("cilrs", 64), ("transfuser", 64), ("cogtf", 64)]  # quick trains at 64
+    assert calibration.train_samples_per_s == 60.0 and calibration.train_batch == 64
+    assert calibration.rate_of("cogtf") == 45.0 and calibration.rate_of("aim") == 60.0
+
+
 def test_the_plan_states_each_profiles_design_and_its_detectable_difference(tmp_path):
     from cogtf_bench.report.significance import DEFAULT_COMPONENTS, planned_mde
 

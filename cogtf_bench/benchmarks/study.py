@@ -74,6 +74,9 @@ class StudyProfile:
     ``semantic`` (the collection's semantic labels) or ``masked`` (self-supervised, the images
     alone), into ``<runs>/aux/image_encoder`` or ``<runs>/aux/image_encoder_masked``; None: the
     training settings' ``encoder`` ``objective`` (agents/shared/training.yaml: semantic).
+    goal_hours: the wall clock the profile is sized for, which ``--plan`` compares its
+    projection with: quick 1 h (a 2-core CPU with native bfloat16, README), paper 24 h (one GPU
+    box).
     """
 
     collection: str
@@ -90,6 +93,7 @@ class StudyProfile:
     transfer_agents: list[str] = field(default_factory=lambda: ["expert", "transfuser", "cogtf"])
     seeds: int = 1
     encoder_objective: Literal["semantic", "masked"] | None = None
+    goal_hours: float = 24.0
 
     def validate(self) -> None:
         if self.model_profile not in ("quick", "paper"):
@@ -100,6 +104,8 @@ class StudyProfile:
             raise ConfigError(f"train_concurrent must be >= 1, got {self.train_concurrent}")
         if self.seeds < 1:
             raise ConfigError(f"seeds must be >= 1, got {self.seeds}")
+        if self.goal_hours <= 0:
+            raise ConfigError(f"goal_hours must be > 0, got {self.goal_hours}")
 
 
 def resolve_workers(workers: int | str) -> int:

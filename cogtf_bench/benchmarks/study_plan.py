@@ -5,16 +5,17 @@ written into the study's folders (calibration runs go to a temporary folder).
 Calibration (on this machine):
 
 - collection: recorded frames/s of one worker on one route run of the profile's collection;
-- training: samples/s of the profile's first TransFuser-family row at its model size, with its
-  training settings (channels_last, autocast where they apply), synthetic batches — on CUDA
-  through ``cogtf-bench bench gpu`` (gpu_bench.run_gpu_bench) at the profile's batch;
+- training: on the CPU, samples/s of every learned row at its model size, batch and training
+  settings (channels_last, autocast where they apply), synthetic batches, one step after a
+  warm-up (the rows differ: quick CILRS trains ≈ 2× TransFuser's rate, the fusion rows ≈ 0.8×);
+  on CUDA, TransFuser's through ``cogtf-bench bench gpu`` (gpu_bench.run_gpu_bench) at batch 10;
 - evaluation: simulated seconds per wall second of the expert and of a (random-weight) learned
   row on a Town05 Long route, each process with the threads an evaluation worker gets.
 
 Projection: collection = frames / (frames/s × workers); auxiliary networks and every training =
-epochs × training frames / samples/s (every row and auxiliary network at the measured row's rate,
-an upper bound for the smaller ones; concurrent trainings are counted with no speed-up unless one
-is given); evaluation = simulated seconds of every (agent, route set, repetition) (route metres /
+epochs × training frames / samples/s (each row at its own rate where it was measured, else and for
+the auxiliary networks at TransFuser's; concurrent trainings are counted with no speed-up unless
+one is given); evaluation = simulated seconds of every (agent, route set, repetition) (route metres /
 the expert's 6 m/s) / (rate × workers). Disk: study_budget.estimate_needs.
 
 The one-H100-box figure (:func:`h100_box_lines`) is a projection from stated assumptions, not a
@@ -35,8 +36,13 @@ import torch
 from cogtf_bench.benchmarks.study_budget import GB, Need, collection_frames, disk_lines
 
 EXPERT_MEAN_SPEED = 6.0  # m/s over Town05 Long (benchmarks/evaluate_bench.py, docs/benchmarks.md)
+# A learned row's evaluation run, as a share of its route's timeout (0.8 s/m x keypoint length +
+# 5 s): 13,156 simulated s over 13,665 s of timeouts in the quick rows' 143 Town05 runs of the
+# Zen 2 run (docs/benchmarks.md, "The quick profile on a Zen 2"): the quick rows stall, wait
+# and time out (the dense route is longer than the keypoints' polyline). At the expert's speed
+# instead the plan put the learned rows' evaluation at a fifth of what it took.
+LEARNED_TIMEOUT_SHARE = 0.96
 TRAIN_SHARE = 0.9  # of the recorded frames, those of the training towns (quick: 15.75k of 17.1k)
-GOAL_HOURS = 24.0
 
 # One H100 box (16 cores, 128 GB RAM, 64 GB disk): ASSUMPTIONS, none measured here (no GPU was
 # lent; no published H100 figure for these models is available offline):
@@ -53,12 +59,17 @@ class Calibration:
     device: str
     frames_per_s: float  # collection, one worker
     bytes_per_frame: float  # collection, on disk
-    train_samples_per_s: float  # one training at the profile's model size and batch
+    train_samples_per_s: float  # one TransFuser training at the profile's model size and batch
     train_batch: int
     expert_rate: float  # simulated s per wall s, one evaluation worker
     model_rate: float  # the same for a learned row (network every 2nd step)
     seconds: float = 0.0
     notes: list[str] = field(default_factory=list)
+    row_rates: dict[str, float] = field(default_factory=dict)  # training samples/s per row
+
+    def rate_of(self, row: str) -> float:
+        """Training samples/s of ``row``: its own where measured, else TransFuser's."""
+        return self.row_rates.get(row, self.train_samples_per_s)
 
 
 def _calibrate_collection(collection: str) -> tuple[float, float]:
@@ -80,18 +91,23 @@ def _calibrate_collection(collection: str) -> tuple[float, float]:
         return frames / seconds, _folder_bytes(Path(folder)) / frames
 
 
+def _training_settings(profile, job: str = "model"):
+    """The TrainingConfig the study gives ``job``: the profile's ``training`` section, else
+    the model profile's own (agents/shared/training.yaml)."""
+    from cogtf_bench.benchmarks.study import training_configs
+    from cogtf_bench.training.config import load_training_config
+
+    return training_configs(profile).get(job) or load_training_config(profile.model_profile, job)
+
+
 def measure_training(row: str, profile, steps: int, batch: int) -> float:
     """Samples/s of ``row``'s training step at the study's model size and training settings
     (channels_last, autocast as the loop applies it), synthetic batches, on this machine's CPU."""
-    from cogtf_bench.benchmarks.study import training_configs
     from cogtf_bench.models.latency import example_inputs, example_targets
     from cogtf_bench.models.registry import build_model, load_model_config
-    from cogtf_bench.training.config import load_training_config
     from cogtf_bench.training.loop import autocast_settings
 
-    settings = training_configs(profile).get("model") or load_training_config(
-        profile.model_profile, "model"
-    )
+    settings = _training_settings(profile)
     config = load_model_config(row, profile.model_profile)
     device = torch.device("cpu")
     model = build_model(config).train()
@@ -135,8 +151,10 @@ def _calibrate_evaluation(model_profile: str, threads: int, seconds: float) -> t
         torch.set_num_threads(before)
 
 
-def calibrate(profile, workers: int, log=print, eval_seconds: float = 3.0) -> Calibration:
-    """The measurements of the module docstring (≈ 1–2 min on a 2-core CPU at paper size)."""
+def calibrate(profile, workers: int, learned: list[str], log=print,
+              eval_seconds: float = 8.0) -> Calibration:  # fmt: skip
+    """The measurements of the module docstring for the ``learned`` rows (≈ 1–3 min on a
+    2-core CPU)."""
     from cogtf_bench.execution.executor import threads_per_worker
 
     started = time.perf_counter()
@@ -144,6 +162,7 @@ def calibrate(profile, workers: int, log=print, eval_seconds: float = 3.0) -> Ca
     fps, per_frame = _calibrate_collection(profile.collection)
     cuda = torch.cuda.is_available()
     notes = []
+    row_rates: dict[str, float] = {}
     if cuda:  # `cogtf-bench bench gpu` at the profile's model size
         from cogtf_bench.benchmarks.gpu_bench import run_gpu_bench
 
@@ -153,17 +172,19 @@ def calibrate(profile, workers: int, log=print, eval_seconds: float = 3.0) -> Ca
         train_rate, batch, device = result.train_samples_per_s["transfuser"], 10, result.device
         notes.append(f"bench gpu: {result.fps['transfuser']:.0f} FPS batch 1 (transfuser)")
     else:
-        batch = 2
-        log(
-            f"calibrating: training (transfuser at {profile.model_profile} size, batch {batch}) ..."
+        batch = _training_settings(profile).batch_size
+        log(f"calibrating: training ({len(learned)} rows at {profile.model_profile} size, "
+            f"batch {batch}) ...")  # fmt: skip
+        row_rates = {row: measure_training(row, profile, steps=1, batch=batch) for row in learned}
+        train_rate = row_rates.get("transfuser") or measure_training(
+            "transfuser", profile, 1, batch
         )
-        train_rate = measure_training("transfuser", profile, steps=2, batch=batch)
         device = f"CPU ({os.cpu_count()} cores, {torch.get_num_threads()} threads)"
     log("calibrating: evaluation (expert and a learned row, Town05 Long) ...")
     expert, model = _calibrate_evaluation(profile.model_profile, threads_per_worker(workers),
                                           eval_seconds)  # fmt: skip
     return Calibration(device, fps, per_frame, train_rate, batch, expert, model,
-                       time.perf_counter() - started, notes)  # fmt: skip
+                       time.perf_counter() - started, notes, row_rates)  # fmt: skip
 
 
 def route_metres(route_set: str, routes: list[str] | None) -> float:
@@ -176,25 +197,31 @@ def route_metres(route_set: str, routes: list[str] | None) -> float:
 
 
 def simulated_seconds(profile, learned: list[str]) -> tuple[float, float]:
-    """(expert's, learned rows') simulated seconds of the whole evaluation stage: every route
-    run (truncated ones at their ``max_seconds``) at the expert's mean speed, extra seeds
-    included."""
+    """(expert's, learned rows') simulated seconds of the whole evaluation stage, extra seeds
+    included: the expert drives each route at its mean speed; a learned row's run lasts
+    :data:`LEARNED_TIMEOUT_SHARE` of the route's leaderboard timeout (quick rows stall, wait and
+    time out), never less than the expert's; truncated runs end at their ``max_seconds``."""
+    from cogtf_bench.leaderboard.criteria import CriteriaConfig
+    from cogtf_bench.planning.route_files import load_route_set
+
+    limits = CriteriaConfig()
     expert = model = 0.0
     sets = [(e, profile.agents) for e in profile.evaluations]
     sets += [(e, profile.transfer_agents) for e in profile.transfer]
     for spec, agents in sets:
-        per_route = []
-        from cogtf_bench.planning.route_files import load_route_set
-
+        cap = spec.max_seconds or math.inf
+        expert_route = learned_route = 0.0
         for route in load_route_set(spec.route_set):
             if spec.routes is None or route.id in spec.routes:
-                seconds = route_metres(spec.route_set, [route.id]) / EXPERT_MEAN_SPEED
-                per_route.append(min(seconds, spec.max_seconds or math.inf))
-        total = sum(per_route) * spec.repetitions
+                metres = route_metres(spec.route_set, [route.id])
+                timeout = limits.seconds_per_metre * metres + limits.timeout_offset_s
+                driven = metres / EXPERT_MEAN_SPEED
+                expert_route += min(driven, cap)
+                learned_route += min(max(driven, LEARNED_TIMEOUT_SHARE * timeout), cap)
         rows = [a for a in agents if a in learned]
         seeds = profile.seeds if spec in profile.evaluations else 1
-        expert += total * (len(agents) - len(rows))
-        model += total * len(rows) * seeds
+        expert += expert_route * spec.repetitions * (len(agents) - len(rows))
+        model += learned_route * spec.repetitions * len(rows) * seeds
     return expert, model
 
 
@@ -209,13 +236,9 @@ class StagePlan:
 def project(profile, calibration: Calibration, needs: list[Need], learned: list[str],
             workers: int, frames: float, concurrent_gain: float = 1.0) -> list[StagePlan]:  # fmt: skip
     """Each stage's hours and disk from ``calibration`` (module docstring)."""
-    from cogtf_bench.benchmarks.study import training_configs
-    from cogtf_bench.training.config import load_training_config
 
     def samples(job: str) -> float:
-        config = training_configs(profile).get(job) or load_training_config(
-            profile.model_profile, job
-        )
+        config = _training_settings(profile, job)
         samples = frames * TRAIN_SHARE * config.epochs
         if config.max_steps_per_epoch:
             samples = min(samples, config.epochs * config.max_steps_per_epoch * config.batch_size)
@@ -226,7 +249,15 @@ def project(profile, calibration: Calibration, needs: list[Need], learned: list[
     decoded = [n for n in needs if n.part == "decoded copies"]
     aux = sum(samples(job) for job in ("ss", "tl", "encoder")) / rate / 3600
     runs = len(learned) * profile.seeds
-    train = runs * samples("model") / rate / concurrent_gain / 3600
+    row_seconds = sum(samples("model") / calibration.rate_of(row) for row in learned)
+    train = row_seconds * profile.seeds / concurrent_gain / 3600
+    train_basis = f"{runs} runs × {samples('model'):,.0f} samples at {rate:.1f} samples/s"
+    if calibration.row_rates and learned:
+        rates = sorted((calibration.rate_of(row), row) for row in learned)
+        train_basis = (f"{runs} runs × {samples('model'):,.0f} samples at {rates[0][0]:.1f} "
+                       f"({rates[0][1]}) to {rates[-1][0]:.1f} ({rates[-1][1]}) samples/s")  # fmt: skip
+    if concurrent_gain != 1:
+        train_basis += f" × {concurrent_gain:g} (concurrent)"
     expert_s, model_s = simulated_seconds(profile, learned)
     evaluation = (expert_s / calibration.expert_rate + model_s / calibration.model_rate) / workers
     collect = frames / (calibration.frames_per_s * workers) / 3600
@@ -236,8 +267,7 @@ def project(profile, calibration: Calibration, needs: list[Need], learned: list[
         StagePlan("3 auxiliary networks", aux, 0.0,
                   f"SS + TL + encoder samples at {rate:.1f} samples/s (the row's rate: an upper bound)"),
         StagePlan("4 training", train, disk.get("checkpoints", 0.0),
-                  f"{runs} runs × {samples('model'):,.0f} samples at {rate:.1f} samples/s"
-                  f"{f' × {concurrent_gain:g} (concurrent)' if concurrent_gain != 1 else ''}"),
+                  train_basis),
         StagePlan("  decoded copies", 0.0, disk.get("decoded copies", 0.0),
                   f"in {decoded[0].where if decoded else '-'} (/dev/shm: RAM, not disk)"),
         StagePlan("5 evaluation", evaluation / 3600, 0.0,
@@ -246,13 +276,15 @@ def project(profile, calibration: Calibration, needs: list[Need], learned: list[
     ]  # fmt: skip
 
 
-def plan_lines(plans: list[StagePlan], needs: list[Need], title: str) -> list[str]:
-    """The table ``--plan`` prints, then the total and the disk estimate."""
+def plan_lines(plans: list[StagePlan], needs: list[Need], title: str,
+               goal_hours: float = 24.0) -> list[str]:  # fmt: skip
+    """The table ``--plan`` prints, then the total against ``goal_hours`` (the profile's
+    ``goal_hours``) and the disk estimate."""
     lines = [title, f"{'stage':24s} {'hours':>8s} {'disk GB':>8s}  basis"]
     lines += [f"{p.stage:24s} {p.hours:8.2f} {p.disk_gb:8.1f}  {p.basis}" for p in plans]
     total = sum(p.hours for p in plans)
     lines.append(f"{'total':24s} {total:8.2f} {sum(n.bytes for n in needs) / GB:8.1f}  "
-                 f"(goal ≤ {GOAL_HOURS:.0f} h: {'met' if total <= GOAL_HOURS else 'not met'})")  # fmt: skip
+                 f"(goal ≤ {goal_hours:g} h: {'met' if total <= goal_hours else 'not met'})")  # fmt: skip
     return lines + disk_lines(needs)
 
 
@@ -313,7 +345,7 @@ def run_plan(profile_name: str, workers: int | None = None, log=print) -> int:
     learned = [n for n in names if load_agent_spec(n).is_model]
     frames = collection_frames(profile.collection)
     needs = estimate_needs(profile, learned, frames)
-    calibration = calibrate(profile, workers, log)
+    calibration = calibrate(profile, workers, learned, log)
     log(f"calibration on {calibration.device} in {calibration.seconds:.0f} s: collection "
         f"{calibration.frames_per_s:.2f} frames/s per worker ({calibration.bytes_per_frame / 1e3:.1f} kB "
         f"a frame), training {calibration.train_samples_per_s:.2f} samples/s (batch "
@@ -322,7 +354,7 @@ def run_plan(profile_name: str, workers: int | None = None, log=print) -> int:
         f"{'; ' + '; '.join(calibration.notes) if calibration.notes else ''}")  # fmt: skip
     plans = project(profile, calibration, needs, learned, workers, frames)
     title = f"plan of `cogtf-bench benchmark --profile {profile_name}` on this machine ({workers} workers)"
-    for line in [*plan_lines(plans, needs, title), *design_lines(profile), "",
+    for line in [*plan_lines(plans, needs, title, profile.goal_hours), *design_lines(profile), "",
                  *h100_box_lines(profile, calibration, needs, learned, frames)]:  # fmt: skip
         log(line)
     return 0

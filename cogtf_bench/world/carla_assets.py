@@ -69,8 +69,8 @@ def carla_data_dir(folder: str | os.PathLike | None = None) -> Path:
     named = folder if folder is not None else os.environ.get(DATA_ENV) or None
     if named is None:
         raise AssetError(
-            f"no CARLA data folder: pass --carla-data DIR or set {DATA_ENV}=DIR "
-            f"(what to put there: {HOW_TO_GET})"
+            f"no CARLA data folder: set {DATA_ENV}=DIR (check-assets and convert-carla-* also "
+            f"take --carla-data DIR; what to put there: {HOW_TO_GET})"
         )
     path = Path(named)
     if not path.is_dir():
