@@ -4,7 +4,8 @@ written into the study's folders (calibration runs go to a temporary folder).
 
 Calibration (on this machine):
 
-- collection: recorded frames/s of one worker on one route run of the profile's collection;
+- collection: recorded frames/s of one worker on a route run of the profile's collection (the
+  second of two in one town: a worker opens its town once);
 - training: on the CPU, samples/s of every learned row at its model size, batch and training
   settings (channels_last, autocast where they apply), synthetic batches, one step after a
   warm-up (the rows differ: quick CILRS trains ≈ 2× TransFuser's rate, the fusion rows ≈ 0.8×);
@@ -73,22 +74,30 @@ class Calibration:
 
 
 def _calibrate_collection(collection: str) -> tuple[float, float]:
-    """(frames/s, bytes/frame) of one route run of ``collection``, in a temporary folder."""
+    """(frames/s, bytes/frame) of one worker on a route run of ``collection``, in a temporary
+    folder. A worker keeps its town's simulation from run to run (collection._worker_env), so
+    the first of two runs in one town opens it untimed and the second is timed: timing the
+    first alone put the Zen 2's quick collection at 3.6× what it took (docs/benchmarks.md)."""
     from cogtf_bench.benchmarks.study_budget import _folder_bytes
     from cogtf_bench.data.collection import collect_route, load_collection_profile, plan_jobs
     from cogtf_bench.execution.workers import release_worker_resource
 
     with tempfile.TemporaryDirectory() as folder:
         jobs = plan_jobs(load_collection_profile(collection), Path(folder))
-        job = next((j for j in jobs if "short" in j.key.route_set), jobs[0])
-        start = time.perf_counter()
+        first = next((j for j in jobs if "short" in j.key.route_set), jobs[0])
+        same_town = [j for j in jobs if j is not first and j.key.town == first.key.town]
         try:
-            summary = collect_route(job)
+            if same_town:
+                collect_route(first)  # opens the town's simulation, as a worker's first run does
+            timed = same_town[0] if same_town else first
+            before = _folder_bytes(Path(folder))
+            start = time.perf_counter()
+            summary = collect_route(timed)
+            seconds = time.perf_counter() - start
         finally:
             release_worker_resource()
-        seconds = time.perf_counter() - start
         frames = max(int(summary["frames"]), 1)
-        return frames / seconds, _folder_bytes(Path(folder)) / frames
+        return frames / seconds, (_folder_bytes(Path(folder)) - before) / frames
 
 
 def _training_settings(profile, job: str = "model"):
