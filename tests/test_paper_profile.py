@@ -250,6 +250,23 @@ def test_the_cpu_calibration_times_every_learned_row_at_the_profiles_batch(monke
     assert calibration.rate_of("cogtf") == 45.0 and calibration.rate_of("aim") == 60.0
 
 
+def test_the_collection_calibration_times_a_second_run_in_the_first_runs_town(monkeypatch):
+    from cogtf_bench.benchmarks import study_plan
+    from cogtf_bench.data import collection
+
+    runs = []
+
+    def drive(job):
+        runs.append(job.key)
+        return {"frames": 40 if len(runs) == 1 else 10}
+
+    monkeypatch.setattr(collection, "collect_route", drive)
+    fps, _ = study_plan._calibrate_collection("quick")
+    assert len(runs) == 2 and runs[0] != runs[1] and "short" in runs[0].route_set
+    assert runs[1].town == runs[0].town  # the town the first run opened
+    assert fps > 100  # the second run's 10 frames in no time, not the first's 40
+
+
 def test_the_plan_states_each_profiles_design_and_its_detectable_difference(tmp_path):
     from cogtf_bench.report.significance import DEFAULT_COMPONENTS, planned_mde
 
