@@ -16,8 +16,9 @@ Calibration (on this machine):
 Projection: collection = frames / (frames/s × workers); auxiliary networks and every training =
 epochs × training frames / samples/s (each row at its own rate where it was measured, else and for
 the auxiliary networks at TransFuser's; concurrent trainings are counted with no speed-up unless
-one is given); evaluation = simulated seconds of every (agent, route set, repetition) (route metres /
-the expert's 6 m/s) / (rate × workers). Disk: study_budget.estimate_needs.
+one is given); evaluation = simulated seconds of every (agent, route set, repetition) (the
+expert: route metres / its 6 m/s; a learned row: ``LEARNED_TIMEOUT_SHARE`` of the route's
+timeout) / (rate × workers). Disk: study_budget.estimate_needs.
 
 The one-H100-box figure (:func:`h100_box_lines`) is a projection from stated assumptions, not a
 measurement: no GPU was measured for it.
@@ -210,7 +211,7 @@ def simulated_seconds(profile, learned: list[str]) -> tuple[float, float]:
     included: the expert drives each route at its mean speed; a learned row's run lasts
     :data:`LEARNED_TIMEOUT_SHARE` of the route's leaderboard timeout (quick rows stall, wait and
     time out), never less than the expert's; truncated runs end at their ``max_seconds``."""
-    from cogtf_bench.leaderboard.criteria import CriteriaConfig
+    from cogtf_bench.leaderboard.criteria import CriteriaConfig, route_timeout_s
     from cogtf_bench.planning.route_files import load_route_set
 
     limits = CriteriaConfig()
@@ -223,8 +224,8 @@ def simulated_seconds(profile, learned: list[str]) -> tuple[float, float]:
         for route in load_route_set(spec.route_set):
             if spec.routes is None or route.id in spec.routes:
                 metres = route_metres(spec.route_set, [route.id])
-                timeout = limits.seconds_per_metre * metres + limits.timeout_offset_s
                 driven = metres / EXPERT_MEAN_SPEED
+                timeout = route_timeout_s(metres, limits)
                 expert_route += min(driven, cap)
                 learned_route += min(max(driven, LEARNED_TIMEOUT_SHARE * timeout), cap)
         rows = [a for a in agents if a in learned]
