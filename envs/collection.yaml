@@ -31,6 +31,8 @@ quick:  # ≈ 17k frames in a few minutes on 2 cores: the tiny straights plus th
   weathers_per_route: 1
   seeds: [0]
   steer_noise_std: 0.0
+  light_cycle: carla         # the evaluation's lights (envs/presets.yaml), seeded per run
+  light_offsets: seeded
 
 paper:  # ≈150k frames over 7 training towns x 14 weathers (TransFuser's dataset size)
   route_sets:
@@ -57,6 +59,8 @@ paper:  # ≈150k frames over 7 training towns x 14 weathers (TransFuser's datas
   steer_noise_std: 0.1
   noise_period: 12.0
   noise_duration: 1.0
+  light_cycle: carla
+  light_offsets: seeded
 
 paper-smoke:  # the paper profile's recording (256 px, steer noise) on three routes: the smoke test's data
   route_sets:
@@ -69,6 +73,8 @@ paper-smoke:  # the paper profile's recording (256 px, steer noise) on three rou
   noise_period: 12.0
   noise_duration: 1.0
   traffic: {vehicles: 10, pedestrians: 5}
+  light_cycle: carla
+  light_offsets: seeded
 
 quick-lights:  # ≈ quick's 17k frames, weighted towards the lights (issue 21 item 3): of every
   # training route set the routes passing the most signalised junctions instead of the first
@@ -98,4 +104,5 @@ quick-lights:  # ≈ quick's 17k frames, weighted towards the lights (issue 21 i
   weathers_per_route: 1
   seeds: [0]
   steer_noise_std: 0.0
+  light_cycle: carla
   light_offsets: seeded

@@ -127,14 +127,14 @@ def _town01_net():
 
 def test_quick_plans_the_same_jobs_and_quick_lights_weights_the_lights():
     quick = load_collection_profile("quick")
-    assert quick.light_offsets == "program"
+    assert (quick.light_cycle, quick.light_offsets) == ("carla", "seeded")  # the evaluation's
     assert all(s.order == "file" for s in quick.route_sets)
     jobs = plan_jobs(quick, root=None)
     expected = [(s.route_set, r.id) for s in quick.route_sets
                 for r in load_route_set(s.route_set)[: s.routes]]  # fmt: skip
     assert [(j.key.route_set, j.key.route_id) for j in jobs] == expected
     lights = load_collection_profile("quick-lights")
-    assert lights.light_offsets == "seeded"
+    assert (lights.light_cycle, lights.light_offsets) == ("carla", "seeded")
     train = [s for s in lights.route_sets if s.split == "train"]
     assert train and all(s.order == "signalised" for s in train)
     assert [s for s in lights.route_sets if s.split == "val"] == [

@@ -87,6 +87,8 @@ class CollectionProfile:
     light_offsets: the environment's ``light_offsets`` (``program``: the nets' programs from time
     0, as before; ``seeded``: each junction's phase offset drawn from the run's seed,
     cogtf_bench/environments/config.py).
+    light_cycle: the environment's ``light_cycle`` (``program``: the nets' own programs;
+        ``carla``: CARLA's default cycle, one approach green at a time, as the evaluation).
     tl_view: also record the TL view (sensors/tl_view.py; ``{}`` native pixels, the quick
         profile's, ``{width: 426}`` the paper's): ``tl_view/0000.png`` and the heads' boxes in
         its pixels, ``tl_view_boxes`` (docs/data_format.md). None (the default): not recorded,
@@ -105,6 +107,7 @@ class CollectionProfile:
     traffic: dict[str, Any] = field(default_factory=dict)
     seconds_per_metre: float = 2.5
     light_offsets: Literal["program", "seeded"] = "program"
+    light_cycle: Literal["program", "carla"] = "program"
     tl_view: TLViewConfig | None = None
 
     def validate(self) -> None:
@@ -185,12 +188,12 @@ def signalised_crossings(network: RoadNetwork, route: DenseRoute) -> int:
 
 
 def _worker_env(town: str, route_set: str, profile: CollectionProfile):
-    """The worker's environment, kept between jobs of the same town, route set, light offsets
-    and TL view."""
+    """The worker's environment, kept between jobs of the same town, route set, lights and TL
+    view."""
     from cogtf_bench.environments.sumo import CogTFEnv
 
     sensors: dict[str, Any] = {"observations": []}
-    key: tuple = ("collect", town, route_set, profile.light_offsets)
+    key: tuple = ("collect", town, route_set, profile.light_offsets, profile.light_cycle)
     if profile.tl_view is not None:
         sensors["tl_view"] = to_mapping(profile.tl_view)
         key += (profile.tl_view,)
@@ -201,6 +204,7 @@ def _worker_env(town: str, route_set: str, profile: CollectionProfile):
         "traffic": dict(profile.traffic),
         "criteria": {"seconds_per_metre": profile.seconds_per_metre},
         "light_offsets": profile.light_offsets,
+        "light_cycle": profile.light_cycle,
     }
     return worker_resource(key, lambda: CogTFEnv(config=config), lambda env: env.close())
 

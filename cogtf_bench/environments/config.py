@@ -56,6 +56,12 @@ class EnvConfig:
         traffic); ``seeded``: after the warm-up each junction jumps to where its program is
         an offset later, the offset drawn from the episode's world seed per junction, uniform
         over its cycle (cogtf_bench/world/light_phases.py; the CARLA towns always do this).
+    light_cycle: ``program`` (default): the nets' own programs (the stand-in towns': 35 + 5 s
+        green, 3 s yellow, 2 s all-red per direction pair, a 90 s cycle); ``carla``: at the
+        start every light runs CARLA's default cycle instead, one approach green at a time
+        (green 10 s, yellow 3 s, all-red 2 s; 15 s x approaches), as the CARLA towns
+        (cogtf_bench/world/carla_lights.py, docs/conventions.md). The study's presets and
+        collection profiles use ``carla`` with ``seeded`` offsets.
     """
 
     town: str = "Town05"
@@ -73,6 +79,7 @@ class EnvConfig:
     sumo_args: list[str] = field(default_factory=list)
     towns_dir: str | None = None
     light_offsets: Literal["program", "seeded"] = "program"
+    light_cycle: Literal["program", "carla"] = "program"
 
     def validate(self) -> None:
         validate_timing(self.step_length, self.warmup, self.context_radius)

@@ -50,7 +50,7 @@ from cogtf_bench.sensors.scene import StaticScene
 from cogtf_bench.world.actors import ActorSnapshot, SimulationError
 from cogtf_bench.world.body import SumoEgoBody
 from cogtf_bench.world.layout import StaticLayout
-from cogtf_bench.world.light_phases import apply_program_offsets
+from cogtf_bench.world.light_phases import apply_carla_cycle, apply_program_offsets
 from cogtf_bench.world.road_network import RoadNetwork
 from cogtf_bench.world.scenarios import ScenarioPlayer, scenario_definitions
 from cogtf_bench.world.simulation import SumoSimulation
@@ -123,6 +123,8 @@ class CogTFEnv(RouteDrivingEnv):
         start_x, start_y, start_yaw = ego.x, ego.y, ego.yaw
         try:
             self.sim.start(seed)
+            if cfg.light_cycle == "carla":  # before the warm-up: the traffic meets it too
+                apply_carla_cycle(self.sim.api)
             self.sim.add_ego(route.edges[0], cfg.ego.length, cfg.ego.width, cfg.ego.height)
             self.sim.move_ego(start_x, start_y, start_yaw)
             self.traffic = BackgroundTraffic(

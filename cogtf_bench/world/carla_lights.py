@@ -105,3 +105,30 @@ def junction_cycles(
         cycle = JunctionCycle(count)
         cycles[junction_id] = JunctionCycle(count, junction_offset(seed, junction_id, cycle.period))
     return cycles
+
+
+def order_approaches(
+    links_by_edge: dict[str, set[int]], vectors: dict[str, tuple[float, float]]
+) -> list[list[int]]:
+    """The approaches of one traffic light in a fixed order: each incoming edge's link indices
+    (``links_by_edge``), ordered by the bearing of the edge's ``vectors`` entry (from the
+    junction back along its last lane segment, world frame) counter-clockwise from east, ties by
+    edge id. The order is CARLA's controller order here: approach 0 is green first."""
+    bearings = {edge: math.atan2(vectors[edge][1], vectors[edge][0]) % (2 * math.pi)
+                for edge in links_by_edge}  # fmt: skip
+    ordered = sorted(links_by_edge, key=lambda e: (round(bearings[e], 6), e))
+    return [sorted(links_by_edge[e]) for e in ordered]
+
+
+def carla_tls_program(approaches: list[list[int]], links: int) -> list[tuple[float, str]]:
+    """CARLA's default cycle as SUMO phases ``(duration s, state)``: per approach green 10 s (its
+    links ``G``, all others ``r``), yellow 3 s, then 2 s all-red. Links of no approach
+    (pedestrian crossings) stay red."""
+    phases = []
+    for members in approaches:
+        for duration, letter in ((GREEN_S, GREEN), (YELLOW_S, YELLOW), (RED_S, RED)):
+            state = [RED] * links
+            for k in members:
+                state[k] = letter
+            phases.append((duration, "".join(state)))
+    return phases

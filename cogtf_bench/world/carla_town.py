@@ -35,7 +35,12 @@ from pathlib import Path
 
 from cogtf_bench.atomic_files import write_json_atomic
 from cogtf_bench.world.carla_assets import carla_data_dir, carla_net_path
-from cogtf_bench.world.carla_lights import GREEN_S, RED_S, YELLOW_S, JunctionCycle, junction_cycles
+from cogtf_bench.world.carla_lights import (
+    JunctionCycle,
+    carla_tls_program,
+    junction_cycles,
+    order_approaches,
+)
 from cogtf_bench.world.layout import build_layout
 from cogtf_bench.world.light_phases import program_phase_at
 from cogtf_bench.world.sumo_install import sumo_binary, sumo_subprocess_env
@@ -67,34 +72,14 @@ def carla_town_spec(town: str, seed: int) -> TownSpec:
 
 
 def _approaches(tl: ET.Element, connections: list[ET.Element], junction_xy) -> list[list[int]]:
-    """Link indices of each vehicle approach (incoming edge) of one tlLogic, ordered by the
-    approach's bearing from the junction (counter-clockwise from east), so the order is fixed."""
-    import math
-
+    """Link indices of each vehicle approach (incoming edge) of one tlLogic, in
+    :func:`~cogtf_bench.world.carla_lights.order_approaches`'s fixed order."""
     by_edge: dict[str, set[int]] = {}
     for conn in connections:
         if conn.get("tl") != tl.get("id") or conn.get("from", "").startswith(":"):
             continue
         by_edge.setdefault(conn.get("from"), set()).add(int(conn.get("linkIndex")))
-    bearings = {}
-    for edge_id in by_edge:
-        x, y = junction_xy[edge_id]
-        bearings[edge_id] = math.atan2(y, x) % (2 * math.pi)
-    ordered = sorted(by_edge, key=lambda e: (round(bearings[e], 6), e))
-    return [sorted(by_edge[e]) for e in ordered]
-
-
-def carla_tls_program(approaches: list[list[int]], links: int) -> list[tuple[float, str]]:
-    """CARLA's default cycle as SUMO phases: per approach green 10 s (its links ``G``, all others
-    ``r``), yellow 3 s, then 2 s all-red. Links of no approach (pedestrian crossings) stay red."""
-    phases = []
-    for members in approaches:
-        for duration, letter in ((GREEN_S, "G"), (YELLOW_S, "y"), (RED_S, "r")):
-            state = ["r"] * links
-            for k in members:
-                state[k] = letter
-            phases.append((duration, "".join(state)))
-    return phases
+    return order_approaches(by_edge, junction_xy)
 
 
 def _edge_approach_vectors(root: ET.Element) -> dict[str, tuple[float, float]]:

@@ -1,0 +1,114 @@
+"""CARLA's default light cycle in the stand-in towns (``light_cycle: carla``, docs/conventions.md,
+"Traffic lights"): every light's program replaced at the start, one approach green at a time,
+each junction at the CARLA towns' seeded phase. Real SUMO (Town01, no traffic)."""
+
+from __future__ import annotations
+
+import gymnasium as gym
+import pytest
+
+from cogtf_bench.data.collection import load_collection_profile
+from cogtf_bench.environments.sumo import CogTFEnv
+from cogtf_bench.world.carla_lights import GREEN_S, JunctionCycle, junction_offset
+from cogtf_bench.world.carla_town import phase_at
+from cogtf_bench.world.light_phases import CARLA_PROGRAM_ID
+
+QUIET_ENV = {"traffic": {"vehicles": 0, "pedestrians": 0}, "scenarios": False,
+             "sensors": {"observations": []}, "route_set": "town01_tiny"}  # fmt: skip
+
+
+class _SeedRecordingEnv(CogTFEnv):
+    """Keeps the world seed its episode drew (the seed the lights' offsets are drawn from)."""
+
+    def _start_world(self, seed: int):
+        self.world_seed = seed
+        return super()._start_world(seed)
+
+
+@pytest.fixture(scope="module")
+def carla_lights_env():
+    env = _SeedRecordingEnv(config={**QUIET_ENV, "light_cycle": "carla", "light_offsets": "seeded"})
+    env.reset(seed=4)
+    yield env
+    env.close()
+
+
+def _approach_links(api, tls_id: str) -> dict[str, set[int]]:
+    """Vehicle link indices per incoming normal edge (crossings excluded)."""
+    by_edge: dict[str, set[int]] = {}
+    for index, connections in enumerate(api.trafficlight.getControlledLinks(tls_id)):
+        for in_lane, _, _ in connections:
+            edge = api.lane.getEdgeID(in_lane)
+            if not edge.startswith(":"):
+                by_edge.setdefault(edge, set()).add(index)
+    return by_edge
+
+
+def test_every_light_runs_one_approach_at_a_time_for_carlas_stage_times(carla_lights_env):
+    api = carla_lights_env.sim.api
+    ids = api.trafficlight.getIDList()
+    assert len(ids) == 5  # Town01's traffic lights
+    for tls_id in ids:
+        assert api.trafficlight.getProgram(tls_id) == CARLA_PROGRAM_ID
+        (logic,) = [lg for lg in api.trafficlight.getAllProgramLogics(tls_id)
+                    if lg.programID == CARLA_PROGRAM_ID]  # fmt: skip
+        approaches = _approach_links(api, tls_id)
+        vehicle_links = set().union(*approaches.values())
+        assert len(logic.phases) == 3 * len(approaches) and len(approaches) >= 3
+        assert [p.duration for p in logic.phases[:3]] == [10.0, 3.0, 2.0]
+        green_time = {k: 0.0 for k in vehicle_links}
+        for phase in logic.phases:
+            moving = {k for k, c in enumerate(phase.state) if c != "r"}
+            # at most one approach (incoming edge) is not red; crossings never leave red
+            assert moving <= vehicle_links
+            assert sum(bool(moving & links) for links in approaches.values()) <= 1
+            for k in moving:
+                green_time[k] += phase.duration if phase.state[k] == "G" else 0.0
+        assert set(green_time.values()) == {GREEN_S}  # each vehicle link green 10 s a cycle
+
+
+def test_each_junction_starts_at_the_carla_towns_seeded_phase(carla_lights_env):
+    env = carla_lights_env
+    api = env.sim.api
+    for tls_id in api.trafficlight.getIDList():
+        count = len(_approach_links(api, tls_id))
+        cycle = JunctionCycle(count, junction_offset(env.world_seed, tls_id, 15.0 * count))
+        # The offsets were applied after the warm-up; the world clock has not moved since.
+        index, _ = phase_at(cycle, env.sim.time)
+        assert api.trafficlight.getPhase(tls_id) == index
+
+
+def test_the_cycle_advances_to_the_next_approach(carla_lights_env):
+    env = carla_lights_env
+    api = env.sim.api
+    tls_id = api.trafficlight.getIDList()[0]
+    before = api.trafficlight.getPhase(tls_id)
+    for _ in range(int(round(15.0 / env.config.step_length))):
+        env.sim.step()
+    assert api.trafficlight.getPhase(tls_id) == (before + 3) % (
+        3 * len(_approach_links(api, tls_id))
+    )
+
+
+def test_the_default_keeps_the_nets_programs():
+    env = CogTFEnv(config={**QUIET_ENV, "backend": "traci"})  # beside the fixture's libsumo
+    try:
+        env.reset(seed=4)
+        api = env.sim.api
+        assert all(api.trafficlight.getProgram(t) != CARLA_PROGRAM_ID
+                   for t in api.trafficlight.getIDList())  # fmt: skip
+    finally:
+        env.close()
+
+
+def test_the_study_runs_carlas_cycle_in_every_preset_and_collection():
+    for env_id in ("CogTF-Town05Short-v0", "CogTF-Town05Long-v0", "CogTF-Town01-v0"):
+        env = gym.make(env_id, config={"sensors": {"observations": []}})
+        try:
+            config = env.unwrapped.config
+            assert (config.light_cycle, config.light_offsets) == ("carla", "seeded")
+        finally:
+            env.close()
+    for name in ("quick", "paper", "paper-smoke", "quick-lights"):
+        profile = load_collection_profile(name)
+        assert (profile.light_cycle, profile.light_offsets) == ("carla", "seeded"), name
