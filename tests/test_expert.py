@@ -102,7 +102,11 @@ def test_passes_a_yellow_only_if_its_tail_clears_the_line_before_red(straight_en
     agent, observation, info = start(env)
     api = env.sim.api
     _, tls_id, link, _ = env.route.stop_lines[0]
-    phases = api.trafficlight.getAllProgramLogics(tls_id)[0].phases
+    program = api.trafficlight.getProgram(tls_id)  # the preset's CARLA cycle, not the net's
+    (logic,) = [
+        lg for lg in api.trafficlight.getAllProgramLogics(tls_id) if lg.programID == program
+    ]
+    phases = logic.phases
     green = next(k for k, p in enumerate(phases) if p.state[link] in "gG")
     yellow = next(k for k in range(green, len(phases)) if phases[k].state[link] in "yY")
     api.trafficlight.setPhase(tls_id, green)
