@@ -4,10 +4,18 @@ each junction at the CARLA towns' seeded phase. Real SUMO (Town01, no traffic)."
 
 from __future__ import annotations
 
+import json
+import shutil
+from dataclasses import replace
+
 import gymnasium as gym
 import pytest
+import yaml
 
-from cogtf_bench.data.collection import load_collection_profile
+from cogtf_bench import cli
+from cogtf_bench.configuration import ConfigError, to_mapping
+from cogtf_bench.data.collection import check_lights, load_collection_profile
+from cogtf_bench.data.format import RUN_FILE
 from cogtf_bench.environments.sumo import CogTFEnv
 from cogtf_bench.world.carla_lights import GREEN_S, JunctionCycle, junction_offset
 from cogtf_bench.world.carla_town import phase_at
@@ -27,7 +35,8 @@ class _SeedRecordingEnv(CogTFEnv):
 
 @pytest.fixture(scope="module")
 def carla_lights_env():
-    env = _SeedRecordingEnv(config={**QUIET_ENV, "light_cycle": "carla", "light_offsets": "seeded"})
+    config = {**QUIET_ENV, "light_cycle": "carla", "light_offsets": "seeded", "backend": "traci"}
+    env = _SeedRecordingEnv(config=config)  # traci: libsumo stays free for the other tests
     env.reset(seed=4)
     yield env
     env.close()
@@ -91,7 +100,7 @@ def test_the_cycle_advances_to_the_next_approach(carla_lights_env):
 
 
 def test_the_default_keeps_the_nets_programs():
-    env = CogTFEnv(config={**QUIET_ENV, "backend": "traci"})  # beside the fixture's libsumo
+    env = CogTFEnv(config={**QUIET_ENV, "backend": "traci"})
     try:
         env.reset(seed=4)
         api = env.sim.api
@@ -112,3 +121,36 @@ def test_the_study_runs_carlas_cycle_in_every_preset_and_collection():
     for name in ("quick", "paper", "paper-smoke", "quick-lights"):
         profile = load_collection_profile(name)
         assert (profile.light_cycle, profile.light_offsets) == ("carla", "seeded"), name
+
+
+def _profiles_file(path, profile) -> str:
+    """A profiles YAML holding ``profile`` as ``tiny``, for the CLI's ``--profiles``."""
+    path.write_text(yaml.safe_dump({"tiny": to_mapping(profile)}), encoding="utf-8")
+    return str(path)
+
+
+def test_a_data_folder_recorded_under_other_lights_is_refused(
+    tiny_data, tiny_profile, tmp_path, capsys
+):
+    run_files = sorted(tiny_data.glob(f"*/*/{RUN_FILE}"))
+    assert len(run_files) == 3  # two Town01 tiny routes, one Town05 Short route
+    assert all(json.loads(f.read_text())["lights"] == {"cycle": "program", "offsets": "program"}
+               for f in run_files)  # fmt: skip  # the tiny profile keeps the defaults
+    root = tmp_path / "data"
+    shutil.copytree(tiny_data, root)
+    old = next(iter(sorted(root.glob(f"*/*/{RUN_FILE}"))))
+    payload = json.loads(old.read_text())
+    del payload["lights"]  # a run recorded before `lights` existed: the nets' programs
+    old.write_text(json.dumps(payload))
+    before = {p: p.stat().st_mtime_ns for p in root.rglob("*")}
+    carla = replace(tiny_profile, light_cycle="carla", light_offsets="seeded")
+    argv = ["collect", "--profile", "tiny", "--profiles", _profiles_file(tmp_path / "p.yaml", carla),
+            "--out", str(root)]  # fmt: skip
+    assert cli.main(argv) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "light_cycle program, light_offsets program" in err[0]
+    assert "runs light_cycle carla, light_offsets seeded" in err[0] and "delete" in err[0]
+    assert {p: p.stat().st_mtime_ns for p in root.rglob("*")} == before  # nothing touched
+    with pytest.raises(ConfigError):
+        check_lights(root, carla, "tiny")
+    check_lights(root, tiny_profile, "tiny")  # the same world: accepted

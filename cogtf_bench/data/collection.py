@@ -30,9 +30,12 @@ from cogtf_bench.atomic_files import write_json_atomic
 from cogtf_bench.configuration import ConfigError, from_mapping, load_yaml, to_mapping
 from cogtf_bench.data.format import (
     MEASUREMENTS_FILE,
+    RUN_FILE,
+    TMP_MARKER,
     RunKey,
     finish_run,
     is_complete,
+    read_run,
     remove_leftovers,
     temporary_run_dir,
     write_manifest,
@@ -257,6 +260,7 @@ def collect_route(job: CollectionJob) -> dict[str, Any]:
         "route_record": record,
         "wall_seconds": time.perf_counter() - wall,
         "render_seconds": recorder.seconds,
+        "lights": run_lights(profile),
     }
     if profile.tl_view is not None:  # the view's geometry (docs/conventions.md "The TL view")
         run_info["tl_view"] = tl_view_record(env.sensors.tl_camera, profile.tl_view)
@@ -419,6 +423,34 @@ def _record_frame(
     return record
 
 
+def run_lights(profile: CollectionProfile) -> dict[str, str]:
+    """The light world a run is recorded in (run.json ``lights``; absent in runs recorded
+    before ``light_cycle`` existed, which ran the nets' programs from time 0)."""
+    return {"cycle": profile.light_cycle, "offsets": profile.light_offsets}
+
+
+OLD_LIGHTS = {"cycle": "program", "offsets": "program"}  # what a run.json without ``lights`` ran
+
+
+def check_lights(root: Path, profile: CollectionProfile, profile_name: str) -> None:
+    """Refuse to add to (or reuse) a data folder whose complete runs were recorded under other
+    lights than the profile's: a study would train on one world and score in another."""
+    wanted = run_lights(profile)
+    for run_file in sorted(root.glob(f"*/*/{RUN_FILE}")):
+        if TMP_MARKER in run_file.parent.name:
+            continue
+        got = read_run(run_file.parent).get("lights", OLD_LIGHTS)
+        if got != wanted:
+            raise ConfigError(
+                f"{root} holds runs recorded with light_cycle {got['cycle']}, light_offsets "
+                f"{got['offsets']} ({run_file.parent.relative_to(root)}); profile {profile_name} "
+                f"runs light_cycle {wanted['cycle']}, light_offsets {wanted['offsets']} "
+                f'(docs/conventions.md, "Traffic lights"): delete {root} and what was trained '
+                "and scored on it (a study's runs/ and results/ folders), or collect into another "
+                "--out"
+            )
+
+
 def collect(
     profile: str | CollectionProfile,
     root: Path,
@@ -438,6 +470,7 @@ def collect(
     root.mkdir(parents=True, exist_ok=True)
     for path in remove_leftovers(root):
         log(f"removed the interrupted run {path}")
+    check_lights(root, profile, profile_name)
     jobs = plan_jobs(profile, root)
     pending = [job for job in jobs if not is_complete(root, job.key)]
     log(f"collect {profile_name}: {len(jobs)} route runs, {len(jobs) - len(pending)} already complete, "
