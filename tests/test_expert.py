@@ -13,6 +13,7 @@ from cogtf_bench.expert import ExpertAgent, ExpertConfig
 from cogtf_bench.expert.agent import load_expert_config
 from cogtf_bench.planning.route_files import RouteDefinition, write_routes
 from cogtf_bench.resources import agents_dir
+from cogtf_bench.world.light_phases import active_logic
 
 # A straight eastbound route across Town05's signalised junction g2_2 (as test_world_criteria):
 # the inner lane of g1_2_g2_2 at y = 214.75, stop line at x = 229.
@@ -102,11 +103,7 @@ def test_passes_a_yellow_only_if_its_tail_clears_the_line_before_red(straight_en
     agent, observation, info = start(env)
     api = env.sim.api
     _, tls_id, link, _ = env.route.stop_lines[0]
-    program = api.trafficlight.getProgram(tls_id)  # the preset's CARLA cycle, not the net's
-    (logic,) = [
-        lg for lg in api.trafficlight.getAllProgramLogics(tls_id) if lg.programID == program
-    ]
-    phases = logic.phases
+    phases = active_logic(api, tls_id).phases  # the preset's CARLA cycle, not the net's
     green = next(k for k, p in enumerate(phases) if p.state[link] in "gG")
     yellow = next(k for k in range(green, len(phases)) if phases[k].state[link] in "yY")
     api.trafficlight.setPhase(tls_id, green)

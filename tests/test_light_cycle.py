@@ -19,7 +19,7 @@ from cogtf_bench.data.format import RUN_FILE
 from cogtf_bench.environments.sumo import CogTFEnv
 from cogtf_bench.world.carla_lights import GREEN_S, JunctionCycle, junction_offset
 from cogtf_bench.world.carla_town import phase_at
-from cogtf_bench.world.light_phases import CARLA_PROGRAM_ID
+from cogtf_bench.world.light_phases import CARLA_PROGRAM_ID, active_logic
 
 QUIET_ENV = {"traffic": {"vehicles": 0, "pedestrians": 0}, "scenarios": False,
              "sensors": {"observations": []}, "route_set": "town01_tiny"}  # fmt: skip
@@ -59,8 +59,7 @@ def test_every_light_runs_one_approach_at_a_time_for_carlas_stage_times(carla_li
     assert len(ids) == 5  # Town01's traffic lights
     for tls_id in ids:
         assert api.trafficlight.getProgram(tls_id) == CARLA_PROGRAM_ID
-        (logic,) = [lg for lg in api.trafficlight.getAllProgramLogics(tls_id)
-                    if lg.programID == CARLA_PROGRAM_ID]  # fmt: skip
+        logic = active_logic(api, tls_id)
         approaches = _approach_links(api, tls_id)
         vehicle_links = set().union(*approaches.values())
         assert len(logic.phases) == 3 * len(approaches) and len(approaches) >= 3

@@ -37,19 +37,24 @@ def program_phase_at(durations: Sequence[float], time: float) -> tuple[int, floa
     return len(durations) - 1, 1e-3  # rounding at the very end of the cycle
 
 
+def active_logic(api: Any, tls_id: str) -> Any:
+    """The program logic a traffic light of a running SUMO runs now (a net's own, or the one
+    :func:`apply_carla_cycle` added): ``api.trafficlight.Logic`` with its ``phases``."""
+    program = api.trafficlight.getProgram(tls_id)
+    return next(
+        logic
+        for logic in api.trafficlight.getAllProgramLogics(tls_id)
+        if logic.programID == program
+    )
+
+
 def apply_program_offsets(api: Any, seed: int, time: float) -> dict[str, float]:
     """Put every traffic light of a running SUMO (``api``: libsumo or a TraCI connection) at the
     phase its current program has ``offset`` s after sim ``time`` (s), each junction's offset
     drawn from ``seed``; returns ``{tls id: offset}`` (s). Programs of one phase are left."""
     offsets = {}
     for tls_id in api.trafficlight.getIDList():
-        program = api.trafficlight.getProgram(tls_id)
-        logic = next(
-            logic
-            for logic in api.trafficlight.getAllProgramLogics(tls_id)
-            if logic.programID == program
-        )
-        durations = [phase.duration for phase in logic.phases]
+        durations = [phase.duration for phase in active_logic(api, tls_id).phases]
         if len(durations) < 2:
             continue
         offsets[tls_id] = junction_offset(seed, tls_id, sum(durations))
